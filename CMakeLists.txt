@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(m3plan VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Semi-coupled hierarchical motion planning for cooperative transportation by mobile manipulators")
+
+option(M3PLAN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(M3PLAN_BUILD_BENCH "Build the m3plan-bench harness" ON)
+option(M3PLAN_SANITIZE "Build m3plan's own targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(M3PLAN_WARNINGS_AS_ERRORS "Treat warnings in m3plan's own code as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(M3planBuildOptions)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(core)
+
+if(M3PLAN_BUILD_BENCH)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(M3PLAN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

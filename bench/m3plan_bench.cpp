@@ -1,0 +1,53 @@
+// m3plan-bench: the benchmark harness. Each subcommand prints one JSON object (with --json) or a
+// short human-readable summary.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "ik_benchmark.hpp"
+#include "m3plan/model/model_error.hpp"
+
+namespace {
+
+void printSummary(const nlohmann::json& report) {
+  for (const auto& [key, value] : report.items()) {
+    if (!value.is_object()) std::cout << key << ": " << value.dump() << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"m3plan-bench: benchmarks of the m3plan planning library"};
+  app.require_subcommand(1);
+  bool json = false;
+  app.add_flag("--json", json, "print one JSON object instead of a summary");
+
+  m3plan::bench::IkBenchmarkOptions ik;
+  std::string mode = "base_fixed";
+  auto* ikCommand = app.add_subcommand("ik", "FK, Jacobian and IK on reachable poses of one robot");
+  ikCommand->add_option("--robot", ik.robotPath, "robot description YAML")->required()->check(CLI::ExistingFile);
+  ikCommand->add_option("--samples", ik.samples, "number of target poses")->check(CLI::PositiveNumber);
+  ikCommand->add_option("--seed", ik.seed, "seed of the target sampler");
+  ikCommand->add_option("--mode", mode, "base_fixed (the paper's computeIK) or whole_body")
+      ->check(CLI::IsMember({"base_fixed", "whole_body"}));
+  ikCommand->add_option("--tolerance", ik.ik.tolerance, "IK tolerance [m, rad]")->check(CLI::PositiveNumber);
+  ikCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*ikCommand) {
+      ik.mode = mode == "whole_body" ? m3plan::kinematics::IkMode::WholeBody : m3plan::kinematics::IkMode::BaseFixed;
+      const auto report = m3plan::bench::runIkBenchmark(ik);
+      if (json) {
+        std::cout << report.dump() << std::endl;
+      } else {
+        printSummary(report);
+      }
+    }
+  } catch (const m3plan::model::ModelError& e) {
+    std::cerr << "m3plan-bench: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,15 @@
+# m3plan_build_options: an INTERFACE target carrying the language level, warnings and (optionally)
+# sanitizers for m3plan's own targets only. Nothing here touches global flags, so third-party
+# headers and out-of-tree plugins are unaffected.
+add_library(m3plan_build_options INTERFACE)
+add_library(m3plan::build_options ALIAS m3plan_build_options)
+target_compile_features(m3plan_build_options INTERFACE cxx_std_20)
+target_compile_options(m3plan_build_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  $<$<BOOL:${M3PLAN_WARNINGS_AS_ERRORS}>:-Werror>)
+if(M3PLAN_SANITIZE)
+  target_compile_options(m3plan_build_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(m3plan_build_options INTERFACE -fsanitize=address,undefined)
+endif()

@@ -1,0 +1,20 @@
+# libm3plan_core: the planning library. One source folder per module, headers under
+# include/m3plan/<module>/. Nothing here knows about gRPC or plugins.
+add_library(m3plan_core
+  src/math/pose.cpp
+  src/model/robot_description.cpp
+  src/model/robot_model.cpp
+  src/model/urdf_model_builder.cpp
+  src/kinematics/kinematics_workspace.cpp
+  src/kinematics/forward_kinematics.cpp
+  src/kinematics/jacobian.cpp
+  src/kinematics/inverse_kinematics.cpp
+)
+add_library(m3plan::core ALIAS m3plan_core)
+target_include_directories(m3plan_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(m3plan_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
+set_target_properties(m3plan_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# One test executable per core module; test data comes from the source tree's configs/.
+function(m3plan_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE m3plan::core m3plan::build_options GTest::gmock GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE M3PLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+m3plan_unit_test(m3plan_model_tests
+  model/robot_model_loader_test.cpp
+  model/robot_description_test.cpp
+)
+m3plan_unit_test(m3plan_kinematics_tests
+  kinematics/pose_test.cpp
+  kinematics/forward_kinematics_test.cpp
+  kinematics/jacobian_test.cpp
+  kinematics/inverse_kinematics_test.cpp
+  kinematics/concurrency_test.cpp
+)
+# Replaces the global operator new to count allocations: its own executable so no other test
+# runs under the counting allocator.
+m3plan_unit_test(m3plan_kinematics_allocation_tests kinematics/no_allocation_test.cpp)
