@@ -4,6 +4,7 @@ project(m3plan VERSION 0.1.0 LANGUAGES CXX
 
 option(M3PLAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(M3PLAN_BUILD_BENCH "Build the m3plan-bench harness" ON)
+option(M3PLAN_BUILD_TOOLS "Build the command-line tools (m3plan-mkenv, m3plan-scene)" ON)
 option(M3PLAN_SANITIZE "Build m3plan's own targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(M3PLAN_WARNINGS_AS_ERRORS "Treat warnings in m3plan's own code as errors" OFF)
 
@@ -18,11 +19,20 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(octomap REQUIRED)
+find_package(fcl REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(core)
 
-if(M3PLAN_BUILD_BENCH)
+if(M3PLAN_BUILD_BENCH OR M3PLAN_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
+endif()
+if(M3PLAN_BUILD_TOOLS)
+  add_subdirectory(clients)
+endif()
+
+if(M3PLAN_BUILD_BENCH)
   find_package(nlohmann_json 3 REQUIRED)
   add_subdirectory(bench)
 endif()

@@ -9,6 +9,17 @@ add_library(m3plan_core
   src/kinematics/forward_kinematics.cpp
   src/kinematics/jacobian.cpp
   src/kinematics/inverse_kinematics.cpp
+  src/world/obstacle_primitive.cpp
+  src/world/octree_file_check.cpp
+  src/world/environment.cpp
+  src/world/problem.cpp
+  src/collision/distance_grid.cpp
+  src/collision/fcl_geometry.cpp
+  src/collision/collision_world.cpp
+  src/collision/scene_collision_checker.cpp
+  src/collision/state_check.cpp
+  src/render/image.cpp
+  src/render/top_view.cpp
 )
 add_library(m3plan::core ALIAS m3plan_core)
 target_include_directories(m3plan_core PUBLIC
@@ -16,5 +27,5 @@ target_include_directories(m3plan_core PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(m3plan_core
   PUBLIC Eigen3::Eigen
-  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge)
+  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap ZLIB::ZLIB)
 set_target_properties(m3plan_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

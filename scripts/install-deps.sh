@@ -16,7 +16,7 @@ packages=(
   # world, collision, robot models
   libfcl-dev liboctomap-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
   # configuration, logging, command line
-  libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  zlib1g-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # python client (Debian's interpreter, not a pyenv build)

@@ -1,101 +1,16 @@
 #include "m3plan/model/robot_description.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
-#include <fstream>
-#include <set>
-#include <sstream>
-
+#include "../io/text_file.hpp"
+#include "../io/yaml_reader.hpp"
 #include "m3plan/model/model_error.hpp"
 
 namespace m3plan::model {
-namespace {
-
-/// Reads one description file; every message starts with "<file>: " and names the key.
-class DescriptionReader {
- public:
-  explicit DescriptionReader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& what) const { throw ModelError(source_ + ": " + what); }
-
-  void rejectUnknownKeys(const YAML::Node& map, const std::string& where,
-                         const std::set<std::string>& known) const {
-    for (const auto& entry : map) {
-      const auto key = entry.first.as<std::string>();
-      if (!known.count(key)) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail("unknown key '" + key + "' in " + where + " (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  YAML::Node requireMap(const YAML::Node& parent, const std::string& key, const std::string& where) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail("missing required key '" + where + key + "'");
-    if (!node.IsMap()) fail("'" + where + key + "' must be a mapping");
-    return node;
-  }
-
-  std::string requireString(const YAML::Node& parent, const std::string& key, const std::string& where) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail("missing required key '" + where + key + "'");
-    return asString(node, where + key);
-  }
-
-  std::string asString(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail("'" + what + "' must be a string");
-    auto value = node.as<std::string>();
-    if (value.empty()) fail("'" + what + "' must not be empty");
-    return value;
-  }
-
-  double asNumber(const YAML::Node& node, const std::string& what) const {
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
-      fail("'" + what + "' must be a number");
-    }
-    if (!std::isfinite(value)) fail("'" + what + "' must be finite");
-    return value;
-  }
-
-  double positive(const YAML::Node& parent, const std::string& key, const std::string& where,
-                  std::optional<double> fallback) const {
-    const YAML::Node node = parent[key];
-    if (!node) {
-      if (!fallback) fail("missing required key '" + where + key + "'");
-      return *fallback;
-    }
-    const double value = asNumber(node, where + key);
-    if (value <= 0.0) fail("'" + where + key + "' must be > 0 (got " + node.as<std::string>() + ")");
-    return value;
-  }
-
-  std::vector<std::string> stringList(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence()) fail("'" + what + "' must be a list of names");
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      out.push_back(asString(node[i], what + "[" + std::to_string(i) + "]"));
-    }
-    return out;
-  }
-
- private:
-  std::string source_;
-};
-
-}  // namespace
+using Reader = io::YamlReader<ModelError>;
 
 RobotDescription parseRobotDescription(const std::string& yamlText, const std::filesystem::path& baseDirectory,
                                        const std::string& sourceName) {
-  DescriptionReader reader(sourceName);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yamlText);
-  } catch (const YAML::Exception& e) {
-    reader.fail("invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  Reader reader(sourceName);
+  const YAML::Node root = reader.parse(yamlText);
   if (!root.IsMap()) reader.fail("a robot description must be a YAML mapping");
 
   RobotDescription d;
@@ -127,8 +42,8 @@ RobotDescription parseRobotDescription(const std::string& yamlText, const std::f
     }
     const YAML::Node footprint = reader.requireMap(base, "footprint", "base.");
     reader.rejectUnknownKeys(footprint, "'base.footprint'", {"length", "width"});
-    d.footprintLength = reader.positive(footprint, "length", "base.footprint.", std::nullopt);
-    d.footprintWidth = reader.positive(footprint, "width", "base.footprint.", std::nullopt);
+    d.footprintLength = reader.positive(footprint, "length", "base.footprint.");
+    d.footprintWidth = reader.positive(footprint, "width", "base.footprint.");
     d.maxLinearVelocity = reader.positive(base, "max_linear_velocity", "base.", 1.0);
     d.maxAngularVelocity = reader.positive(base, "max_angular_velocity", "base.", 1.0);
 
@@ -136,22 +51,17 @@ RobotDescription parseRobotDescription(const std::string& yamlText, const std::f
     reader.rejectUnknownKeys(arm, "'arm'", {"root_link", "tip_link", "nominal_reach", "neutral"});
     d.armRootLink = reader.requireString(arm, "root_link", "arm.");
     d.tipLink = reader.requireString(arm, "tip_link", "arm.");
-    if (arm["nominal_reach"]) d.nominalReach = reader.positive(arm, "nominal_reach", "arm.", std::nullopt);
+    if (arm["nominal_reach"]) d.nominalReach = reader.positive(arm, "nominal_reach", "arm.");
     if (const YAML::Node neutral = arm["neutral"]) {
-      if (!neutral.IsSequence()) reader.fail("'arm.neutral' must be a list of joint positions [rad]");
-      std::vector<double> values;
-      for (std::size_t i = 0; i < neutral.size(); ++i) {
-        values.push_back(reader.asNumber(neutral[i], "arm.neutral[" + std::to_string(i) + "]"));
-      }
-      d.neutral = std::move(values);
+      d.neutral = reader.numbers(neutral, "arm.neutral");
     }
 
-    if (const YAML::Node grasp = root["grasp_links"]) d.graspLinks = reader.stringList(grasp, "grasp_links");
+    if (const YAML::Node grasp = root["grasp_links"]) d.graspLinks = reader.strings(grasp, "grasp_links");
     if (const YAML::Node allowed = root["allowed_collisions"]) {
       if (!allowed.IsSequence()) reader.fail("'allowed_collisions' must be a list of [link, link] pairs");
       for (std::size_t i = 0; i < allowed.size(); ++i) {
         const std::string what = "allowed_collisions[" + std::to_string(i) + "]";
-        const auto pair = reader.stringList(allowed[i], what);
+        const auto pair = reader.strings(allowed[i], what);
         if (pair.size() != 2) reader.fail("'" + what + "' must name exactly two links");
         d.allowedCollisions.emplace_back(pair[0], pair[1]);
       }
@@ -163,11 +73,9 @@ RobotDescription parseRobotDescription(const std::string& yamlText, const std::f
 }
 
 RobotDescription loadRobotDescription(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ModelError(path.string() + ": cannot open robot description");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseRobotDescription(text.str(), path.parent_path(), path.string());
+  const auto text = io::readTextFile(path);
+  if (!text) throw ModelError(path.string() + ": cannot open robot description");
+  return parseRobotDescription(*text, path.parent_path(), path.string());
 }
 
 }  // namespace m3plan::model

@@ -9,13 +9,12 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <numbers>
 #include <set>
-#include <sstream>
 
+#include "../io/text_file.hpp"
 #include "m3plan/model/model_error.hpp"
 #include "m3plan/model/robot_model.hpp"
 
@@ -431,13 +430,11 @@ std::shared_ptr<const RobotModel> buildRobotModel(const RobotDescription& descri
 
 std::shared_ptr<const RobotModel> loadRobotModel(const std::filesystem::path& descriptionPath) {
   const RobotDescription description = loadRobotDescription(descriptionPath);
-  std::ifstream in(description.urdfPath);
-  if (!in) {
+  const auto text = io::readTextFile(description.urdfPath);
+  if (!text) {
     throw ModelError(descriptionPath.string() + ": cannot open URDF '" + description.urdfPath.string() + "'");
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return buildRobotModel(description, text.str(), description.urdfPath.string());
+  return buildRobotModel(description, *text, description.urdfPath.string());
 }
 
 }  // namespace m3plan::model

@@ -1,0 +1,126 @@
+// m3plan-scene: inspect problem files.
+//   m3plan-scene check <scene.yaml>            load, validate the start and goal, print a summary
+//   m3plan-scene render <scene.yaml> <out.png> top-view picture
+//   m3plan-scene solve-start <scene.yaml>      suggest start configurations (YAML) that close the
+//                                              chain: each base behind its grasp, arm by IK
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "m3plan/collision/scene_collision_checker.hpp"
+#include "m3plan/collision/state_check.hpp"
+#include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/kinematics/inverse_kinematics.hpp"
+#include "m3plan/kinematics/jacobian.hpp"
+#include "m3plan/render/top_view.hpp"
+#include "m3plan/world/problem.hpp"
+
+namespace {
+
+using namespace m3plan;
+
+std::shared_ptr<collision::SceneCollisionChecker> makeChecker(const world::Problem& p) {
+  auto world = std::make_shared<const collision::CollisionWorld>(p.environment);
+  return std::make_shared<collision::SceneCollisionChecker>(world, p.team, p.object);
+}
+
+int checkScene(const std::string& path) {
+  const auto problem = world::loadProblem(path);
+  const auto checker = makeChecker(problem);
+  collision::validateProblem(problem, *checker);
+  std::cout << problem.name << ": " << problem.team->size() << " robots, " << problem.environment->occupiedLeafCount()
+            << " occupied voxels at " << problem.environment->resolution() << " m; start and goal valid\n";
+  return 0;
+}
+
+int renderScene(const std::string& path, const std::string& out) {
+  const auto problem = world::loadProblem(path);
+  render::renderTopView(problem).writePng(out);
+  std::cout << "wrote " << out << '\n';
+  return 0;
+}
+
+// Places each base behind its grasp along the approach direction (the tip's z axis projected on
+// the ground), facing it, at the shoulder-to-grasp distance in [0.35, 1.0] m whose IK solution is
+// collision-free and has the highest arm manipulability.
+int solveStart(const std::string& path) {
+  const auto problem = world::loadProblem(path);
+  const auto checker = makeChecker(problem);
+  const auto& team = *problem.team;
+  std::vector<JointVector> solved;
+  kinematics::IkParams ik;
+  ik.tolerance = 1e-9;
+  ik.maxAttempts = 200;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto& robot = *team.members[static_cast<std::size_t>(i)].robot;
+    const Pose grasp = team.graspInWorld(i, problem.startObjectPose);
+    Eigen::Vector2d approach = grasp.linear().col(2).head<2>();
+    if (approach.norm() < 1e-6) approach = Eigen::Vector2d::UnitX();
+    approach.normalize();
+    const double yaw = std::atan2(approach.y(), approach.x());
+    const double mount = robot.armJoints().front().origin.translation().x();
+    kinematics::KinematicsWorkspace ws(robot);
+    double bestScore = -1.0;
+    JointVector best;
+    for (double standoff = 0.35; standoff <= 1.0 + 1e-9; standoff += 0.05) {
+      const Eigen::Vector2d base = grasp.translation().head<2>() - approach * (standoff + mount);
+      const auto r = kinematics::solveIk(robot, grasp, robot.neutralConfiguration(base.x(), base.y(), yaw),
+                                         kinematics::IkMode::BaseFixed, ik, ws);
+      if (r.status != kinematics::IkStatus::Solved) continue;
+      kinematics::computeLinkPoses(robot, r.q, ws);
+      if (checker->robotEnvironmentContact(i, ws.linkPoses) || checker->selfContact(i, ws.linkPoses) ||
+          checker->robotObjectContact(i, ws.linkPoses, problem.startObjectPose)) {
+        continue;
+      }
+      const double score = kinematics::manipulability(robot, r.q, ws);
+      if (score > bestScore) {
+        bestScore = score;
+        best = r.q;
+      }
+    }
+    if (bestScore < 0) {
+      std::cerr << "robot '" << team.members[static_cast<std::size_t>(i)].name
+                << "': no collision-free IK solution behind its grasp\n";
+      return 1;
+    }
+    solved.push_back(best);
+  }
+  collision::TeamWorkspace tws(team);
+  const auto report = collision::checkCompositeState(*checker, problem.startObjectPose, solved, 1e-6,
+                                                     &problem.objectBounds, tws);
+  for (int i = 0; i < team.size(); ++i) {
+    std::cout << "    start: [";
+    const auto& q = solved[static_cast<std::size_t>(i)];
+    for (int k = 0; k < q.size(); ++k) std::printf("%s%.6f", k ? ", " : "", q[k]);
+    std::cout << "]   # " << team.members[static_cast<std::size_t>(i)].name << '\n';
+  }
+  std::cout << (report.valid() ? "# valid start\n" : "# INVALID: " + report.summary() + "\n");
+  return report.valid() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"m3plan-scene: check, render and complete problem files"};
+  app.require_subcommand(1);
+  std::string scene, out;
+  auto* checkCmd = app.add_subcommand("check", "load and validate a problem file");
+  checkCmd->add_option("scene", scene, "problem YAML")->required();
+  auto* renderCmd = app.add_subcommand("render", "write a top-view PNG");
+  renderCmd->add_option("scene", scene, "problem YAML")->required();
+  renderCmd->add_option("out", out, "PNG file")->required();
+  auto* solveCmd = app.add_subcommand("solve-start", "print start configurations that close the chain");
+  solveCmd->add_option("scene", scene, "problem YAML")->required();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*checkCmd) return checkScene(scene);
+    if (*renderCmd) return renderScene(scene, out);
+    if (*solveCmd) return solveStart(scene);
+  } catch (const std::exception& e) {
+    std::cerr << "m3plan-scene: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

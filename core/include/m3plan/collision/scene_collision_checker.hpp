@@ -1,0 +1,77 @@
+#pragma once
+/// \file
+/// \brief SceneCollisionChecker: every collision query the planner makes, for one team and
+/// object in one CollisionWorld.
+///
+/// Exact answers come from FCL (shape vs octree, shape vs shape). A query first consults the
+/// precomputed 3-D distance field: a shape whose bounding sphere is farther from every occupied
+/// voxel than the field's worst-case error is free without calling FCL. Robot–robot, self and
+/// robot–object pairs are pre-filtered with bounding spheres the same way.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "m3plan/collision/collision_world.hpp"
+#include "m3plan/model/object_model.hpp"
+#include "m3plan/model/team.hpp"
+
+namespace m3plan::collision {
+
+/// \brief Opaque per-robot FCL geometry (keeps FCL out of this header).
+struct RobotCollisionGeometry;
+
+/// \brief Which links touched: link indices of RobotModel::links(), −1 for "not a robot link"
+/// (the environment or the object).
+struct Contact {
+  int linkA = -1;
+  int linkB = -1;
+};
+
+/// \brief Immutable, shared by every thread; queries take link poses the caller computed
+/// (kinematics::computeLinkPoses), so no per-call state lives here.
+class SceneCollisionChecker {
+ public:
+  SceneCollisionChecker(std::shared_ptr<const CollisionWorld> world, std::shared_ptr<const model::Team> team,
+                        std::shared_ptr<const model::ObjectModel> object);
+  ~SceneCollisionChecker();
+  SceneCollisionChecker(const SceneCollisionChecker&) = delete;
+  SceneCollisionChecker& operator=(const SceneCollisionChecker&) = delete;
+
+  /// \brief The object at `objectPose` intersects an obstacle.
+  bool objectCollides(const Pose& objectPose) const;
+  /// \brief First link of robot i (links at `linkPoses`) that intersects an obstacle.
+  std::optional<Contact> robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const;
+  /// \brief First pair of non-adjacent, not-allowed links of robot i that intersect.
+  std::optional<Contact> selfContact(int robot, const std::vector<Pose>& linkPoses) const;
+  /// \brief First pair (link of i, link of j) that intersects.
+  std::optional<Contact> robotRobotContact(int robotI, const std::vector<Pose>& posesI, int robotJ,
+                                           const std::vector<Pose>& posesJ) const;
+  /// \brief First link of robot i, other than its grasp links, that intersects the object.
+  std::optional<Contact> robotObjectContact(int robot, const std::vector<Pose>& linkPoses,
+                                            const Pose& objectPose) const;
+  /// \brief Clearance [m] between robot i's base footprint at (x, y, yaw) and the nearest ground
+  /// obstacle or workspace edge; ≤ 0 when the footprint overlaps one. Approximates the
+  /// rectangle by covering circles on the 2-D field (errs low by at most a few cm).
+  double baseClearance(int robot, double x, double y, double yaw) const;
+
+  /// \brief Number of self-collision pairs checked for robot i (after exclusions).
+  std::size_t selfPairCount(int robot) const;
+  /// \brief The world.
+  const CollisionWorld& world() const { return *world_; }
+  /// \brief The team.
+  const model::Team& team() const { return *team_; }
+  /// \brief The object.
+  const model::ObjectModel& object() const { return *object_; }
+
+ private:
+  std::shared_ptr<const CollisionWorld> world_;
+  std::shared_ptr<const model::Team> team_;
+  std::shared_ptr<const model::ObjectModel> object_;
+  std::vector<std::unique_ptr<RobotCollisionGeometry>> robots_;
+  struct ObjectGeometry;
+  std::unique_ptr<ObjectGeometry> objectGeometry_;
+};
+
+}  // namespace m3plan::collision

@@ -1,0 +1,49 @@
+#pragma once
+// FCL types behind the collision layer's opaque holders. Only collision/ sources include this:
+// FCL's headers are heavy and nothing outside this module needs them.
+
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+
+#include <memory>
+#include <vector>
+
+#include "m3plan/collision/collision_world.hpp"
+#include "m3plan/math/pose.hpp"
+#include "m3plan/model/collision_shape.hpp"
+
+namespace m3plan::collision {
+
+struct FclOctree {
+  std::shared_ptr<fcl::OcTree<double>> tree;
+};
+
+/// One collision primitive of a link, with its bounding sphere in the link frame.
+struct ShapeGeometry {
+  int link = -1;
+  std::shared_ptr<fcl::CollisionGeometry<double>> geometry;
+  Pose origin = Pose::Identity();          // shape in link frame
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // bounding-sphere centre in link frame
+  double radius = 0.0;                     // bounding-sphere radius [m]
+};
+
+/// FCL geometry of one robot and the pair lists derived from its model.
+struct RobotCollisionGeometry {
+  std::vector<ShapeGeometry> shapes;
+  std::vector<std::pair<int, int>> selfPairs;  // shape indices, links neither adjacent nor allowed
+  std::vector<int> objectShapes;               // shapes that must not touch the object
+  std::vector<Eigen::Vector2d> footprintCircles;  // base frame centres covering the footprint
+  double footprintRadius = 0.0;
+};
+
+/// An FCL primitive for a model shape, with its bounding radius about the shape origin.
+std::shared_ptr<fcl::CollisionGeometry<double>> makeFclShape(const model::CollisionShape& shape, double& radius);
+
+/// Exact FCL test of one geometry at `pose` against another at `otherPose`.
+bool fclIntersect(const fcl::CollisionGeometry<double>& a, const Pose& pose, const fcl::CollisionGeometry<double>& b,
+                  const Pose& otherPose);
+
+}  // namespace m3plan::collision

@@ -1,0 +1,164 @@
+#include "m3plan/collision/scene_collision_checker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "fcl_geometry.hpp"
+
+namespace m3plan::collision {
+
+struct SceneCollisionChecker::ObjectGeometry {
+  std::shared_ptr<fcl::CollisionGeometry<double>> box;
+  double radius = 0.0;
+};
+
+namespace {
+
+/// Worst-case error of the 3-D field: both the query point and the obstacle are known only to
+/// the cell they fall in (half a cell diagonal each).
+double fieldMargin(const DistanceGrid& field) { return std::sqrt(3.0) * field.cellSize(); }
+
+std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot) {
+  auto g = std::make_unique<RobotCollisionGeometry>();
+  const auto& links = robot.links();
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    for (const auto& shape : links[l].shapes) {
+      ShapeGeometry s;
+      s.link = static_cast<int>(l);
+      s.geometry = makeFclShape(shape, s.radius);
+      s.origin = shape.origin;
+      s.center = shape.origin.translation();
+      g->shapes.push_back(std::move(s));
+    }
+  }
+  // Self pairs: links on moving frames more than one joint apart (links on one frame never move
+  // relative to each other; links on neighbouring frames meet at their joint), minus the
+  // description's allowed pairs.
+  std::set<std::pair<int, int>> allowed(robot.allowedCollisions().begin(), robot.allowedCollisions().end());
+  for (std::size_t a = 0; a < g->shapes.size(); ++a) {
+    for (std::size_t b = a + 1; b < g->shapes.size(); ++b) {
+      const int la = g->shapes[a].link, lb = g->shapes[b].link;
+      if (la == lb) continue;
+      const int fa = links[static_cast<std::size_t>(la)].frame, fb = links[static_cast<std::size_t>(lb)].frame;
+      if (std::abs(fa - fb) <= 1) continue;
+      if (allowed.count({std::min(la, lb), std::max(la, lb)})) continue;
+      g->selfPairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+    }
+  }
+  const auto& grasp = robot.graspLinks();
+  for (std::size_t s = 0; s < g->shapes.size(); ++s) {
+    if (std::find(grasp.begin(), grasp.end(), g->shapes[s].link) == grasp.end()) g->objectShapes.push_back(static_cast<int>(s));
+  }
+  // Covering circles of the footprint rectangle along its longer side.
+  const double length = std::max(robot.footprintLength(), robot.footprintWidth());
+  const double width = std::min(robot.footprintLength(), robot.footprintWidth());
+  const int count = std::clamp(static_cast<int>(std::ceil(2.0 * length / width)), 1, 8);
+  const double step = length / count;
+  g->footprintRadius = std::hypot(0.5 * step, 0.5 * width);
+  const bool alongX = robot.footprintLength() >= robot.footprintWidth();
+  for (int i = 0; i < count; ++i) {
+    const double offset = -0.5 * length + (i + 0.5) * step;
+    g->footprintCircles.emplace_back(alongX ? Eigen::Vector2d(offset, 0) : Eigen::Vector2d(0, offset));
+  }
+  return g;
+}
+
+Pose shapePose(const ShapeGeometry& s, const std::vector<Pose>& linkPoses) {
+  return linkPoses[static_cast<std::size_t>(s.link)] * s.origin;
+}
+
+Eigen::Vector3d sphereCentre(const ShapeGeometry& s, const std::vector<Pose>& linkPoses) {
+  return linkPoses[static_cast<std::size_t>(s.link)] * s.center;
+}
+
+bool shapesIntersect(const ShapeGeometry& a, const std::vector<Pose>& posesA, const ShapeGeometry& b,
+                     const std::vector<Pose>& posesB) {
+  const double reach = a.radius + b.radius;
+  if ((sphereCentre(a, posesA) - sphereCentre(b, posesB)).squaredNorm() > reach * reach) return false;
+  return fclIntersect(*a.geometry, shapePose(a, posesA), *b.geometry, shapePose(b, posesB));
+}
+
+}  // namespace
+
+SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorld> world,
+                                             std::shared_ptr<const model::Team> team,
+                                             std::shared_ptr<const model::ObjectModel> object)
+    : world_(std::move(world)), team_(std::move(team)), object_(std::move(object)),
+      objectGeometry_(std::make_unique<ObjectGeometry>()) {
+  for (const auto& member : team_->members) robots_.push_back(buildRobotGeometry(*member.robot));
+  objectGeometry_->box = std::make_shared<fcl::Box<double>>(object_->size.x(), object_->size.y(), object_->size.z());
+  objectGeometry_->radius = 0.5 * object_->size.norm();
+}
+
+SceneCollisionChecker::~SceneCollisionChecker() = default;
+
+bool SceneCollisionChecker::objectCollides(const Pose& objectPose) const {
+  const auto& field = world_->obstacleField();
+  if (field.nearest(objectPose.translation()) - fieldMargin(field) > objectGeometry_->radius) return false;
+  return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());
+}
+
+std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const {
+  const auto& field = world_->obstacleField();
+  const double margin = fieldMargin(field);
+  for (const auto& s : robots_[static_cast<std::size_t>(robot)]->shapes) {
+    if (field.nearest(sphereCentre(s, linkPoses)) - margin > s.radius) continue;
+    if (fclIntersect(*s.geometry, shapePose(s, linkPoses), *world_->fclOctree().tree, Pose::Identity())) {
+      return Contact{s.link, -1};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Contact> SceneCollisionChecker::selfContact(int robot, const std::vector<Pose>& linkPoses) const {
+  const auto& g = *robots_[static_cast<std::size_t>(robot)];
+  for (const auto& [a, b] : g.selfPairs) {
+    const auto& sa = g.shapes[static_cast<std::size_t>(a)];
+    const auto& sb = g.shapes[static_cast<std::size_t>(b)];
+    if (shapesIntersect(sa, linkPoses, sb, linkPoses)) return Contact{sa.link, sb.link};
+  }
+  return std::nullopt;
+}
+
+std::optional<Contact> SceneCollisionChecker::robotRobotContact(int robotI, const std::vector<Pose>& posesI, int robotJ,
+                                                                const std::vector<Pose>& posesJ) const {
+  for (const auto& a : robots_[static_cast<std::size_t>(robotI)]->shapes) {
+    for (const auto& b : robots_[static_cast<std::size_t>(robotJ)]->shapes) {
+      if (shapesIntersect(a, posesI, b, posesJ)) return Contact{a.link, b.link};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Contact> SceneCollisionChecker::robotObjectContact(int robot, const std::vector<Pose>& linkPoses,
+                                                                 const Pose& objectPose) const {
+  const auto& g = *robots_[static_cast<std::size_t>(robot)];
+  const double objectRadius = objectGeometry_->radius;
+  for (const int index : g.objectShapes) {
+    const auto& s = g.shapes[static_cast<std::size_t>(index)];
+    const double reach = s.radius + objectRadius;
+    if ((sphereCentre(s, linkPoses) - objectPose.translation()).squaredNorm() > reach * reach) continue;
+    if (fclIntersect(*s.geometry, shapePose(s, linkPoses), *objectGeometry_->box, objectPose)) return Contact{s.link, -1};
+  }
+  return std::nullopt;
+}
+
+double SceneCollisionChecker::baseClearance(int robot, double x, double y, double yaw) const {
+  const auto& g = *robots_[static_cast<std::size_t>(robot)];
+  const auto& field = world_->groundField();
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  // The field measures to obstacle cell centres; the obstacle's edge is half a cell closer.
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const auto& o : g.footprintCircles) {
+    const double px = x + c * o.x() - s * o.y(), py = y + s * o.x() + c * o.y();
+    clearance = std::min(clearance, field.bilinear2d(px, py) - 0.5 * field.cellSize() - g.footprintRadius);
+  }
+  return clearance;
+}
+
+std::size_t SceneCollisionChecker::selfPairCount(int robot) const {
+  return robots_[static_cast<std::size_t>(robot)]->selfPairs.size();
+}
+
+}  // namespace m3plan::collision
