@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "collision_benchmark.hpp"
 #include "ik_benchmark.hpp"
-#include "m3plan/model/model_error.hpp"
 
 namespace {
 
@@ -34,18 +34,28 @@ int main(int argc, char** argv) {
   ikCommand->add_option("--tolerance", ik.ik.tolerance, "IK tolerance [m, rad]")->check(CLI::PositiveNumber);
   ikCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
+  m3plan::bench::CollisionBenchmarkOptions collision;
+  auto* collisionCommand = app.add_subcommand("collision", "robot, object and clearance queries on a scene");
+  collisionCommand->add_option("--scene", collision.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
+  collisionCommand->add_option("--samples", collision.samples, "queries of each kind")->check(CLI::PositiveNumber);
+  collisionCommand->add_option("--seed", collision.seed, "seed of the sampler");
+  collisionCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+
   CLI11_PARSE(app, argc, argv);
   try {
+    nlohmann::json report;
     if (*ikCommand) {
       ik.mode = mode == "whole_body" ? m3plan::kinematics::IkMode::WholeBody : m3plan::kinematics::IkMode::BaseFixed;
-      const auto report = m3plan::bench::runIkBenchmark(ik);
-      if (json) {
-        std::cout << report.dump() << std::endl;
-      } else {
-        printSummary(report);
-      }
+      report = m3plan::bench::runIkBenchmark(ik);
+    } else if (*collisionCommand) {
+      report = m3plan::bench::runCollisionBenchmark(collision);
     }
-  } catch (const m3plan::model::ModelError& e) {
+    if (json) {
+      std::cout << report.dump() << std::endl;
+    } else {
+      printSummary(report);
+    }
+  } catch (const std::exception& e) {
     std::cerr << "m3plan-bench: " << e.what() << '\n';
     return 2;
   }

@@ -9,9 +9,9 @@ environment:
   obstacles:
     - box: {center: [7, 3.5], size: [1, 7], height: 2.5}
     - box: {center: [7, 14], size: [1, 2], height: 2.5}
-    - box: {center: [12.5, 1], size: [1, 2], height: 2.5}
-    - box: {center: [12.5, 10.5], size: [1, 9], height: 2.5}
-    - box: {center: [12.5, 4.5], size: [1, 1.4], height: 0.5}
+    - box: {center: [12.5, 0.5], size: [1, 1], height: 2.5}
+    - box: {center: [12.5, 11.25], size: [1, 7.5], height: 2.5}
+    - box: {center: [12.5, 4.25], size: [0.8, 0.8], height: 0.5}
     - box: {center: [18, 4], size: [1, 8], height: 2.5}
     - box: {center: [18, 14.25], size: [1, 1.5], height: 2.5}
     - cylinder: {center: [10, 11], radius: 0.6, height: 2}

@@ -23,3 +23,12 @@ m3plan_unit_test(m3plan_kinematics_tests
 # Replaces the global operator new to count allocations: its own executable so no other test
 # runs under the counting allocator.
 m3plan_unit_test(m3plan_kinematics_allocation_tests kinematics/no_allocation_test.cpp)
+
+m3plan_unit_test(m3plan_world_tests
+  world/environment_test.cpp
+  world/problem_test.cpp
+)
+target_link_libraries(m3plan_world_tests PRIVATE octomap)
+
+m3plan_unit_test(m3plan_collision_tests collision/collision_test.cpp)
+target_link_libraries(m3plan_collision_tests PRIVATE fcl octomap)

@@ -35,8 +35,9 @@ struct RobotCollisionGeometry {
   std::vector<ShapeGeometry> shapes;
   std::vector<std::pair<int, int>> selfPairs;  // shape indices, links neither adjacent nor allowed
   std::vector<int> objectShapes;               // shapes that must not touch the object
-  std::vector<Eigen::Vector2d> footprintCircles;  // base frame centres covering the footprint
-  double footprintRadius = 0.0;
+  std::vector<Eigen::Vector2d> footprintBoundary;  // base-frame samples of the footprint's outline
+  std::vector<Eigen::Vector2d> footprintAxis;      // samples of its medial axis (long centre line)
+  double footprintHalfWidth = 0.0;
 };
 
 /// An FCL primitive for a model shape, with its bounding radius about the shape origin.

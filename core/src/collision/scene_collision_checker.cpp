@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "fcl_geometry.hpp"
@@ -18,6 +19,13 @@ namespace {
 /// Worst-case error of the 3-D field: both the query point and the obstacle are known only to
 /// the cell they fall in (half a cell diagonal each).
 double fieldMargin(const DistanceGrid& field) { return std::sqrt(3.0) * field.cellSize(); }
+
+/// True when the field proves a sphere of `radius` at `centre` free of obstacles.
+bool provenFree(const CollisionWorld& world, const Eigen::Vector3d& centre, double radius) {
+  if (!world.params().distanceFieldPrefilter) return false;
+  const auto& field = world.obstacleField();
+  return field.nearest(centre) - fieldMargin(field) > radius;
+}
 
 std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot) {
   auto g = std::make_unique<RobotCollisionGeometry>();
@@ -50,16 +58,26 @@ std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotMod
   for (std::size_t s = 0; s < g->shapes.size(); ++s) {
     if (std::find(grasp.begin(), grasp.end(), g->shapes[s].link) == grasp.end()) g->objectShapes.push_back(static_cast<int>(s));
   }
-  // Covering circles of the footprint rectangle along its longer side.
-  const double length = std::max(robot.footprintLength(), robot.footprintWidth());
-  const double width = std::min(robot.footprintLength(), robot.footprintWidth());
-  const int count = std::clamp(static_cast<int>(std::ceil(2.0 * length / width)), 1, 8);
-  const double step = length / count;
-  g->footprintRadius = std::hypot(0.5 * step, 0.5 * width);
-  const bool alongX = robot.footprintLength() >= robot.footprintWidth();
-  for (int i = 0; i < count; ++i) {
-    const double offset = -0.5 * length + (i + 0.5) * step;
-    g->footprintCircles.emplace_back(alongX ? Eigen::Vector2d(offset, 0) : Eigen::Vector2d(0, offset));
+  // Footprint samples for the clearance query: the outline every ≤ 10 cm, and the medial axis
+  // (the stadium of radius W/2 around it lies inside the rectangle, so an obstacle closer than
+  // W/2 to the axis is under the base).
+  const double length = robot.footprintLength(), width = robot.footprintWidth();
+  constexpr double kSpacing = 0.1;
+  const Eigen::Vector2d corners[4] = {{0.5 * length, 0.5 * width}, {-0.5 * length, 0.5 * width},
+                                      {-0.5 * length, -0.5 * width}, {0.5 * length, -0.5 * width}};
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector2d& a = corners[c];
+    const Eigen::Vector2d& b = corners[(c + 1) % 4];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kSpacing)));
+    for (int k = 0; k < steps; ++k) g->footprintBoundary.push_back(a + (b - a) * (static_cast<double>(k) / steps));
+  }
+  const bool alongX = length >= width;
+  const double halfAxis = 0.5 * std::abs(length - width);
+  g->footprintHalfWidth = 0.5 * std::min(length, width);
+  const int axisSteps = std::max(1, static_cast<int>(std::ceil(2.0 * halfAxis / kSpacing)));
+  for (int k = 0; k <= axisSteps; ++k) {
+    const double t = -halfAxis + 2.0 * halfAxis * k / axisSteps;
+    g->footprintAxis.emplace_back(alongX ? Eigen::Vector2d(t, 0) : Eigen::Vector2d(0, t));
   }
   return g;
 }
@@ -94,16 +112,13 @@ SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorl
 SceneCollisionChecker::~SceneCollisionChecker() = default;
 
 bool SceneCollisionChecker::objectCollides(const Pose& objectPose) const {
-  const auto& field = world_->obstacleField();
-  if (field.nearest(objectPose.translation()) - fieldMargin(field) > objectGeometry_->radius) return false;
+  if (provenFree(*world_, objectPose.translation(), objectGeometry_->radius)) return false;
   return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());
 }
 
 std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const {
-  const auto& field = world_->obstacleField();
-  const double margin = fieldMargin(field);
   for (const auto& s : robots_[static_cast<std::size_t>(robot)]->shapes) {
-    if (field.nearest(sphereCentre(s, linkPoses)) - margin > s.radius) continue;
+    if (provenFree(*world_, sphereCentre(s, linkPoses), s.radius)) continue;
     if (fclIntersect(*s.geometry, shapePose(s, linkPoses), *world_->fclOctree().tree, Pose::Identity())) {
       return Contact{s.link, -1};
     }
@@ -148,13 +163,16 @@ double SceneCollisionChecker::baseClearance(int robot, double x, double y, doubl
   const auto& g = *robots_[static_cast<std::size_t>(robot)];
   const auto& field = world_->groundField();
   const double c = std::cos(yaw), s = std::sin(yaw);
-  // The field measures to obstacle cell centres; the obstacle's edge is half a cell closer.
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const auto& o : g.footprintCircles) {
-    const double px = x + c * o.x() - s * o.y(), py = y + s * o.x() + c * o.y();
-    clearance = std::min(clearance, field.bilinear2d(px, py) - 0.5 * field.cellSize() - g.footprintRadius);
-  }
-  return clearance;
+  const auto at = [&](const Eigen::Vector2d& o) { return field.bilinear2d(x + c * o.x() - s * o.y(), y + s * o.x() + c * o.y()); };
+  // Distance from the rectangle to the obstacles is the smallest distance on its outline, unless
+  // an obstacle is inside it; the field measures to obstacle cell centres, half a cell too far.
+  double outline = std::numeric_limits<double>::infinity();
+  for (const auto& o : g.footprintBoundary) outline = std::min(outline, at(o));
+  double axis = std::numeric_limits<double>::infinity();
+  for (const auto& o : g.footprintAxis) axis = std::min(axis, at(o));
+  const double halfCell = 0.5 * field.cellSize();
+  if (axis - halfCell < g.footprintHalfWidth) return std::min(outline, axis - g.footprintHalfWidth) - halfCell;
+  return outline - halfCell;
 }
 
 std::size_t SceneCollisionChecker::selfPairCount(int robot) const {

@@ -20,6 +20,10 @@ struct CollisionParams {
   /// Default 0.5.
   double distanceFieldMargin = 0.5;
 
+  /// \brief Skip exact FCL checks far from obstacles using the 3-D field. Default true; false
+  /// only to measure what the prefilter saves (answers are identical).
+  bool distanceFieldPrefilter = true;
+
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;
 };

@@ -52,8 +52,8 @@ class SceneCollisionChecker {
   std::optional<Contact> robotObjectContact(int robot, const std::vector<Pose>& linkPoses,
                                             const Pose& objectPose) const;
   /// \brief Clearance [m] between robot i's base footprint at (x, y, yaw) and the nearest ground
-  /// obstacle or workspace edge; ≤ 0 when the footprint overlaps one. Approximates the
-  /// rectangle by covering circles on the 2-D field (errs low by at most a few cm).
+  /// obstacle or workspace edge; ≤ 0 when the footprint overlaps one. Evaluated on the 2-D
+  /// field along the footprint's outline (every 10 cm) and medial axis: accurate to about a cell.
   double baseClearance(int robot, double x, double y, double yaw) const;
 
   /// \brief Number of self-collision pairs checked for robot i (after exclusions).

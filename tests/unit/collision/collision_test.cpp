@@ -1,0 +1,230 @@
+// Collision queries on a small world with known free and colliding poses, the prefilter against an
+// exact reference, base clearance, and 8-thread agreement with serial results.
+
+#include <gtest/gtest.h>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
+#include <octomap/OcTree.h>
+
+#include <random>
+#include <thread>
+
+#include "common/test_scenes.hpp"
+#include "m3plan/collision/state_check.hpp"
+#include "m3plan/kinematics/forward_kinematics.hpp"
+
+namespace m3plan::collision {
+namespace {
+
+// A 10 m x 10 m world: a low block (0.5 m) at (5, 5), a tall block at (8, 5), a beam at 1.6 m.
+struct SmallWorld {
+  SmallWorld() {
+    world::ObstaclePrimitive low, tall, beam;
+    low.center = {5, 5};
+    low.size = {1, 1};
+    low.height = 0.5;
+    tall.center = {8, 5};
+    tall.size = {1, 1};
+    tall.height = 2.0;
+    beam.center = {5, 8};
+    beam.size = {4, 0.4};
+    beam.zMin = 1.6;
+    beam.height = 0.3;
+    env = world::buildEnvironment({low, tall, beam}, 0.05,
+                                  Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 10, 2.5)), "small");
+    world = std::make_shared<const CollisionWorld>(env);
+    auto t = std::make_shared<model::Team>();
+    const auto ur5 = test::loadShippedRobot("ur5_omni");
+    t->members.push_back({"r1", ur5, makePose(-0.5, 0, 0, 0, 1.5707963, 0)});
+    t->members.push_back({"r2", ur5, makePose(0.5, 0, 0, 0, -1.5707963, 0)});
+    team = t;
+    auto o = std::make_shared<model::ObjectModel>();
+    o->size = {1.0, 0.6, 0.08};
+    object = o;
+    checker = std::make_shared<const SceneCollisionChecker>(world, team, object);
+  }
+  std::vector<Pose> links(int robot, const JointVector& q) {
+    kinematics::KinematicsWorkspace ws(*team->members[static_cast<std::size_t>(robot)].robot);
+    return kinematics::computeLinkPoses(*team->members[static_cast<std::size_t>(robot)].robot, q, ws);
+  }
+  JointVector neutral(double x, double y, double yaw = 0.0) const {
+    return team->members[0].robot->neutralConfiguration(x, y, yaw);
+  }
+  std::shared_ptr<const world::Environment> env;
+  std::shared_ptr<const CollisionWorld> world;
+  std::shared_ptr<const model::Team> team;
+  std::shared_ptr<const model::ObjectModel> object;
+  std::shared_ptr<const SceneCollisionChecker> checker;
+};
+
+SmallWorld& small() {
+  static SmallWorld w;
+  return w;
+}
+
+TEST(ObjectVsEnvironment, KnownPoses) {
+  auto& w = small();
+  EXPECT_FALSE(w.checker->objectCollides(makePose(2, 2, 1.0, 0, 0, 0)));    // open floor
+  EXPECT_FALSE(w.checker->objectCollides(makePose(5, 5, 0.6, 0, 0, 0)));    // just above the low block
+  EXPECT_TRUE(w.checker->objectCollides(makePose(5, 5, 0.5, 0, 0, 0)));     // resting in it
+  EXPECT_TRUE(w.checker->objectCollides(makePose(8, 5, 1.0, 0, 0, 0)));     // through the tall block
+  EXPECT_TRUE(w.checker->objectCollides(makePose(5, 5, 0.6, 0.3, 0, 0)));   // tilted into the block
+  EXPECT_FALSE(w.checker->objectCollides(makePose(5, 8, 1.2, 0, 0, 0)));    // under the beam
+  EXPECT_TRUE(w.checker->objectCollides(makePose(5, 8, 1.6, 0, 0, 0)));     // in the beam
+  EXPECT_TRUE(w.checker->objectCollides(makePose(7.0, 5, 1.0, 0, 0, 0)));   // its end reaches the block
+  EXPECT_FALSE(w.checker->objectCollides(makePose(6.9, 5, 1.0, 0, 0, 0)));  // 10 cm short of it
+}
+
+TEST(RobotVsEnvironment, CrossingLowObstacle) {
+  auto& w = small();
+  // The object passes over the low block while the bases stand beside it: free...
+  EXPECT_FALSE(w.checker->objectCollides(makePose(5, 5, 0.8, 0, 0, 0)));
+  EXPECT_FALSE(w.checker->robotEnvironmentContact(0, w.links(0, w.neutral(5, 3.5))).has_value());
+  // ...while a base standing on the block collides, and the contact names the base.
+  const auto contact = w.checker->robotEnvironmentContact(0, w.links(0, w.neutral(5, 5)));
+  ASSERT_TRUE(contact.has_value());
+  EXPECT_EQ(w.team->members[0].robot->links()[static_cast<std::size_t>(contact->linkA)].name.substr(0, 4), "base");
+}
+
+TEST(RobotVsEnvironment, ArmIntoTallBlock) {
+  auto& w = small();
+  JointVector q = w.neutral(6.6, 5.0);  // deck front at 7.0, block face at 7.5
+  EXPECT_FALSE(w.checker->robotEnvironmentContact(0, w.links(0, q)).has_value());
+  q[kBaseDof + 1] = 0.0;  // shoulder lift 0: the arm stretches forward 0.8 m into the block
+  q[kBaseDof + 2] = 0.0;
+  EXPECT_TRUE(w.checker->robotEnvironmentContact(0, w.links(0, q)).has_value());
+}
+
+TEST(SelfCollision, NeutralIsFreeUpperArmIntoBaseIsNot) {
+  auto& w = small();
+  EXPECT_GT(w.checker->selfPairCount(0), 10u);
+  EXPECT_FALSE(w.checker->selfContact(0, w.links(0, w.neutral(2, 2))).has_value());
+  JointVector q = w.neutral(2, 2);
+  q[kBaseDof + 1] = 1.5707963;  // shoulder lift +90°: the upper arm points down into the deck
+  q[kBaseDof + 2] = 0.0;
+  const auto contact = w.checker->selfContact(0, w.links(0, q));
+  ASSERT_TRUE(contact.has_value());
+  const auto& links = w.team->members[0].robot->links();
+  const std::string a = links[static_cast<std::size_t>(contact->linkA)].name;
+  const std::string b = links[static_cast<std::size_t>(contact->linkB)].name;
+  EXPECT_TRUE(a == "base_link" || b == "base_link") << a << " / " << b;
+}
+
+TEST(RobotVsRobot, OverlappingAndApart) {
+  auto& w = small();
+  const auto r1 = w.links(0, w.neutral(2, 2));
+  EXPECT_TRUE(w.checker->robotRobotContact(0, r1, 1, w.links(1, w.neutral(2.5, 2.2, 1.0))).has_value());
+  EXPECT_FALSE(w.checker->robotRobotContact(0, r1, 1, w.links(1, w.neutral(4, 2))).has_value());
+}
+
+TEST(RobotVsObject, GraspLinksAreAllowedOtherLinksAreNot) {
+  // Scene (c)'s start holds the panel validly: no contact for any robot.
+  const auto& scene = test::shippedScene("c");
+  const auto& robot = *scene.problem.team->members[0].robot;
+  kinematics::KinematicsWorkspace ws(robot);
+  const auto& links = kinematics::computeLinkPoses(robot, scene.problem.startConfigurations[0], ws);
+  EXPECT_FALSE(scene.checker->robotObjectContact(0, links, scene.problem.startObjectPose).has_value());
+  // Pushed 0.3 m towards the robot along the approach axis, the panel swallows the gripper
+  // (allowed) and reaches the wrist (not allowed).
+  Pose pushed = scene.problem.startObjectPose;
+  pushed.translation() -= 0.3 * ws.tip.linear().col(2);
+  const auto contact = scene.checker->robotObjectContact(0, links, pushed);
+  ASSERT_TRUE(contact.has_value());
+  const auto& grasp = robot.graspLinks();
+  EXPECT_EQ(std::find(grasp.begin(), grasp.end(), contact->linkA), grasp.end());
+}
+
+TEST(BaseClearance, DistanceToLowBlockAndWalls) {
+  auto& w = small();
+  // Footprint 0.8 x 0.6 at (3, 5), yaw 0: front edge at 3.4, block face at 4.5: 1.1 m.
+  const double clear = w.checker->baseClearance(0, 3.0, 5.0, 0.0);
+  EXPECT_NEAR(clear, 1.1, 0.06);
+  EXPECT_LE(w.checker->baseClearance(0, 3.0, 5.0, 0.0), 1.1 + 1e-6);  // never overestimates
+  // Turned by 90°, the footprint's short side faces the block: 0.1 m more room.
+  EXPECT_NEAR(w.checker->baseClearance(0, 3.0, 5.0, 1.5707963), 1.2, 0.06);
+  EXPECT_LE(w.checker->baseClearance(0, 5.0, 5.0, 0.0), 0.0);   // on the block
+  EXPECT_LE(w.checker->baseClearance(0, 0.2, 5.0, 0.0), 0.0);   // over the workspace edge
+  // The beam at 1.6 m is not a ground obstacle.
+  EXPECT_GT(w.checker->baseClearance(0, 5.0, 8.0, 0.0), 1.0);
+}
+
+// The distance-field prefilter must never change an answer: compare with FCL against every
+// occupied voxel, one by one.
+bool referenceObjectCollides(const SmallWorld& w, const Pose& pose) {
+  const fcl::Box<double> box(w.object->size.x(), w.object->size.y(), w.object->size.z());
+  fcl::Transform3<double> tf = fcl::Transform3<double>::Identity();
+  tf.linear() = pose.linear();
+  tf.translation() = pose.translation();
+  const auto& tree = *w.env->octree();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double s = it.getSize();
+    const fcl::Box<double> voxel(s, s, s);
+    fcl::Transform3<double> vt = fcl::Transform3<double>::Identity();
+    vt.translation() = Eigen::Vector3d(it.getX(), it.getY(), it.getZ());
+    fcl::CollisionResult<double> result;
+    if (fcl::collide(&box, tf, &voxel, vt, fcl::CollisionRequest<double>(), result) > 0) return true;
+  }
+  return false;
+}
+
+TEST(Prefilter, AgreesWithExactReference) {
+  auto& w = small();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> x(3.5, 9.5), y(3.0, 9.5), z(0.2, 2.0), a(-0.5, 0.5), yaw(-3, 3);
+  int colliding = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Pose pose = makePose(x(rng), y(rng), z(rng), a(rng), a(rng), yaw(rng));
+    const bool expected = referenceObjectCollides(w, pose);
+    colliding += expected;
+    ASSERT_EQ(w.checker->objectCollides(pose), expected) << pose.translation().transpose();
+  }
+  EXPECT_GT(colliding, 30);
+  EXPECT_LT(colliding, 270);
+}
+
+TEST(Concurrency, EightThreadsAgreeWithSerial) {
+  const auto& scene = test::shippedScene("c");
+  const auto& checker = *scene.checker;
+  const auto& team = *scene.problem.team;
+  struct Sample {
+    Pose object;
+    std::vector<JointVector> q;
+  };
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> x(1, 24), y(1, 14), z(0.5, 1.5), yaw(-3, 3);
+  std::vector<Sample> samples;
+  for (int i = 0; i < 300; ++i) {
+    Sample s{makePose(x(rng), y(rng), z(rng), 0, 0, yaw(rng)), {}};
+    for (const auto& m : team.members) s.q.push_back(test::randomConfiguration(*m.robot, rng, x(rng), y(rng), yaw(rng)));
+    samples.push_back(s);
+  }
+  auto run = [&](std::vector<std::string>& out) {
+    TeamWorkspace ws(team);
+    out.clear();
+    for (const auto& s : samples) {
+      const auto report = checkCompositeState(checker, s.object, s.q, 0.005, nullptr, ws);
+      std::string line = report.summary();
+      for (int i = 0; i < team.size(); ++i) {
+        line += " " + std::to_string(checker.baseClearance(i, s.q[static_cast<std::size_t>(i)][0],
+                                                           s.q[static_cast<std::size_t>(i)][1],
+                                                           s.q[static_cast<std::size_t>(i)][2]));
+      }
+      out.push_back(line);
+    }
+  };
+  std::vector<std::string> serial;
+  run(serial);
+  std::vector<std::vector<std::string>> parallel(8);
+  std::vector<std::thread> threads;
+  for (auto& out : parallel) threads.emplace_back([&run, &out] { run(out); });
+  for (auto& t : threads) t.join();
+  for (const auto& out : parallel) EXPECT_EQ(out, serial);
+  int withCollision = 0;
+  for (const auto& line : serial) withCollision += line.find("collide") != std::string::npos;
+  EXPECT_GT(withCollision, 10);  // the samples exercise the exact checks too
+}
+
+}  // namespace
+}  // namespace m3plan::collision
