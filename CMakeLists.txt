@@ -22,6 +22,13 @@ find_package(yaml-cpp REQUIRED)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(ompl REQUIRED)
+find_package(NLopt REQUIRED)
+# OMPL's CMake config sets variables but no imported target: wrap them once here.
+add_library(m3plan_ompl INTERFACE)
+add_library(m3plan::ompl ALIAS m3plan_ompl)
+target_include_directories(m3plan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(m3plan_ompl INTERFACE ${OMPL_LIBRARIES})
 
 add_subdirectory(core)
 

@@ -6,6 +6,7 @@
 
 #include "collision_benchmark.hpp"
 #include "ik_benchmark.hpp"
+#include "plan_benchmark.hpp"
 
 namespace {
 
@@ -41,6 +42,19 @@ int main(int argc, char** argv) {
   collisionCommand->add_option("--seed", collision.seed, "seed of the sampler");
   collisionCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
+  m3plan::bench::PlanBenchmarkOptions plan;
+  auto* planCommand = app.add_subcommand("plan", "repeated planning runs on a scene");
+  planCommand->add_option("--scene", plan.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
+  planCommand->add_option("--framework", plan.framework, "schf, decoupled or centralized")
+      ->check(CLI::IsMember({"schf", "semi_coupled", "decoupled", "centralized"}));
+  planCommand->add_option("--planner", plan.planner, "OMPL planner name");
+  planCommand->add_option("--runs", plan.runs, "number of runs")->check(CLI::PositiveNumber);
+  planCommand->add_option("--time", plan.timeLimit, "time limit per run [s]")->check(CLI::PositiveNumber);
+  planCommand->add_option("--seed", plan.seed, "seed of the first run (run k: seed + k)");
+  planCommand->add_option("--threads", plan.threads, "racing planner instances (0 = all cores)");
+  planCommand->add_option("--thres", plan.threshold, "fRC threshold of the ASR (Eq. 15)");
+  planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+
   CLI11_PARSE(app, argc, argv);
   try {
     nlohmann::json report;
@@ -49,6 +63,8 @@ int main(int argc, char** argv) {
       report = m3plan::bench::runIkBenchmark(ik);
     } else if (*collisionCommand) {
       report = m3plan::bench::runCollisionBenchmark(collision);
+    } else if (*planCommand) {
+      report = m3plan::bench::runPlanBenchmark(plan);
     }
     if (json) {
       std::cout << report.dump() << std::endl;

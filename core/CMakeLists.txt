@@ -20,6 +20,19 @@ add_library(m3plan_core
   src/collision/state_check.cpp
   src/render/image.cpp
   src/render/top_view.cpp
+  src/redundancy/nominal_formation.cpp
+  src/redundancy/dexterity_formation_obstacle_metric.cpp
+  src/redundancy/grasp_tracking.cpp
+  src/redundancy/redundancy_resolver.cpp
+  src/planning/planning_scene.cpp
+  src/planning/base_candidate.cpp
+  src/planning/mobile_base_region.cpp
+  src/planning/asr_samplers.cpp
+  src/planning/path_validation.cpp
+  src/planning/plan_types.cpp
+  src/planning/ompl_object_space.cpp
+  src/planning/object_motion_planner.cpp
+  src/planning/builtin_samplers.cpp
 )
 add_library(m3plan::core ALIAS m3plan_core)
 target_include_directories(m3plan_core PUBLIC
@@ -27,5 +40,5 @@ target_include_directories(m3plan_core PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(m3plan_core
   PUBLIC Eigen3::Eigen
-  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap ZLIB::ZLIB)
+  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap ZLIB::ZLIB m3plan::ompl NLopt::nlopt)
 set_target_properties(m3plan_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

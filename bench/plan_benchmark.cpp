@@ -1,0 +1,77 @@
+#include "plan_benchmark.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "m3plan/planning/builtin_samplers.hpp"
+#include "m3plan/planning/object_motion_planner.hpp"
+#include "timing_statistics.hpp"
+
+namespace m3plan::bench {
+
+nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto problem = std::make_shared<const world::Problem>(world::loadProblem(options.scenePath));
+  planning::AsrParams asr;
+  asr.threshold = options.threshold;
+  const planning::ObjectMotionPlanner planner(planning::PlanningScene::create(problem),
+                                              planning::makeBuiltinSampler(options.framework, asr));
+  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json runs = nlohmann::json::array();
+  std::vector<double> times, successTimes;
+  int successes = 0;
+  for (int k = 0; k < options.runs; ++k) {
+    planning::PlanParams params;
+    params.planner = options.planner;
+    params.timeLimit = options.timeLimit;
+    params.seed = options.seed + static_cast<std::uint64_t>(k);
+    params.threads = options.threads;
+    const auto r = planner.plan(params);
+    const bool ok = r.solved() && r.validation.valid;
+    successes += ok;
+    times.push_back(r.timing.totalSeconds);
+    if (ok) successTimes.push_back(r.timing.totalSeconds);
+    runs.push_back({{"run", k},
+                    {"seed", params.seed},
+                    {"success", ok},
+                    {"status", planning::toString(r.status)},
+                    {"message", r.message},
+                    {"time_s", r.timing.totalSeconds},
+                    {"centralized_s", r.timing.centralizedSeconds},
+                    {"simplification_s", r.timing.simplificationSeconds},
+                    {"decentralized_s", r.timing.decentralizedSeconds},
+                    {"validation_s", r.timing.validationSeconds},
+                    {"validity_checks", r.timing.validityChecks},
+                    {"motion_checks", r.timing.motionChecks},
+                    {"asr_samples", r.timing.asrSamples},
+                    {"ik_calls", r.timing.ikCalls},
+                    {"object_paths_found", r.timing.objectPathsFound},
+                    {"waypoints", r.objectPath.size()},
+                    {"path_length", r.pathLength},
+                    {"path_rotation", r.pathRotation},
+                    {"min_frc", r.minMetric},
+                    {"max_closed_chain_residual_m", r.validation.maxPositionResidual},
+                    {"min_base_clearance_m", r.validation.minBaseClearance},
+                    {"max_joint_step_rad", r.validation.maxJointStep}});
+  }
+  const auto all = summarize(times), solved = summarize(successTimes);
+  return {{"benchmark", "plan"},
+          {"runs", runs},
+          {"summary",
+           {{"scene", problem->name},
+            {"framework", options.framework},
+            {"planner", options.planner},
+            {"threads", options.threads},
+            {"time_limit_s", options.timeLimit},
+            {"threshold", options.threshold},
+            {"runs", options.runs},
+            {"success", successes},
+            {"median_time_s", all.median},
+            {"mean_time_s", all.mean},
+            {"median_success_time_s", solved.median},
+            {"max_time_s", all.max},
+            {"setup_s", setup}}}};
+}
+
+}  // namespace m3plan::bench

@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// \brief End-to-end check of a composite path (DESIGN.md, "What a plan must guarantee").
+
+#include <string>
+#include <vector>
+
+#include "m3plan/planning/planning_scene.hpp"
+#include "m3plan/redundancy/grasp_tracking.hpp"
+
+namespace m3plan::planning {
+
+/// \brief One check over the whole path and its worst value.
+struct PathCheck {
+  std::string name;    ///< "closed_chain", "collision", "joint_limits", "continuity", "object_bounds"
+  bool passed = true;
+  double worst = 0.0;  ///< the worst value seen (unit in `unit`)
+  std::string unit;
+  std::string detail;  ///< first failure, naming the waypoint and robot
+};
+
+/// \brief Result of validateCompositePath.
+struct PathValidation {
+  bool valid = false;
+  std::vector<PathCheck> checks;
+  int waypoints = 0;
+  double maxPositionResidual = 0.0;     ///< [m]
+  double maxOrientationResidual = 0.0;  ///< [rad]
+  double minBaseClearance = 0.0;        ///< [m], over robots and waypoints
+  double maxJointStep = 0.0;            ///< [rad], arm joints and base yaw
+  double maxBaseStep = 0.0;             ///< [m]
+  int limitViolations = 0;
+  int collisions = 0;
+  /// \brief The first failure, or empty.
+  std::string firstFailure;
+};
+
+/// \brief Checks every waypoint (closed chain within `tolerance`, joint limits, object bounds,
+/// every collision pair) and every consecutive pair (joint and base steps within the tracking
+/// limits). configurations[k][i] is robot i at waypoint k.
+PathValidation validateCompositePath(const PlanningScene& scene, const std::vector<Pose>& objectPath,
+                                     const std::vector<std::vector<JointVector>>& configurations, double tolerance,
+                                     const redundancy::TrackingParams& stepLimits);
+
+}  // namespace m3plan::planning

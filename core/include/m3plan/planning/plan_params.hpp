@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// \brief PlanParams: every tunable of one planning call, with documented defaults and units.
+
+#include <cstdint>
+#include <string>
+
+#include "m3plan/redundancy/redundancy_resolver.hpp"
+
+namespace m3plan::planning {
+
+/// \brief Parameters of ObjectMotionPlanner::plan.
+struct PlanParams {
+  /// \brief OMPL geometric planner by name (see availablePlanners()). Default "RRTConnect".
+  std::string planner = "RRTConnect";
+  /// \brief Allowed time for the whole call: centralized + decentralized + validation [s].
+  /// Default 10.
+  double timeLimit = 10.0;
+  /// \brief Seed: equal seeds give equal results for a given thread count.
+  std::uint64_t seed = 1;
+  /// \brief Planner instances racing on the problem (first validated solution wins); 0 = one
+  /// per hardware thread. Default 0.
+  int threads = 0;
+  /// \brief Planner extension range in state-space distance (m, with rotations weighted by the
+  /// object's half length); 0 leaves the planner's default. Default 2.0.
+  double range = 2.0;
+  /// \brief Step along edges for collision checks and path following, in the same units.
+  /// Default 0.05.
+  double edgeResolution = 0.05;
+  /// \brief Shortcut the object path before the decentralized layer. Default true.
+  bool simplify = true;
+  /// \brief Time allowed for simplification [s]. Default 0.2.
+  double simplifyTime = 0.2;
+  /// \brief Closed-chain tolerance of the end-to-end validation (position [m] and orientation
+  /// [rad]). Default 0.005 (paper).
+  double closedChainTolerance = 0.005;
+  /// \brief The decentralized layer (Eq. (13)) and its tracking limits.
+  redundancy::ResolverParams resolver;
+
+  /// \brief Empty when valid, else a message naming the bad field.
+  std::string validate() const;
+};
+
+}  // namespace m3plan::planning

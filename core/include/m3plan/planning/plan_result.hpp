@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// \brief What a planning call returns: status (separate from any transport), the object path,
+/// every robot's trajectory, metrics, validation and timing.
+
+#include <string>
+#include <vector>
+
+#include "m3plan/planning/path_validation.hpp"
+#include "m3plan/redundancy/metric_value.hpp"
+
+namespace m3plan::planning {
+
+/// \brief Outcome of a planning call, in the style of OMPL's PlannerStatus.
+enum class PlanStatus {
+  ExactSolution,      ///< a validated composite path from start to goal
+  Timeout,            ///< no object path found in the allowed time
+  NotFollowable,      ///< object paths were found, but the robots could not follow any in time
+  InvalidStart,       ///< the start breaks a constraint (message names the robot and why)
+  InvalidGoal,        ///< the goal object pose is in collision or some robot cannot hold it
+  InvalidParameters,  ///< a parameter is out of range (message names it)
+  Cancelled,          ///< the caller cancelled
+};
+
+/// \brief snake_case name of a status (stable; used on the wire).
+const char* toString(PlanStatus status);
+
+/// \brief One robot's joint trajectory.
+struct RobotTrajectory {
+  std::string robot;                    ///< team member name
+  std::vector<std::string> jointNames;  ///< configuration order: base x, y, yaw, arm joints
+  std::vector<JointVector> positions;   ///< one per waypoint
+};
+
+/// \brief Where the time went and how much work was done.
+struct PlanTiming {
+  double totalSeconds = 0.0;
+  double centralizedSeconds = 0.0;    ///< OMPL solve (including the validity checks)
+  double simplificationSeconds = 0.0;
+  double decentralizedSeconds = 0.0;  ///< Eq. (13) along the path
+  double validationSeconds = 0.0;
+  long validityChecks = 0;            ///< object states checked (Alg. 1 validChecking)
+  long motionChecks = 0;              ///< edges checked
+  long asrSamples = 0;                ///< base samples of Alg. 2
+  long ikCalls = 0;
+  long metricFailures = 0;            ///< metric evaluations that failed (NaN, range, throw)
+  long resolverEvaluations = 0;       ///< Nelder–Mead objective evaluations
+  int objectPathsFound = 0;           ///< object paths the centralized layer produced
+};
+
+/// \brief The result of ObjectMotionPlanner::plan.
+struct PlanResult {
+  PlanStatus status = PlanStatus::Timeout;
+  /// \brief What happened, naming the robot and the reason on failure.
+  std::string message;
+  std::string planner;
+  std::string framework;
+  int threads = 1;
+  std::uint64_t seed = 0;
+  /// \brief Object pose at every waypoint (waypoint 0 = start, last = goal).
+  std::vector<Pose> objectPath;
+  /// \brief Time from start of every waypoint [s].
+  std::vector<double> times;
+  /// \brief One trajectory per robot, in team order.
+  std::vector<RobotTrajectory> trajectories;
+  /// \brief metrics[k][i]: f_RC,i with μ, F, B at waypoint k.
+  std::vector<std::vector<redundancy::MetricValue>> metrics;
+  /// \brief The end-to-end validation (always run on a returned path).
+  PathValidation validation;
+  PlanTiming timing;
+  /// \brief Length of the object's path: translation [m] and rotation [rad].
+  double pathLength = 0.0;
+  double pathRotation = 0.0;
+  /// \brief min over waypoints and robots of f_RC,i.
+  double minMetric = 0.0;
+
+  /// \brief True for ExactSolution.
+  bool solved() const { return status == PlanStatus::ExactSolution; }
+};
+
+}  // namespace m3plan::planning

@@ -1,0 +1,77 @@
+#pragma once
+/// \file
+/// \brief The decentralized layer (paper, Eq. (13)): per robot, maximise f_RC,i(q_i) subject to
+/// FK(q_i) = grasp and collision-freedom, by Nelder–Mead (NLopt LN_NELDERMEAD) over the
+/// redundant coordinates — the base pose — with the arm from warm-started IK, so the closed chain
+/// holds exactly at every evaluation.
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "m3plan/redundancy/grasp_tracking.hpp"
+#include "m3plan/redundancy/metric_value.hpp"
+
+namespace m3plan::redundancy {
+
+/// \brief Tunables of the per-robot optimisation.
+struct ResolverParams {
+  /// \brief Objective evaluations per robot and waypoint. Default 40.
+  int maxEvaluations = 40;
+  /// \brief Time budget per robot and waypoint [s]. Default 0.002 (real-time at 500 Hz).
+  double timeBudget = 0.002;
+  /// \brief Initial simplex step of the base (x, y [m], yaw [rad]). Default 0.03.
+  double initialStep = 0.03;
+  /// \brief Tracking (and step limits) used for every evaluation.
+  TrackingParams tracking;
+  /// \brief Seconds per waypoint of the time parameterisation are scaled by 1 / velocityScale
+  /// (1 = the URDF and description limits). Default 1.
+  double velocityScale = 1.0;
+
+  /// \brief Empty when valid, else a message naming the bad field.
+  std::string validate() const;
+};
+
+/// \brief One robot's resolved configuration.
+struct ResolvedConfiguration {
+  bool ok = false;
+  JointVector q;
+  MetricValue metric;
+  int evaluations = 0;
+  std::string reason;
+};
+
+/// \brief Eq. (13) for robot i at one waypoint, warm-started from `previous` (the configuration
+/// at the previous waypoint). Never returns a configuration worse than plain tracking.
+ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, int robot, const JointVector& previous,
+                                        const Pose& previousObjectPose, const Pose& objectPose,
+                                        const ResolverParams& params, collision::TeamWorkspace& ws);
+
+/// \brief Every robot's joint trajectory along an object path.
+struct PathResolution {
+  bool ok = false;
+  /// \brief configurations[k][i]: robot i at waypoint k (waypoint 0 = the start).
+  std::vector<std::vector<JointVector>> configurations;
+  /// \brief metrics[k][i].
+  std::vector<std::vector<MetricValue>> metrics;
+  /// \brief Time from start of each waypoint [s] (velocity-limited).
+  std::vector<double> times;
+  /// \brief Why it failed, naming the robot and the waypoint.
+  std::string failure;
+  long evaluations = 0;
+};
+
+/// \brief Resolves every waypoint of `objectPath` in order, each robot warm-started from the
+/// previous waypoint, and time-parameterises the result with the velocity limits. The robots are
+/// optimised independently; a robot–robot contact at a waypoint ends the resolution with a
+/// failure naming both robots (the planner then looks for another object path).
+PathResolution resolvePath(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
+                           const std::vector<JointVector>& start, const ResolverParams& params,
+                           const std::atomic<bool>* cancel = nullptr);
+
+/// \brief Times from start of a joint path under the velocity limits (arm URDF limits, base
+/// limits of the description), scaled by 1 / velocityScale.
+std::vector<double> timeParameterize(const model::Team& team, const std::vector<std::vector<JointVector>>& configurations,
+                                     double velocityScale);
+
+}  // namespace m3plan::redundancy

@@ -1,0 +1,49 @@
+#include "m3plan/planning/base_candidate.hpp"
+
+#include <cmath>
+
+#include "m3plan/kinematics/forward_kinematics.hpp"
+
+namespace m3plan::planning {
+
+redundancy::MetricValue safeMetric(const PlanningScene& scene, int robot, const JointVector& q, const Pose& objectPose,
+                                   const kinematics::KinematicsWorkspace& frames) {
+  redundancy::MetricValue v;
+  try {
+    v = scene.metric->evaluate({robot, q, frames, objectPose});
+  } catch (...) {
+    v.ok = false;
+    return v;
+  }
+  const auto inRange = [](double x) { return std::isfinite(x) && x >= 0.0 && x <= 1.0; };
+  v.ok = v.ok && inRange(v.value) && inRange(v.dexterity) && inRange(v.formation) && inRange(v.clearance);
+  return v;
+}
+
+BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const Eigen::Vector3d& base,
+                                    const Pose& grasp, const Pose& objectPose, const JointVector& armSeed,
+                                    const kinematics::IkParams& ik, collision::TeamWorkspace& ws) {
+  BaseCandidate c;
+  const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
+  auto& kws = ws.robots[static_cast<std::size_t>(robot)];
+  JointVector seed(model.dof());
+  seed << base, armSeed;
+  const auto r = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, ik, kws);
+  c.q = r.q;
+  if (r.status != kinematics::IkStatus::Solved) {
+    c.outcome = CandidateOutcome::NoIk;
+    return c;
+  }
+  kinematics::computeLinkPoses(model, c.q, kws);
+  const auto& checker = *scene.checker;
+  if (checker.robotEnvironmentContact(robot, kws.linkPoses) || checker.selfContact(robot, kws.linkPoses) ||
+      checker.robotObjectContact(robot, kws.linkPoses, objectPose)) {
+    c.outcome = CandidateOutcome::Collision;
+    return c;
+  }
+  c.metric = safeMetric(scene, robot, c.q, objectPose, kws);
+  c.outcome = c.metric.ok ? CandidateOutcome::Accepted : CandidateOutcome::MetricFailure;
+  return c;
+}
+
+}  // namespace m3plan::planning

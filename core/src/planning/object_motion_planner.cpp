@@ -1,0 +1,573 @@
+// The centralized layer (Alg. 1) on OMPL, the decentralized layer after it, and the race of
+// planner instances. One PlannerInstance per thread owns everything mutable: OMPL objects, the
+// witness cache and the robots' workspaces.
+
+#include "m3plan/planning/object_motion_planner.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+
+#include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/planning/base_candidate.hpp"
+#include "m3plan/redundancy/nominal_formation.hpp"
+#include "ompl_object_space.hpp"
+
+namespace m3plan::planning {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+/// Gives an OMPL planner its own reproducible random generator (its rng_ is protected).
+template <typename Planner>
+class Seeded : public Planner {
+ public:
+  Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : Planner(si) { this->rng_.setLocalSeed(seed); }
+};
+
+using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
+
+const std::map<std::string, PlannerFactory>& plannerFactories() {
+  static const std::map<std::string, PlannerFactory> factories = [] {
+    std::map<std::string, PlannerFactory> f;
+    auto add = [&f]<typename P>(const char* name, P*) {
+      f[name] = [](const ob::SpaceInformationPtr& si, std::uint32_t seed) { return std::make_shared<Seeded<P>>(si, seed); };
+    };
+    add("RRT", static_cast<og::RRT*>(nullptr));
+    add("RRTConnect", static_cast<og::RRTConnect*>(nullptr));
+    add("BKPIECE1", static_cast<og::BKPIECE1*>(nullptr));
+    add("KPIECE1", static_cast<og::KPIECE1*>(nullptr));
+    add("LBKPIECE1", static_cast<og::LBKPIECE1*>(nullptr));
+    add("EST", static_cast<og::EST*>(nullptr));
+    add("BiEST", static_cast<og::BiEST*>(nullptr));
+    add("ProjEST", static_cast<og::ProjEST*>(nullptr));
+    add("STRIDE", static_cast<og::STRIDE*>(nullptr));
+    add("PRM", static_cast<og::PRM*>(nullptr));
+    add("SBL", static_cast<og::SBL*>(nullptr));
+    add("LazyRRT", static_cast<og::LazyRRT*>(nullptr));
+    add("TRRT", static_cast<og::TRRT*>(nullptr));
+    add("PDST", static_cast<og::PDST*>(nullptr));
+    return f;
+  }();
+  return factories;
+}
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t z = a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// The six coordinates of a state, bit-exact: the key of the witness cache.
+struct StateKey {
+  std::array<double, 6> v;
+  bool operator==(const StateKey& o) const { return std::memcmp(v.data(), o.v.data(), sizeof v) == 0; }
+};
+struct StateKeyHash {
+  std::size_t operator()(const StateKey& k) const {
+    std::uint64_t h = 0;
+    for (double d : k.v) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      h = mix(h, bits);
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+StateKey keyOf(const ob::State* s) {
+  const MinimalPose m = detail::stateToMinimal(s);
+  return {{m[0], m[1], m[2], m[3], m[4], m[5]}};
+}
+
+/// Counters of one instance.
+struct Counters {
+  long validityChecks = 0, motionChecks = 0, asrSamples = 0, ikCalls = 0, metricFailures = 0, resolverEvaluations = 0;
+  int objectPathsFound = 0;
+  double centralized = 0, simplification = 0, decentralized = 0, validation = 0;
+};
+
+/// Everything one planner instance (one thread) mutates.
+class PlannerInstance {
+ public:
+  PlannerInstance(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, std::uint64_t seed)
+      : scene_(scene), sampler_(sampler), params_(params), seed_(seed), ws_(*scene.problem->team) {
+    const auto& team = *scene.problem->team;
+    for (int i = 0; i < team.size(); ++i) {
+      const JointVector& q = scene.problem->startConfigurations[static_cast<std::size_t>(i)];
+      nominal_.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, scene.problem->startObjectPose), q[0],
+                                                                    q[1], q[2]));
+    }
+  }
+
+  const PlanningScene& scene() const { return scene_; }
+  const AsrSampler& sampler() const { return sampler_; }
+  const PlanParams& params() const { return params_; }
+  Counters& counters() { return counters_; }
+  collision::TeamWorkspace& workspace() { return ws_; }
+
+  /// Alg. 1 validChecking: object collision-free and every robot's ASR non-empty (witnesses
+  /// cached). Fills `why` on failure when asked.
+  bool validChecking(const ob::State* s, std::string* why = nullptr) {
+    ++counters_.validityChecks;
+    const StateKey key = keyOf(s);
+    if (cache_.count(key)) return true;
+    const Pose pose = detail::stateToPose(s);
+    if (scene_.checker->objectCollides(pose)) {
+      if (why) *why = "the object collides with the environment";
+      return false;
+    }
+    std::vector<JointVector> witnesses;
+    if (sampler_.checksRobots()) {
+      const auto& team = *scene_.problem->team;
+      for (int i = 0; i < team.size(); ++i) {
+        AsrQuery q{i, team.graspInWorld(i, pose), pose, mix(mix(seed_, StateKeyHash{}(key)), static_cast<std::uint64_t>(i))};
+        const AsrResult r = sampler_.sample(scene_, q, ws_);
+        counters_.asrSamples += r.samples;
+        counters_.ikCalls += r.ikCalls;
+        counters_.metricFailures += r.metricFailures;
+        if (!r.nonEmpty) {
+          if (why) *why = "robot '" + team.members[static_cast<std::size_t>(i)].name + "': " + r.reason;
+          return false;
+        }
+        witnesses.push_back(r.witness);
+      }
+    }
+    cache_.emplace(key, std::move(witnesses));
+    return true;
+  }
+
+  void setWitness(const ob::State* s, std::vector<JointVector> configurations) {
+    cache_[keyOf(s)] = std::move(configurations);
+  }
+
+  /// Edge check: object collision every `edgeResolution`, then every robot follows its witness
+  /// from one end to the other (warm-started IK, no jumps, no collision); the far end's witness
+  /// is the followed configuration. Returns the last valid fraction in `lastValid`.
+  bool checkEdge(const ob::State* s1, const ob::State* s2, double* lastValid) {
+    ++counters_.motionChecks;
+    const auto& space = *si_->getStateSpace();
+    const int steps = std::max(1, static_cast<int>(std::ceil(space.distance(s1, s2) / params_.edgeResolution)));
+    std::vector<Pose> poses(static_cast<std::size_t>(steps) + 1);
+    poses[0] = detail::stateToPose(s1);
+    poses.back() = detail::stateToPose(s2);
+    ob::State* tmp = space.allocState();
+    for (int k = 1; k < steps; ++k) {
+      space.interpolate(s1, s2, static_cast<double>(k) / steps, tmp);
+      poses[static_cast<std::size_t>(k)] = detail::stateToPose(tmp);
+    }
+    space.freeState(tmp);
+    int lastFree = steps;
+    for (int k = 1; k <= steps; ++k) {
+      if (scene_.checker->objectCollides(poses[static_cast<std::size_t>(k)])) {
+        lastFree = k - 1;
+        break;
+      }
+    }
+    if (lastFree < steps) {
+      if (lastValid) *lastValid = static_cast<double>(lastFree) / steps;
+      return false;
+    }
+    if (!sampler_.checksRobots()) return true;
+
+    // Follow forward from s1 when it has a witness (or when the caller needs the last valid
+    // point), else backward from s2.
+    bool forward = lastValid != nullptr || cache_.count(keyOf(s1)) > 0 || cache_.count(keyOf(s2)) == 0;
+    const ob::State* from = forward ? s1 : s2;
+    const ob::State* to = forward ? s2 : s1;
+    if (!validChecking(from)) {
+      if (lastValid) *lastValid = 0.0;
+      return false;
+    }
+    if (!forward) std::reverse(poses.begin(), poses.end());
+    std::vector<JointVector> q = cache_.at(keyOf(from));
+    const auto& team = *scene_.problem->team;
+    const int n = team.size();
+    for (int k = 1; k <= steps; ++k) {
+      const Pose& prevPose = poses[static_cast<std::size_t>(k - 1)];
+      const Pose& pose = poses[static_cast<std::size_t>(k)];
+      for (int i = 0; i < n; ++i) {
+        const auto r = redundancy::trackGrasp(scene_, i, q[static_cast<std::size_t>(i)], team.graspInWorld(i, prevPose),
+                                              team.graspInWorld(i, pose), pose, nominal_[static_cast<std::size_t>(i)],
+                                              params_.resolver.tracking, ws_);
+        ++counters_.ikCalls;
+        if (!r.ok) {
+          if (lastValid) *lastValid = static_cast<double>(k - 1) / steps;
+          return false;
+        }
+        q[static_cast<std::size_t>(i)] = r.q;
+      }
+      if (robotsCollide(q)) {
+        if (lastValid) *lastValid = static_cast<double>(k - 1) / steps;
+        return false;
+      }
+    }
+    // The far end must itself satisfy fCC: the followed configuration, or a fresh ASR sample.
+    const Pose& end = poses.back();
+    bool endOk = true;
+    for (int i = 0; i < n && endOk; ++i) {
+      const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
+      kinematics::computeFrames(model, q[static_cast<std::size_t>(i)], ws_.robots[static_cast<std::size_t>(i)]);
+      const auto m = safeMetric(scene_, i, q[static_cast<std::size_t>(i)], end, ws_.robots[static_cast<std::size_t>(i)]);
+      if (!m.ok) ++counters_.metricFailures;
+      endOk = m.ok && m.value > sampler_.threshold();
+    }
+    if (!endOk && !validChecking(to)) {
+      if (lastValid) *lastValid = static_cast<double>(steps - 1) / steps;
+      return false;
+    }
+    setWitness(to, std::move(q));  // the continuous one, for the edges that start here
+    return true;
+  }
+
+  bool robotsCollide(const std::vector<JointVector>& q) {
+    const auto& team = *scene_.problem->team;
+    const int n = team.size();
+    if (n < 2) return false;
+    for (int i = 0; i < n; ++i) {
+      kinematics::computeLinkPoses(*team.members[static_cast<std::size_t>(i)].robot, q[static_cast<std::size_t>(i)],
+                                   ws_.robots[static_cast<std::size_t>(i)]);
+    }
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        if (scene_.checker->robotRobotContact(i, ws_.robots[static_cast<std::size_t>(i)].linkPoses, j,
+                                              ws_.robots[static_cast<std::size_t>(j)].linkPoses)) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void attach(const ob::SpaceInformationPtr& si) { si_ = si; }
+
+ private:
+  const PlanningScene& scene_;
+  const AsrSampler& sampler_;
+  const PlanParams& params_;
+  std::uint64_t seed_;
+  collision::TeamWorkspace ws_;
+  std::vector<Eigen::Vector3d> nominal_;
+  std::unordered_map<StateKey, std::vector<JointVector>, StateKeyHash> cache_;
+  Counters counters_;
+  ob::SpaceInformationPtr si_;
+};
+
+class ValidityChecker : public ob::StateValidityChecker {
+ public:
+  ValidityChecker(const ob::SpaceInformationPtr& si, PlannerInstance& instance)
+      : ob::StateValidityChecker(si), instance_(instance) {}
+  bool isValid(const ob::State* state) const override {
+    return si_->satisfiesBounds(state) && instance_.validChecking(state);
+  }
+
+ private:
+  PlannerInstance& instance_;
+};
+
+class FollowingMotionValidator : public ob::MotionValidator {
+ public:
+  FollowingMotionValidator(const ob::SpaceInformationPtr& si, PlannerInstance& instance)
+      : ob::MotionValidator(si), instance_(instance) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = si_->satisfiesBounds(s2) && instance_.checkEdge(s1, s2, nullptr);
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
+    double fraction = 0.0;
+    const bool ok = si_->satisfiesBounds(s2) && instance_.checkEdge(s1, s2, &fraction);
+    if (!ok) {
+      lastValid.second = fraction;
+      if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, fraction, lastValid.first);
+    }
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+
+ private:
+  PlannerInstance& instance_;
+};
+
+/// Dense object path: every edge cut at `resolution`.
+std::vector<Pose> densify(const og::PathGeometric& path, double resolution) {
+  std::vector<Pose> poses;
+  const auto& space = *path.getSpaceInformation()->getStateSpace();
+  ob::State* tmp = space.allocState();
+  for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
+    const auto* a = path.getState(k);
+    const auto* b = path.getState(k + 1);
+    const int steps = std::max(1, static_cast<int>(std::ceil(space.distance(a, b) / resolution)));
+    for (int s = 0; s < steps; ++s) {
+      space.interpolate(a, b, static_cast<double>(s) / steps, tmp);
+      poses.push_back(detail::stateToPose(tmp));
+    }
+  }
+  poses.push_back(detail::stateToPose(path.getState(path.getStateCount() - 1)));
+  space.freeState(tmp);
+  return poses;
+}
+
+struct RaceOutcome {
+  std::mutex mutex;
+  bool solved = false;
+  PlanResult result;
+  std::string lastFailure;
+  Counters total;
+};
+
+void addCounters(Counters& to, const Counters& c) {
+  to.validityChecks += c.validityChecks;
+  to.motionChecks += c.motionChecks;
+  to.asrSamples += c.asrSamples;
+  to.ikCalls += c.ikCalls;
+  to.metricFailures += c.metricFailures;
+  to.resolverEvaluations += c.resolverEvaluations;
+  to.objectPathsFound += c.objectPathsFound;
+  to.centralized += c.centralized;
+  to.simplification += c.simplification;
+  to.decentralized += c.decentralized;
+  to.validation += c.validation;
+}
+
+/// One racer: plan, simplify, resolve, validate; again with fresh trees until done or stopped.
+void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, int index,
+          const std::function<bool()>& stopRequested, std::atomic<bool>& stop, RaceOutcome& outcome) {
+  const std::uint64_t seed = mix(params.seed, static_cast<std::uint64_t>(index) + 1);
+  PlannerInstance instance(scene, sampler, params, seed);
+  const auto& problem = *scene.problem;
+  const double weight = 0.5 * problem.object->size.maxCoeff();
+  auto space = detail::makeObjectStateSpace(problem.objectBounds, weight);
+  space->registerDefaultProjection(std::make_shared<detail::GroundProjection>(space.get()));
+  std::uint32_t samplerCount = 0;
+  space->setStateSamplerAllocator([seed, &samplerCount](const ob::StateSpace* s) {
+    return std::make_shared<detail::ObjectStateSampler>(s, static_cast<std::uint32_t>(mix(seed, ++samplerCount)));
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  instance.attach(si);
+  si->setStateValidityChecker(std::make_shared<ValidityChecker>(si, instance));
+  si->setMotionValidator(std::make_shared<FollowingMotionValidator>(si, instance));
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(space), goal(space);
+  detail::poseToState(problem.startObjectPose, start.get());
+  detail::poseToState(problem.goalObjectPose, goal.get());
+  instance.setWitness(start.get(), problem.startConfigurations);
+  pdef->setStartAndGoalStates(start, goal, 1e-9);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(objective->infiniteCost());  // stop at the first solution
+  pdef->setOptimizationObjective(objective);
+
+  auto planner = plannerFactories().at(params.planner)(si, static_cast<std::uint32_t>(seed));
+  if (params.range > 0.0 && planner->params().hasParam("range")) {
+    planner->params().setParam("range", std::to_string(params.range));
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerTerminationCondition ptc(stopRequested);
+
+  auto& c = instance.counters();
+  while (!stopRequested()) {
+    auto t0 = Clock::now();
+    const ob::PlannerStatus status = planner->solve(ptc);
+    c.centralized += seconds(Clock::now() - t0);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
+      if (!stopRequested()) {
+        planner->clear();
+        pdef->clearSolutionPaths();
+      }
+      continue;
+    }
+    ++c.objectPathsFound;
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    planner->clear();
+    pdef->clearSolutionPaths();
+    if (params.simplify && params.simplifyTime > 0.0) {
+      t0 = Clock::now();
+      og::PathSimplifier simplifier(si);
+      const auto deadline = Clock::now() + std::chrono::duration<double>(params.simplifyTime);
+      const ob::PlannerTerminationCondition simplifyPtc([&] { return stopRequested() || Clock::now() > deadline; });
+      simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+      if (!simplifyPtc()) simplifier.reduceVertices(path, 0, 0, 0.33);
+      c.simplification += seconds(Clock::now() - t0);
+    }
+    const std::vector<Pose> dense = densify(path, params.edgeResolution);
+    t0 = Clock::now();
+    const auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, params.resolver, &stop);
+    c.decentralized += seconds(Clock::now() - t0);
+    c.resolverEvaluations += resolution.evaluations;
+    if (!resolution.ok) {
+      std::lock_guard lock(outcome.mutex);
+      outcome.lastFailure = resolution.failure;
+      continue;
+    }
+    t0 = Clock::now();
+    PathValidation validation = validateCompositePath(scene, dense, resolution.configurations,
+                                                      params.closedChainTolerance, params.resolver.tracking);
+    c.validation += seconds(Clock::now() - t0);
+    if (!validation.valid) {
+      std::lock_guard lock(outcome.mutex);
+      outcome.lastFailure = "validation: " + validation.firstFailure;
+      continue;
+    }
+    std::lock_guard lock(outcome.mutex);
+    if (outcome.solved) break;
+    outcome.solved = true;
+    stop = true;
+    PlanResult& r = outcome.result;
+    r.status = PlanStatus::ExactSolution;
+    r.objectPath = dense;
+    r.times = resolution.times;
+    r.metrics = resolution.metrics;
+    r.validation = std::move(validation);
+    const auto& team = *problem.team;
+    for (int i = 0; i < team.size(); ++i) {
+      RobotTrajectory t;
+      t.robot = team.members[static_cast<std::size_t>(i)].name;
+      t.jointNames = team.members[static_cast<std::size_t>(i)].robot->coordinateNames();
+      for (const auto& waypoint : resolution.configurations) t.positions.push_back(waypoint[static_cast<std::size_t>(i)]);
+      r.trajectories.push_back(std::move(t));
+    }
+    break;
+  }
+  std::lock_guard lock(outcome.mutex);
+  addCounters(outcome.total, c);
+}
+
+}  // namespace
+
+std::vector<std::string> availablePlanners() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : plannerFactories()) names.push_back(name);
+  return names;
+}
+
+ObjectMotionPlanner::ObjectMotionPlanner(PlanningScene scene, std::shared_ptr<const AsrSampler> sampler)
+    : scene_(std::move(scene)), sampler_(std::move(sampler)) {
+  if (!scene_.problem || !scene_.checker || !scene_.metric || !sampler_) {
+    throw std::invalid_argument("ObjectMotionPlanner needs a complete scene and a sampler");
+  }
+}
+
+PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic<bool>* cancel) const {
+  const auto startTime = Clock::now();
+  PlanResult result;
+  result.planner = params.planner;
+  result.framework = sampler_->name();
+  result.seed = params.seed;
+  const int threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  result.threads = threads;
+  auto finish = [&](PlanStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.timing.totalSeconds = seconds(Clock::now() - startTime);
+    return result;
+  };
+  if (const auto error = params.validate(); !error.empty()) return finish(PlanStatus::InvalidParameters, error);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+  const auto& problem = *scene_.problem;
+  // Alg. 1: the start must be a valid composite configuration, the goal must pass validChecking.
+  {
+    collision::TeamWorkspace ws(*problem.team);
+    const auto report = collision::checkCompositeState(*scene_.checker, problem.startObjectPose, problem.startConfigurations,
+                                                       params.closedChainTolerance, &problem.objectBounds, ws);
+    if (!report.valid()) return finish(PlanStatus::InvalidStart, report.summary());
+    if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
+      return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
+    }
+    PlanParams goalParams = params;
+    PlannerInstance probe(scene_, *sampler_, goalParams, params.seed);
+    auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
+    ob::ScopedState<> goal(space);
+    detail::poseToState(problem.goalObjectPose, goal.get());
+    std::string why;
+    if (!probe.validChecking(goal.get(), &why)) return finish(PlanStatus::InvalidGoal, "goal: " + why);
+  }
+
+  const auto deadline = startTime + std::chrono::duration<double>(params.timeLimit);
+  std::atomic<bool> stop{false};
+  const std::function<bool()> stopRequested = [&] {
+    return stop.load(std::memory_order_relaxed) || (cancel && cancel->load(std::memory_order_relaxed)) ||
+           Clock::now() > deadline;
+  };
+  RaceOutcome outcome;
+  std::vector<std::thread> racers;
+  for (int t = 1; t < threads; ++t) {
+    racers.emplace_back([&, t] { race(scene_, *sampler_, params, t, stopRequested, stop, outcome); });
+  }
+  race(scene_, *sampler_, params, 0, stopRequested, stop, outcome);
+  for (auto& r : racers) r.join();
+
+  const Counters& c = outcome.total;
+  if (outcome.solved) result = std::move(outcome.result);
+  result.planner = params.planner;
+  result.framework = sampler_->name();
+  result.seed = params.seed;
+  result.threads = threads;
+  result.timing.centralizedSeconds = c.centralized;
+  result.timing.simplificationSeconds = c.simplification;
+  result.timing.decentralizedSeconds = c.decentralized;
+  result.timing.validationSeconds = c.validation;
+  result.timing.validityChecks = c.validityChecks;
+  result.timing.motionChecks = c.motionChecks;
+  result.timing.asrSamples = c.asrSamples;
+  result.timing.ikCalls = c.ikCalls;
+  result.timing.metricFailures = c.metricFailures;
+  result.timing.resolverEvaluations = c.resolverEvaluations;
+  result.timing.objectPathsFound = c.objectPathsFound;
+  if (outcome.solved) {
+    for (std::size_t k = 1; k < result.objectPath.size(); ++k) {
+      result.pathLength += (result.objectPath[k].translation() - result.objectPath[k - 1].translation()).norm();
+      result.pathRotation += rotationLog(result.objectPath[k].linear() * result.objectPath[k - 1].linear().transpose()).norm();
+    }
+    result.minMetric = 1.0;
+    for (const auto& waypoint : result.metrics) {
+      for (const auto& m : waypoint) result.minMetric = std::min(result.minMetric, m.value);
+    }
+    return finish(PlanStatus::ExactSolution,
+                  "validated path with " + std::to_string(result.objectPath.size()) + " waypoints");
+  }
+  if (cancel && cancel->load()) return finish(PlanStatus::Cancelled, "cancelled by the caller");
+  if (c.objectPathsFound > 0) {
+    return finish(PlanStatus::NotFollowable, std::to_string(c.objectPathsFound) +
+                                                 " object paths found, the robots could follow none (last: " +
+                                                 outcome.lastFailure + ")");
+  }
+  return finish(PlanStatus::Timeout, "no object path found in " + std::to_string(params.timeLimit) + " s");
+}
+
+}  // namespace m3plan::planning

@@ -1,0 +1,139 @@
+#include "ompl_object_space.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace m3plan::planning::detail {
+namespace {
+
+const ob::CompoundState* compound(const ob::State* s) { return s->as<ob::CompoundState>(); }
+ob::CompoundState* compound(ob::State* s) { return s->as<ob::CompoundState>(); }
+
+bool yawIsSO2(const ob::State* s) { return dynamic_cast<const ob::SO2StateSpace::StateType*>(compound(s)->components[2]) != nullptr; }
+
+/// Writes the six coordinates into a state (yaw into whichever subspace holds it).
+void writeMinimal(ob::State* state, const MinimalPose& m) {
+  auto* c = compound(state);
+  auto* p = c->components[0]->as<ob::RealVectorStateSpace::StateType>();
+  auto* t = c->components[1]->as<ob::RealVectorStateSpace::StateType>();
+  for (int k = 0; k < 3; ++k) p->values[k] = m[k];
+  t->values[0] = m[3];
+  t->values[1] = m[4];
+  if (yawIsSO2(state)) {
+    c->components[2]->as<ob::SO2StateSpace::StateType>()->value = m[5];
+  } else {
+    c->components[2]->as<ob::RealVectorStateSpace::StateType>()->values[0] = m[5];
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<ob::CompoundStateSpace> makeObjectStateSpace(const world::PoseBounds& b, double rotationWeight) {
+  auto position = std::make_shared<ob::RealVectorStateSpace>(3);
+  auto tilt = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds pb(3), tb(2);
+  // OMPL needs low < high: a fixed coordinate gets a hair of width.
+  auto widen = [](double lo, double hi) { return hi > lo ? std::pair{lo, hi} : std::pair{lo - 1e-9, hi + 1e-9}; };
+  for (int k = 0; k < 3; ++k) {
+    const auto [lo, hi] = widen(b.lower[k], b.upper[k]);
+    pb.setLow(static_cast<unsigned>(k), lo);
+    pb.setHigh(static_cast<unsigned>(k), hi);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const auto [lo, hi] = widen(b.lower[3 + k], b.upper[3 + k]);
+    tb.setLow(static_cast<unsigned>(k), lo);
+    tb.setHigh(static_cast<unsigned>(k), hi);
+  }
+  position->setBounds(pb);
+  tilt->setBounds(tb);
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  space->addSubspace(position, 1.0);
+  space->addSubspace(tilt, rotationWeight);
+  if (b.upper[5] - b.lower[5] >= 2.0 * std::numbers::pi - 1e-6) {
+    space->addSubspace(std::make_shared<ob::SO2StateSpace>(), rotationWeight);
+  } else {
+    auto yaw = std::make_shared<ob::RealVectorStateSpace>(1);
+    const auto [lo, hi] = widen(b.lower[5], b.upper[5]);
+    yaw->setBounds(lo, hi);
+    space->addSubspace(yaw, rotationWeight);
+  }
+  space->lock();
+  return space;
+}
+
+MinimalPose stateToMinimal(const ob::State* state) {
+  const auto* c = compound(state);
+  const auto* p = c->components[0]->as<ob::RealVectorStateSpace::StateType>();
+  const auto* t = c->components[1]->as<ob::RealVectorStateSpace::StateType>();
+  MinimalPose m;
+  m << p->values[0], p->values[1], p->values[2], t->values[0], t->values[1], 0.0;
+  m[5] = yawIsSO2(state) ? c->components[2]->as<ob::SO2StateSpace::StateType>()->value
+                         : c->components[2]->as<ob::RealVectorStateSpace::StateType>()->values[0];
+  return m;
+}
+
+Pose stateToPose(const ob::State* state) { return fromMinimalPose(stateToMinimal(state)); }
+
+void poseToState(const Pose& pose, ob::State* state) { writeMinimal(state, toMinimalPose(pose)); }
+
+ObjectStateSampler::ObjectStateSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::StateSampler(space) {
+  random_.setLocalSeed(seed);
+  const auto* compoundSpace = space->as<ob::CompoundStateSpace>();
+  const auto& pb = compoundSpace->getSubspace(0)->as<ob::RealVectorStateSpace>()->getBounds();
+  const auto& tb = compoundSpace->getSubspace(1)->as<ob::RealVectorStateSpace>()->getBounds();
+  for (int k = 0; k < 3; ++k) {
+    lower_[k] = pb.low[static_cast<std::size_t>(k)];
+    upper_[k] = pb.high[static_cast<std::size_t>(k)];
+  }
+  for (int k = 0; k < 2; ++k) {
+    lower_[3 + k] = tb.low[static_cast<std::size_t>(k)];
+    upper_[3 + k] = tb.high[static_cast<std::size_t>(k)];
+  }
+  yawWraps_ = dynamic_cast<const ob::SO2StateSpace*>(compoundSpace->getSubspace(2).get()) != nullptr;
+  if (yawWraps_) {
+    lower_[5] = -std::numbers::pi;
+    upper_[5] = std::numbers::pi;
+  } else {
+    const auto& yb = compoundSpace->getSubspace(2)->as<ob::RealVectorStateSpace>()->getBounds();
+    lower_[5] = yb.low[0];
+    upper_[5] = yb.high[0];
+  }
+}
+
+void ObjectStateSampler::clampAndWrap(ob::State* state) const {
+  MinimalPose m = stateToMinimal(state);
+  for (int k = 0; k < 6; ++k) {
+    m[k] = (k == 5 && yawWraps_) ? std::remainder(m[5], 2.0 * std::numbers::pi) : std::clamp(m[k], lower_[k], upper_[k]);
+  }
+  writeMinimal(state, m);
+}
+
+void ObjectStateSampler::sampleUniform(ob::State* state) {
+  MinimalPose m;
+  for (int k = 0; k < 6; ++k) m[k] = random_.uniformReal(lower_[k], upper_[k]);
+  writeMinimal(state, m);
+}
+
+void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+  MinimalPose m = stateToMinimal(near);
+  for (int k = 0; k < 6; ++k) m[k] += random_.uniformReal(-distance, distance);
+  space_->copyState(state, near);
+  writeMinimal(state, m);
+  clampAndWrap(state);
+}
+
+void ObjectStateSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) {
+  MinimalPose m = stateToMinimal(mean);
+  for (int k = 0; k < 6; ++k) m[k] += random_.gaussian(0.0, stdDev);
+  space_->copyState(state, mean);
+  writeMinimal(state, m);
+  clampAndWrap(state);
+}
+
+void GroundProjection::project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const {
+  const auto* p = state->as<ob::CompoundState>()->components[0]->as<ob::RealVectorStateSpace::StateType>();
+  projection[0] = p->values[0];
+  projection[1] = p->values[1];
+}
+
+}  // namespace m3plan::planning::detail

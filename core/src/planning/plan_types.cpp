@@ -1,0 +1,39 @@
+// Names and parameter validation of the planning call.
+
+#include <cmath>
+
+#include "m3plan/planning/object_motion_planner.hpp"
+
+namespace m3plan::planning {
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::ExactSolution: return "exact_solution";
+    case PlanStatus::Timeout: return "timeout";
+    case PlanStatus::NotFollowable: return "not_followable";
+    case PlanStatus::InvalidStart: return "invalid_start";
+    case PlanStatus::InvalidGoal: return "invalid_goal";
+    case PlanStatus::InvalidParameters: return "invalid_parameters";
+    case PlanStatus::Cancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+std::string PlanParams::validate() const {
+  if (!(timeLimit > 0.0) || !std::isfinite(timeLimit)) return "time_limit must be > 0 s";
+  if (threads < 0 || threads > 64) return "threads must be in [0, 64]";
+  if (!(range >= 0.0) || !std::isfinite(range)) return "range must be ≥ 0";
+  if (!(edgeResolution > 0.0) || edgeResolution > 1.0) return "edge_resolution must be in (0, 1]";
+  if (!(simplifyTime >= 0.0)) return "simplify_time must be ≥ 0";
+  if (!(closedChainTolerance > 0.0)) return "closed_chain_tolerance must be > 0";
+  bool known = false;
+  for (const auto& name : availablePlanners()) known = known || name == planner;
+  if (!known) {
+    std::string list;
+    for (const auto& name : availablePlanners()) list += (list.empty() ? "" : ", ") + name;
+    return "unknown planner '" + planner + "' (available: " + list + ")";
+  }
+  return resolver.validate();
+}
+
+}  // namespace m3plan::planning

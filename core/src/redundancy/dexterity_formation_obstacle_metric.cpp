@@ -1,0 +1,94 @@
+#include "m3plan/redundancy/dexterity_formation_obstacle_metric.hpp"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "m3plan/kinematics/jacobian.hpp"
+
+namespace m3plan::redundancy {
+
+std::string DexterityFormationObstacleParams::validate() const {
+  if (!(formationPositionSigma > 0.0)) return "metric.formation_position_sigma must be > 0";
+  if (!(formationYawSigma > 0.0)) return "metric.formation_yaw_sigma must be > 0";
+  if (!(safeClearance > 0.0)) return "metric.safe_clearance must be > 0";
+  if (manipulabilitySamples < 100) return "metric.manipulability_samples must be ≥ 100";
+  return {};
+}
+
+double estimateMaxManipulability(const model::RobotModel& robot, int samples) {
+  kinematics::KinematicsWorkspace ws(robot);
+  std::mt19937_64 rng(0x6d75);  // fixed: the normalisation must not vary between runs
+  double best = 0.0;
+  JointVector q = robot.neutralConfiguration();
+  for (int s = 0; s < samples; ++s) {
+    for (int k = 0; k < robot.armDof(); ++k) {
+      const auto& j = robot.armJoints()[static_cast<std::size_t>(k)];
+      q[kBaseDof + k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+    }
+    best = std::max(best, kinematics::manipulability(robot, q, ws));
+  }
+  return best;
+}
+
+DexterityFormationObstacleMetric::DexterityFormationObstacleMetric(
+    std::shared_ptr<const collision::SceneCollisionChecker> checker, NominalFormation formation,
+    DexterityFormationObstacleParams params)
+    : checker_(std::move(checker)), formation_(std::move(formation)), params_(params) {
+  if (const auto error = params_.validate(); !error.empty()) throw std::invalid_argument(error);
+  const auto& team = checker_->team();
+  if (static_cast<int>(formation_.offsets.size()) != team.size()) {
+    throw std::invalid_argument("metric: the formation has " + std::to_string(formation_.offsets.size()) +
+                                " robots, the team " + std::to_string(team.size()));
+  }
+  // One estimate per distinct model (teams often repeat a robot).
+  for (const auto& member : team.members) {
+    double mu = 0.0;
+    for (std::size_t j = 0; j < maxManipulability_.size(); ++j) {
+      if (team.members[j].robot == member.robot) mu = maxManipulability_[j];
+    }
+    maxManipulability_.push_back(mu > 0.0 ? mu : estimateMaxManipulability(*member.robot, params_.manipulabilitySamples));
+  }
+}
+
+std::string DexterityFormationObstacleMetric::name() const {
+  if (params_.useDexterity && params_.useFormation && params_.useClearance) return "dexterity_formation_obstacle";
+  std::string n;
+  if (params_.useDexterity) n += "dexterity";
+  if (params_.useFormation) n += std::string(n.empty() ? "" : "_") + "formation";
+  if (params_.useClearance) n += std::string(n.empty() ? "" : "_") + "obstacle";
+  return n.empty() ? "constant" : n;
+}
+
+MetricValue DexterityFormationObstacleMetric::evaluate(const MetricInput& in) const {
+  MetricValue v;
+  const auto i = static_cast<std::size_t>(in.robot);
+  const auto& team = checker_->team();
+  const auto& robot = *team.members[i].robot;
+
+  v.dexterity = 1.0;
+  if (params_.useDexterity) {
+    RobotJacobian jacobian;
+    kinematics::geometricJacobianFromFrames(robot, in.frames, jacobian);
+    v.dexterity = std::clamp(kinematics::manipulabilityFromJacobian(jacobian) / maxManipulability_[i], 0.0, 1.0);
+  }
+  v.formation = 1.0;
+  if (params_.useFormation) {
+    const Eigen::Vector3d rel =
+        NominalFormation::relativeBase(team.graspInWorld(in.robot, in.objectPose), in.q[0], in.q[1], in.q[2]);
+    const Eigen::Vector3d d = rel - formation_.offsets[i];
+    const double yaw = std::remainder(d.z(), 2.0 * 3.141592653589793);
+    const double e = d.head<2>().squaredNorm() / (params_.formationPositionSigma * params_.formationPositionSigma) +
+                     yaw * yaw / (params_.formationYawSigma * params_.formationYawSigma);
+    v.formation = std::exp(-0.5 * e);
+  }
+  v.clearance = 1.0;
+  if (params_.useClearance) {
+    v.clearance = std::clamp(checker_->baseClearance(in.robot, in.q[0], in.q[1], in.q[2]) / params_.safeClearance, 0.0, 1.0);
+  }
+  v.value = v.dexterity * v.formation * v.clearance;
+  v.ok = std::isfinite(v.value);
+  return v;
+}
+
+}  // namespace m3plan::redundancy

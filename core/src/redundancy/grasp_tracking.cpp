@@ -1,0 +1,76 @@
+#include "m3plan/redundancy/grasp_tracking.hpp"
+
+#include <cmath>
+
+#include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/redundancy/nominal_formation.hpp"
+
+namespace m3plan::redundancy {
+
+std::string TrackingParams::validate() const {
+  if (const auto e = ik.validate(); !e.empty()) return "tracking." + e;
+  if (!(maxJointStep > 0.0)) return "tracking.max_joint_step must be > 0";
+  if (!(maxBaseStep > 0.0)) return "tracking.max_base_step must be > 0";
+  if (!(recentering >= 0.0 && recentering <= 1.0)) return "tracking.recentering must be in [0, 1]";
+  return {};
+}
+
+bool withinStepLimits(const JointVector& previous, const JointVector& next, const TrackingParams& params) {
+  if ((next.head<2>() - previous.head<2>()).norm() > params.maxBaseStep) return false;
+  if (std::abs(std::remainder(next[2] - previous[2], 2.0 * 3.141592653589793)) > params.maxJointStep) return false;
+  const auto n = next.size() - kBaseDof;
+  return (next.tail(n) - previous.tail(n)).cwiseAbs().maxCoeff() <= params.maxJointStep;
+}
+
+bool robotFree(const planning::PlanningScene& scene, int robot, const JointVector& q, const Pose& objectPose,
+               collision::TeamWorkspace& ws) {
+  const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
+  auto& kws = ws.robots[static_cast<std::size_t>(robot)];
+  kinematics::computeLinkPoses(model, q, kws);
+  const auto& checker = *scene.checker;
+  return !checker.robotEnvironmentContact(robot, kws.linkPoses) && !checker.selfContact(robot, kws.linkPoses) &&
+         !checker.robotObjectContact(robot, kws.linkPoses, objectPose);
+}
+
+TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const JointVector& previous,
+                       const Pose& previousGrasp, const Pose& grasp, const Pose& objectPose,
+                       const Eigen::Vector3d& nominalOffset, const TrackingParams& params,
+                       collision::TeamWorkspace& ws) {
+  TrackResult result;
+  const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
+  auto& kws = ws.robots[static_cast<std::size_t>(robot)];
+  const Eigen::Vector3d offset = NominalFormation::relativeBase(previousGrasp, previous[0], previous[1], previous[2]);
+  Eigen::Vector3d recentred = offset + params.recentering * (nominalOffset - offset);
+  recentred.z() = offset.z() + params.recentering * std::remainder(nominalOffset.z() - offset.z(), 2.0 * 3.141592653589793);
+
+  std::string reason = "IK lost the grasp";
+  auto attempt = [&](const JointVector& seed, kinematics::IkMode mode) {
+    const auto ik = kinematics::solveIk(model, grasp, seed, mode, params.ik, kws);
+    if (ik.status != kinematics::IkStatus::Solved) return false;
+    if (!withinStepLimits(previous, ik.q, params)) {
+      reason = "step too large";
+      return false;
+    }
+    if (!robotFree(scene, robot, ik.q, objectPose, ws)) {
+      reason = "collision";
+      return false;
+    }
+    result.ok = true;
+    result.q = ik.q;
+    return true;
+  };
+  // 1. Carry the base with the grasp, easing back towards the formation; 2. carry it rigidly;
+  // 3. let whole-body IK move base and arm together from where they were.
+  JointVector seed = previous;
+  seed.head<3>() = NominalFormation::absoluteBase(grasp, recentred);
+  if (attempt(seed, kinematics::IkMode::BaseFixed)) return result;
+  if (params.recentering > 0.0) {
+    seed.head<3>() = NominalFormation::absoluteBase(grasp, offset);
+    if (attempt(seed, kinematics::IkMode::BaseFixed)) return result;
+  }
+  if (attempt(previous, kinematics::IkMode::WholeBody)) return result;
+  result.reason = reason;
+  return result;
+}
+
+}  // namespace m3plan::redundancy
