@@ -7,11 +7,11 @@ environment:
   resolution: 0.05
   workspace: {min: [0, 0, 0], max: [25, 15, 3]}
   obstacles:
-    - box: {center: [7, 3], size: [1, 6], height: 2.5}
+    - box: {center: [7, 2.75], size: [1, 5.5], height: 2.5}
     - box: {center: [7, 13], size: [1, 4], height: 2.5}
-    - box: {center: [7, 8.5], size: [1, 1.5], height: 0.5}
     - box: {center: [13, 2], size: [1, 4], height: 2.5}
     - box: {center: [13, 11], size: [1, 8], height: 2.5}
+    - box: {center: [10, 7.5], size: [1.0, 1.0], height: 0.5}
     - cylinder: {center: [10, 11], radius: 0.6, height: 2}
     - cylinder: {center: [10, 4], radius: 0.6, height: 2}
     - cylinder: {center: [16.5, 7], radius: 0.7, height: 2}

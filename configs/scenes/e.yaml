@@ -7,19 +7,17 @@ environment:
   resolution: 0.05
   workspace: {min: [0, 0, 0], max: [25, 15, 3]}
   obstacles:
-    - box: {center: [7, 3.5], size: [1, 7], height: 2.5}
-    - box: {center: [7, 14], size: [1, 2], height: 2.5}
+    - box: {center: [6.5, 3.5], size: [1, 7], height: 2.5}
+    - box: {center: [6.5, 14], size: [1, 2], height: 2.5}
     - box: {center: [12.5, 0.5], size: [1, 1], height: 2.5}
     - box: {center: [12.5, 11.25], size: [1, 7.5], height: 2.5}
-    - box: {center: [12.5, 4.25], size: [0.8, 0.8], height: 0.5}
-    - box: {center: [18, 4], size: [1, 8], height: 2.5}
-    - box: {center: [18, 14.25], size: [1, 1.5], height: 2.5}
-    - cylinder: {center: [10, 11], radius: 0.6, height: 2}
-    - cylinder: {center: [9.8, 4.5], radius: 0.5, height: 2}
-    - cylinder: {center: [15.5, 12], radius: 0.6, height: 2}
-    - cylinder: {center: [15.5, 7], radius: 0.5, height: 2}
-    - box: {center: [21, 5], size: [1.5, 1.5], height: 0.45}
-    - box: {center: [21.5, 11], size: [1.5, 1.5], height: 2.0}
+    - box: {center: [17.5, 4], size: [1, 8], height: 2.5}
+    - box: {center: [17.5, 14.25], size: [1, 1.5], height: 2.5}
+    - cylinder: {center: [4.5, 12.0], radius: 0.6, height: 2}
+    - cylinder: {center: [21.5, 11.5], radius: 0.5, height: 2}
+    - box: {center: [9.5, 2.0], size: [1.5, 1.5], height: 0.45}
+    - box: {center: [20.5, 2.5], size: [1.5, 1.5], height: 0.45}
+    - box: {center: [22.5, 13.0], size: [1.5, 1.5], height: 2.0}
 object:
   name: panel
   size: [2.4, 1.2, 0.08]

@@ -27,10 +27,11 @@ std::string AsrParams::validate() const {
 
 namespace {
 
-/// Walks the samples of one query, calling `visit(candidate)` until it returns false.
-template <typename Visit>
+/// Walks the samples of one query, calling `visit(candidate)` until it returns false. A base
+/// whose metric bound cannot beat `mustBeat()` is rejected before its IK.
+template <typename Visit, typename Bar>
 void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrParams& params,
-                 collision::TeamWorkspace& ws, AsrResult& result, Visit&& visit) {
+                 collision::TeamWorkspace& ws, AsrResult& result, Visit&& visit, Bar&& mustBeat) {
   const auto& problem = *scene.problem;
   const auto& robot = *problem.team->members[static_cast<std::size_t>(query.robot)].robot;
   const JointVector& startQ = problem.startConfigurations[static_cast<std::size_t>(query.robot)];
@@ -39,6 +40,16 @@ void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrPar
   int noIk = 0, collision = 0, low = 0;
   auto consider = [&](const Eigen::Vector3d& base, const JointVector& armSeed) {
     ++result.samples;
+    double bound = 1.0;
+    try {
+      bound = scene.metric->baseUpperBound({query.robot, base, query.objectPose});
+    } catch (...) {
+      bound = 1.0;  // a failing bound only costs the IK it would have saved
+    }
+    if (!(bound > mustBeat())) {
+      ++low;
+      return true;
+    }
     ++result.ikCalls;
     const BaseCandidate c =
         evaluateBaseCandidate(scene, query.robot, base, query.grasp, query.objectPose, armSeed, params.ik, ws);
@@ -48,7 +59,7 @@ void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrPar
       case CandidateOutcome::MetricFailure: ++result.metricFailures; return true;
       case CandidateOutcome::Accepted: break;
     }
-    if (!(c.metric.value > params.threshold)) {
+    if (!(c.metric.value > mustBeat())) {
       ++low;
       return true;
     }
@@ -90,12 +101,15 @@ SemiCoupledSampler::SemiCoupledSampler(AsrParams params) : params_(std::move(par
 AsrResult SemiCoupledSampler::sample(const PlanningScene& scene, const AsrQuery& query,
                                      collision::TeamWorkspace& ws) const {
   AsrResult result;
-  walkSamples(scene, query, params_, ws, result, [&](const BaseCandidate& c) {
-    result.nonEmpty = true;
-    result.witness = c.q;
-    result.metric = c.metric;
-    return false;  // Alg. 2: the first witness proves the region non-empty
-  });
+  walkSamples(
+      scene, query, params_, ws, result,
+      [&](const BaseCandidate& c) {
+        result.nonEmpty = true;
+        result.witness = c.q;
+        result.metric = c.metric;
+        return false;  // Alg. 2: the first witness proves the region non-empty
+      },
+      [&] { return params_.threshold; });
   return result;
 }
 
@@ -106,14 +120,15 @@ CentralizedSampler::CentralizedSampler(AsrParams params) : params_(std::move(par
 AsrResult CentralizedSampler::sample(const PlanningScene& scene, const AsrQuery& query,
                                      collision::TeamWorkspace& ws) const {
   AsrResult result;
-  walkSamples(scene, query, params_, ws, result, [&](const BaseCandidate& c) {
-    if (!result.nonEmpty || c.metric.value > result.metric.value) {
-      result.nonEmpty = true;
-      result.witness = c.q;
-      result.metric = c.metric;
-    }
-    return true;  // argmax: keep looking through every sample
-  });
+  walkSamples(
+      scene, query, params_, ws, result,
+      [&](const BaseCandidate& c) {
+        result.nonEmpty = true;  // c beat the bar, so it is the best so far
+        result.witness = c.q;
+        result.metric = c.metric;
+        return true;  // argmax: keep looking through every sample
+      },
+      [&] { return result.nonEmpty ? std::max(params_.threshold, result.metric.value) : params_.threshold; });
   return result;
 }
 

@@ -112,6 +112,16 @@ StateKey keyOf(const ob::State* s) {
   return {{m[0], m[1], m[2], m[3], m[4], m[5]}};
 }
 
+double teamRadius(const world::Problem& problem);
+
+/// Steps along an edge so that no base moves more than `resolution` per step: the object's
+/// translation, or its rotation times the team's radius, whichever is larger.
+int edgeSteps(const Pose& a, const Pose& b, double radius, double resolution) {
+  const double translation = (b.translation() - a.translation()).norm();
+  const double rotation = rotationLog(b.linear() * a.linear().transpose()).norm();
+  return std::max(1, static_cast<int>(std::ceil(std::max(translation, radius * rotation) / resolution)));
+}
+
 /// Counters of one instance.
 struct Counters {
   long validityChecks = 0, motionChecks = 0, asrSamples = 0, ikCalls = 0, metricFailures = 0, resolverEvaluations = 0;
@@ -123,7 +133,8 @@ struct Counters {
 class PlannerInstance {
  public:
   PlannerInstance(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, std::uint64_t seed)
-      : scene_(scene), sampler_(sampler), params_(params), seed_(seed), ws_(*scene.problem->team) {
+      : scene_(scene), sampler_(sampler), params_(params), seed_(seed), ws_(*scene.problem->team),
+        radius_(teamRadius(*scene.problem)) {
     const auto& team = *scene.problem->team;
     for (int i = 0; i < team.size(); ++i) {
       const JointVector& q = scene.problem->startConfigurations[static_cast<std::size_t>(i)];
@@ -152,17 +163,21 @@ class PlannerInstance {
     std::vector<JointVector> witnesses;
     if (sampler_.checksRobots()) {
       const auto& team = *scene_.problem->team;
-      for (int i = 0; i < team.size(); ++i) {
+      witnesses.resize(static_cast<std::size_t>(team.size()));
+      // The robot that failed last is the likeliest to fail again: ask it first.
+      for (int k = 0; k < team.size(); ++k) {
+        const int i = (k + lastFailed_) % team.size();
         AsrQuery q{i, team.graspInWorld(i, pose), pose, mix(mix(seed_, StateKeyHash{}(key)), static_cast<std::uint64_t>(i))};
         const AsrResult r = sampler_.sample(scene_, q, ws_);
         counters_.asrSamples += r.samples;
         counters_.ikCalls += r.ikCalls;
         counters_.metricFailures += r.metricFailures;
         if (!r.nonEmpty) {
+          lastFailed_ = i;
           if (why) *why = "robot '" + team.members[static_cast<std::size_t>(i)].name + "': " + r.reason;
           return false;
         }
-        witnesses.push_back(r.witness);
+        witnesses[static_cast<std::size_t>(i)] = r.witness;
       }
     }
     cache_.emplace(key, std::move(witnesses));
@@ -179,10 +194,11 @@ class PlannerInstance {
   bool checkEdge(const ob::State* s1, const ob::State* s2, double* lastValid) {
     ++counters_.motionChecks;
     const auto& space = *si_->getStateSpace();
-    const int steps = std::max(1, static_cast<int>(std::ceil(space.distance(s1, s2) / params_.edgeResolution)));
+    const Pose p1 = detail::stateToPose(s1), p2 = detail::stateToPose(s2);
+    const int steps = edgeSteps(p1, p2, radius_, params_.edgeResolution);
     std::vector<Pose> poses(static_cast<std::size_t>(steps) + 1);
-    poses[0] = detail::stateToPose(s1);
-    poses.back() = detail::stateToPose(s2);
+    poses[0] = p1;
+    poses.back() = p2;
     ob::State* tmp = space.allocState();
     for (int k = 1; k < steps; ++k) {
       space.interpolate(s1, s2, static_cast<double>(k) / steps, tmp);
@@ -279,8 +295,10 @@ class PlannerInstance {
   const PlanParams& params_;
   std::uint64_t seed_;
   collision::TeamWorkspace ws_;
+  double radius_;
   std::vector<Eigen::Vector3d> nominal_;
   std::unordered_map<StateKey, std::vector<JointVector>, StateKeyHash> cache_;
+  int lastFailed_ = 0;
   Counters counters_;
   ob::SpaceInformationPtr si_;
 };
@@ -321,15 +339,15 @@ class FollowingMotionValidator : public ob::MotionValidator {
   PlannerInstance& instance_;
 };
 
-/// Dense object path: every edge cut at `resolution`.
-std::vector<Pose> densify(const og::PathGeometric& path, double resolution) {
+/// Dense object path: every edge cut like checkEdge cuts it.
+std::vector<Pose> densify(const og::PathGeometric& path, double radius, double resolution) {
   std::vector<Pose> poses;
   const auto& space = *path.getSpaceInformation()->getStateSpace();
   ob::State* tmp = space.allocState();
   for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
     const auto* a = path.getState(k);
     const auto* b = path.getState(k + 1);
-    const int steps = std::max(1, static_cast<int>(std::ceil(space.distance(a, b) / resolution)));
+    const int steps = edgeSteps(detail::stateToPose(a), detail::stateToPose(b), radius, resolution);
     for (int s = 0; s < steps; ++s) {
       space.interpolate(a, b, static_cast<double>(s) / steps, tmp);
       poses.push_back(detail::stateToPose(tmp));
@@ -362,14 +380,22 @@ void addCounters(Counters& to, const Counters& c) {
   to.validation += c.validation;
 }
 
+/// The team's radius: the farthest base from the object's centre at the start (at least half the
+/// object's length). A rotation by θ moves that base by about radius · θ.
+double teamRadius(const world::Problem& problem) {
+  double radius = 0.5 * problem.object->size.maxCoeff();
+  const Eigen::Vector2d centre = problem.startObjectPose.translation().head<2>();
+  for (const auto& q : problem.startConfigurations) radius = std::max(radius, (q.head<2>() - centre).norm());
+  return radius;
+}
+
 /// One racer: plan, simplify, resolve, validate; again with fresh trees until done or stopped.
 void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, int index,
           const std::function<bool()>& stopRequested, std::atomic<bool>& stop, RaceOutcome& outcome) {
   const std::uint64_t seed = mix(params.seed, static_cast<std::uint64_t>(index) + 1);
   PlannerInstance instance(scene, sampler, params, seed);
   const auto& problem = *scene.problem;
-  const double weight = 0.5 * problem.object->size.maxCoeff();
-  auto space = detail::makeObjectStateSpace(problem.objectBounds, weight);
+  auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
   space->registerDefaultProjection(std::make_shared<detail::GroundProjection>(space.get()));
   std::uint32_t samplerCount = 0;
   space->setStateSamplerAllocator([seed, &samplerCount](const ob::StateSpace* s) {
@@ -424,7 +450,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       if (!simplifyPtc()) simplifier.reduceVertices(path, 0, 0, 0.33);
       c.simplification += seconds(Clock::now() - t0);
     }
-    const std::vector<Pose> dense = densify(path, params.edgeResolution);
+    const std::vector<Pose> dense = densify(path, teamRadius(problem), params.edgeResolution);
     t0 = Clock::now();
     const auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, params.resolver, &stop);
     c.decentralized += seconds(Clock::now() - t0);

@@ -63,8 +63,7 @@ std::string DexterityFormationObstacleMetric::name() const {
 MetricValue DexterityFormationObstacleMetric::evaluate(const MetricInput& in) const {
   MetricValue v;
   const auto i = static_cast<std::size_t>(in.robot);
-  const auto& team = checker_->team();
-  const auto& robot = *team.members[i].robot;
+  const auto& robot = *checker_->team().members[i].robot;
 
   v.dexterity = 1.0;
   if (params_.useDexterity) {
@@ -72,23 +71,34 @@ MetricValue DexterityFormationObstacleMetric::evaluate(const MetricInput& in) co
     kinematics::geometricJacobianFromFrames(robot, in.frames, jacobian);
     v.dexterity = std::clamp(kinematics::manipulabilityFromJacobian(jacobian) / maxManipulability_[i], 0.0, 1.0);
   }
-  v.formation = 1.0;
-  if (params_.useFormation) {
-    const Eigen::Vector3d rel =
-        NominalFormation::relativeBase(team.graspInWorld(in.robot, in.objectPose), in.q[0], in.q[1], in.q[2]);
-    const Eigen::Vector3d d = rel - formation_.offsets[i];
-    const double yaw = std::remainder(d.z(), 2.0 * 3.141592653589793);
-    const double e = d.head<2>().squaredNorm() / (params_.formationPositionSigma * params_.formationPositionSigma) +
-                     yaw * yaw / (params_.formationYawSigma * params_.formationYawSigma);
-    v.formation = std::exp(-0.5 * e);
-  }
-  v.clearance = 1.0;
-  if (params_.useClearance) {
-    v.clearance = std::clamp(checker_->baseClearance(in.robot, in.q[0], in.q[1], in.q[2]) / params_.safeClearance, 0.0, 1.0);
-  }
+  const Eigen::Vector3d base = in.q.head<3>();
+  v.formation = formationFactor(in.robot, base, in.objectPose);
+  v.clearance = clearanceFactor(in.robot, base);
   v.value = v.dexterity * v.formation * v.clearance;
   v.ok = std::isfinite(v.value);
   return v;
+}
+
+double DexterityFormationObstacleMetric::formationFactor(int robot, const Eigen::Vector3d& base,
+                                                         const Pose& objectPose) const {
+  if (!params_.useFormation) return 1.0;
+  const Eigen::Vector3d rel =
+      NominalFormation::relativeBase(checker_->team().graspInWorld(robot, objectPose), base.x(), base.y(), base.z());
+  const Eigen::Vector3d d = rel - formation_.offsets[static_cast<std::size_t>(robot)];
+  const double yaw = std::remainder(d.z(), 2.0 * 3.141592653589793);
+  const double e = d.head<2>().squaredNorm() / (params_.formationPositionSigma * params_.formationPositionSigma) +
+                   yaw * yaw / (params_.formationYawSigma * params_.formationYawSigma);
+  return std::exp(-0.5 * e);
+}
+
+double DexterityFormationObstacleMetric::clearanceFactor(int robot, const Eigen::Vector3d& base) const {
+  if (!params_.useClearance) return 1.0;
+  return std::clamp(checker_->baseClearance(robot, base.x(), base.y(), base.z()) / params_.safeClearance, 0.0, 1.0);
+}
+
+double DexterityFormationObstacleMetric::baseUpperBound(const BaseBoundInput& in) const {
+  const double f = formationFactor(in.robot, in.base, in.objectPose);
+  return f > 0.0 ? f * clearanceFactor(in.robot, in.base) : 0.0;
 }
 
 }  // namespace m3plan::redundancy

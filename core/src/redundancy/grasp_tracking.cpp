@@ -69,6 +69,16 @@ TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const Jo
     if (attempt(seed, kinematics::IkMode::BaseFixed)) return result;
   }
   if (attempt(previous, kinematics::IkMode::WholeBody)) return result;
+  // 4. Blocked in every direction IK prefers: try a few small base moves within the step limit
+  //    (deterministic, spread around the carried base).
+  const Eigen::Vector3d carried = NominalFormation::absoluteBase(grasp, offset);
+  for (int k = 0; k < 8; ++k) {
+    const double angle = k * 0.7853981633974483;
+    seed.head<3>() = carried + Eigen::Vector3d(0.5 * params.maxBaseStep * std::cos(angle),
+                                               0.5 * params.maxBaseStep * std::sin(angle),
+                                               (k % 2 ? 0.5 : -0.5) * params.maxJointStep);
+    if (attempt(seed, kinematics::IkMode::BaseFixed)) return result;
+  }
   result.reason = reason;
   return result;
 }

@@ -24,8 +24,8 @@ struct PlanParams {
   /// \brief Planner extension range in state-space distance (m, with rotations weighted by the
   /// object's half length); 0 leaves the planner's default. Default 2.0.
   double range = 2.0;
-  /// \brief Step along edges for collision checks and path following, in the same units.
-  /// Default 0.05.
+  /// \brief Step along edges for collision checks and path following [m]: no point of the object
+  /// and no base (rotations count at the team's radius) moves more per step. Default 0.05.
   double edgeResolution = 0.05;
   /// \brief Shortcut the object path before the decentralized layer. Default true.
   bool simplify = true;

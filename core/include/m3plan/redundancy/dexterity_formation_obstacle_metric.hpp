@@ -41,10 +41,15 @@ class DexterityFormationObstacleMetric final : public RedundancyMetric {
                                    NominalFormation formation, DexterityFormationObstacleParams params = {});
   std::string name() const override;
   MetricValue evaluate(const MetricInput& input) const override;
+  /// \brief F · B of the base (μ ≤ 1 whatever the arm does).
+  double baseUpperBound(const BaseBoundInput& input) const override;
   /// \brief The maximum manipulability used to normalise μ for robot i.
   double maxManipulability(int robot) const { return maxManipulability_[static_cast<std::size_t>(robot)]; }
 
  private:
+  double formationFactor(int robot, const Eigen::Vector3d& base, const Pose& objectPose) const;
+  double clearanceFactor(int robot, const Eigen::Vector3d& base) const;
+
   std::shared_ptr<const collision::SceneCollisionChecker> checker_;
   NominalFormation formation_;
   DexterityFormationObstacleParams params_;

@@ -44,7 +44,7 @@ struct TrackResult {
 /// \brief Moves robot i from `previous` to a configuration holding `grasp` (world) with the
 /// object at `objectPose`: the base is carried with the grasp (keeping its place in the
 /// formation, drifting back towards `nominalOffset`), the arm follows by warm-started IK; if that
-/// is blocked, whole-body IK from `previous`. The result respects joint limits, the step limits,
+/// is blocked, whole-body IK from `previous`, then a few small base moves around the carried base. The result respects joint limits, the step limits,
 /// and is free of environment, self and object collisions (robot–robot is the caller's check).
 TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                        const Pose& previousGrasp, const Pose& grasp, const Pose& objectPose,

@@ -21,6 +21,13 @@ struct MetricInput {
   const Pose& objectPose;
 };
 
+/// \brief Robot i's base at (x, y, yaw) holding the object at `objectPose`, before any IK.
+struct BaseBoundInput {
+  int robot = 0;
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();
+  const Pose& objectPose;
+};
+
 /// \brief f_RC,i: a normalised score of robot i's configuration (1 = best). Implementations are
 /// immutable after construction and safe to call from many threads at once.
 class RedundancyMetric {
@@ -30,6 +37,13 @@ class RedundancyMetric {
   virtual std::string name() const = 0;
   /// \brief Evaluates f_RC,i; value and factors in [0, 1].
   virtual MetricValue evaluate(const MetricInput& input) const = 0;
+  /// \brief An upper bound of f_RC,i over every arm configuration with this base (default 1:
+  /// no bound). Samplers skip the IK of a base whose bound cannot beat the threshold, so a tight
+  /// bound makes Alg. 2 much cheaper; it must never be below the true value.
+  virtual double baseUpperBound(const BaseBoundInput& input) const {
+    (void)input;
+    return 1.0;
+  }
 };
 
 }  // namespace m3plan::redundancy

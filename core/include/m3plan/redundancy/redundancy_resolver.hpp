@@ -16,8 +16,8 @@ namespace m3plan::redundancy {
 
 /// \brief Tunables of the per-robot optimisation.
 struct ResolverParams {
-  /// \brief Objective evaluations per robot and waypoint. Default 40.
-  int maxEvaluations = 40;
+  /// \brief Objective evaluations per robot and waypoint. Default 24.
+  int maxEvaluations = 24;
   /// \brief Time budget per robot and waypoint [s]. Default 0.002 (real-time at 500 Hz).
   double timeBudget = 0.002;
   /// \brief Initial simplex step of the base (x, y [m], yaw [rad]). Default 0.03.
