@@ -32,3 +32,12 @@ target_link_libraries(m3plan_world_tests PRIVATE octomap)
 
 m3plan_unit_test(m3plan_collision_tests collision/collision_test.cpp)
 target_link_libraries(m3plan_collision_tests PRIVATE fcl octomap)
+
+m3plan_unit_test(m3plan_redundancy_tests
+  redundancy/metric_test.cpp
+  redundancy/resolver_test.cpp
+)
+m3plan_unit_test(m3plan_planning_tests
+  planning/asr_sampler_test.cpp
+  planning/object_motion_planner_test.cpp
+)

@@ -57,6 +57,14 @@ class Seeded : public Planner {
   Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : Planner(si) { this->rng_.setLocalSeed(seed); }
 };
 
+/// The path simplifier's shortcuts are random too: same treatment.
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
 using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
 
 const std::map<std::string, PlannerFactory>& plannerFactories() {
@@ -441,13 +449,13 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     planner->clear();
     pdef->clearSolutionPaths();
-    if (params.simplify && params.simplifyTime > 0.0) {
+    if (params.simplify) {
+      // Shortcuts are validated by checkEdge (the robots must follow them); step counts, not a
+      // clock, bound the work so that results stay reproducible.
       t0 = Clock::now();
-      og::PathSimplifier simplifier(si);
-      const auto deadline = Clock::now() + std::chrono::duration<double>(params.simplifyTime);
-      const ob::PlannerTerminationCondition simplifyPtc([&] { return stopRequested() || Clock::now() > deadline; });
+      SeededSimplifier simplifier(si, static_cast<std::uint32_t>(mix(seed, static_cast<std::uint64_t>(c.objectPathsFound))));
       simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
-      if (!simplifyPtc()) simplifier.reduceVertices(path, 0, 0, 0.33);
+      simplifier.reduceVertices(path, 0, 0, 0.33);
       c.simplification += seconds(Clock::now() - t0);
     }
     const std::vector<Pose> dense = densify(path, teamRadius(problem), params.edgeResolution);

@@ -24,7 +24,6 @@ std::string PlanParams::validate() const {
   if (threads < 0 || threads > 64) return "threads must be in [0, 64]";
   if (!(range >= 0.0) || !std::isfinite(range)) return "range must be ≥ 0";
   if (!(edgeResolution > 0.0) || edgeResolution > 1.0) return "edge_resolution must be in (0, 1]";
-  if (!(simplifyTime >= 0.0)) return "simplify_time must be ≥ 0";
   if (!(closedChainTolerance > 0.0)) return "closed_chain_tolerance must be > 0";
   bool known = false;
   for (const auto& name : availablePlanners()) known = known || name == planner;

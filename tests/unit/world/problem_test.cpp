@@ -93,10 +93,11 @@ std::string problemError(const std::string& text) {
   return "<loaded without error>";
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
-  return text.replace(pos, from.size(), to);
+  if (pos == std::string::npos) return text;
+  return text.substr(0, pos) + to + text.substr(pos + from.size());
 }
 
 TEST(ProblemFile, ValidTextLoads) { EXPECT_EQ(problemError(validProblem()), "<loaded without error>"); }

@@ -27,10 +27,9 @@ struct PlanParams {
   /// \brief Step along edges for collision checks and path following [m]: no point of the object
   /// and no base (rotations count at the team's radius) moves more per step. Default 0.05.
   double edgeResolution = 0.05;
-  /// \brief Shortcut the object path before the decentralized layer. Default true.
+  /// \brief Shortcut the object path before the decentralized layer (OMPL's shortcutting and
+  /// vertex reduction, every shortcut checked like an edge). Default true.
   bool simplify = true;
-  /// \brief Time allowed for simplification [s]. Default 0.2.
-  double simplifyTime = 0.2;
   /// \brief Closed-chain tolerance of the end-to-end validation (position [m] and orientation
   /// [rad]). Default 0.005 (paper).
   double closedChainTolerance = 0.005;

@@ -18,8 +18,9 @@ namespace m3plan::redundancy {
 struct ResolverParams {
   /// \brief Objective evaluations per robot and waypoint. Default 24.
   int maxEvaluations = 24;
-  /// \brief Time budget per robot and waypoint [s]. Default 0.002 (real-time at 500 Hz).
-  double timeBudget = 0.002;
+  /// \brief Time budget per robot and waypoint [s]; 0 = evaluations only. Default 0, which keeps
+  /// results reproducible; a real-time caller sets e.g. 0.002 (500 Hz).
+  double timeBudget = 0.0;
   /// \brief Initial simplex step of the base (x, y [m], yaw [rad]). Default 0.03.
   double initialStep = 0.03;
   /// \brief Tracking (and step limits) used for every evaluation.

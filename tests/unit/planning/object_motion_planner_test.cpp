@@ -1,0 +1,174 @@
+// End-to-end planning: every listed planner on scenes (a) and (b), the decoupled framework
+// failing where SCHF succeeds, thres = 1 failing, bad requests, and what a result carries.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/test_planning.hpp"
+#include "m3plan/planning/builtin_samplers.hpp"
+#include "m3plan/planning/object_motion_planner.hpp"
+
+namespace m3plan::planning {
+namespace {
+
+using ::testing::HasSubstr;
+
+PlanResult planOn(const PlanningScene& scene, const std::string& framework, PlanParams params, double threshold = 0.4) {
+  AsrParams asr;
+  asr.threshold = threshold;
+  return ObjectMotionPlanner(scene, makeBuiltinSampler(framework, asr)).plan(params);
+}
+
+class EveryListedPlanner : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(EveryListedPlanner, SolvesWithGenerousTime) {
+  const auto& [sceneName, planner] = GetParam();
+  PlanParams params;
+  params.planner = planner;
+  params.timeLimit = 120.0;
+  params.threads = 2;
+  const auto r = planOn(test::shippedPlanningScene(sceneName), "schf", params);
+  ASSERT_EQ(r.status, PlanStatus::ExactSolution) << r.message;
+  EXPECT_TRUE(r.validation.valid) << r.validation.firstFailure;
+  EXPECT_TRUE(r.objectPath.front().isApprox(test::shippedPlanningScene(sceneName).problem->startObjectPose, 1e-9));
+  EXPECT_TRUE(r.objectPath.back().isApprox(test::shippedPlanningScene(sceneName).problem->goalObjectPose, 1e-6));
+}
+
+INSTANTIATE_TEST_SUITE_P(ScenesAB, EveryListedPlanner,
+                         ::testing::Combine(::testing::Values("a", "b"),
+                                            ::testing::Values("RRT", "RRTConnect", "BKPIECE1", "EST", "STRIDE", "PRM")),
+                         [](const auto& p) { return std::string(std::get<0>(p.param)) + "_" + std::get<1>(p.param); });
+
+TEST(Planner, ResultCarriesTrajectoriesMetricsValidationAndTiming) {
+  const auto& scene = test::shippedPlanningScene("a");
+  PlanParams params;
+  params.threads = 1;
+  const auto r = planOn(scene, "schf", params);
+  ASSERT_TRUE(r.solved()) << r.message;
+  const auto n = r.objectPath.size();
+  ASSERT_EQ(r.trajectories.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& robot = *scene.problem->team->members[i].robot;
+    EXPECT_EQ(r.trajectories[i].robot, scene.problem->team->members[i].name);
+    EXPECT_EQ(r.trajectories[i].jointNames, robot.coordinateNames());
+    ASSERT_EQ(r.trajectories[i].positions.size(), n);
+    EXPECT_EQ(r.trajectories[i].positions.front(), scene.problem->startConfigurations[i]);
+  }
+  ASSERT_EQ(r.times.size(), n);
+  EXPECT_DOUBLE_EQ(r.times.front(), 0.0);
+  for (std::size_t k = 1; k < n; ++k) EXPECT_GT(r.times[k], r.times[k - 1]);
+  ASSERT_EQ(r.metrics.size(), n);
+  for (const auto& waypoint : r.metrics) {
+    for (const auto& m : waypoint) {
+      EXPECT_NEAR(m.value, m.dexterity * m.formation * m.clearance, 1e-12);
+      EXPECT_GE(m.value, r.minMetric - 1e-12);
+    }
+  }
+  EXPECT_TRUE(r.validation.valid);
+  EXPECT_EQ(r.validation.checks.size(), 5u);
+  EXPECT_LE(r.validation.maxPositionResidual, params.closedChainTolerance);
+  EXPECT_EQ(r.validation.limitViolations, 0);
+  EXPECT_EQ(r.validation.collisions, 0);
+  EXPECT_LE(r.validation.maxJointStep, params.resolver.tracking.maxJointStep + 1e-9);
+  EXPECT_GT(r.validation.minBaseClearance, 0.0);
+  EXPECT_GT(r.timing.centralizedSeconds, 0.0);
+  EXPECT_GT(r.timing.decentralizedSeconds, 0.0);
+  EXPECT_GT(r.timing.validityChecks, 0);
+  EXPECT_GT(r.timing.asrSamples, 0);
+  EXPECT_GT(r.timing.ikCalls, 0);
+  EXPECT_GT(r.pathLength, 15.0);  // from x = 3 to x = 22
+}
+
+TEST(Planner, SameSeedSameResultOnOneThread) {
+  const auto& scene = test::shippedPlanningScene("b");
+  PlanParams params;
+  params.threads = 1;
+  params.seed = 42;
+  const auto a = planOn(scene, "schf", params);
+  const auto b = planOn(scene, "schf", params);
+  ASSERT_TRUE(a.solved() && b.solved());
+  ASSERT_EQ(a.objectPath.size(), b.objectPath.size());
+  for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0));
+  EXPECT_EQ(a.trajectories[0].positions.back(), b.trajectories[0].positions.back());
+}
+
+TEST(Planner, DecoupledFailsWhereSchfSucceeds) {
+  const auto& scene = test::planningScene(test::testDataPath("decoupled_trap.yaml"));
+  PlanParams params;
+  params.timeLimit = 60.0;
+  const auto schf = planOn(scene, "schf", params);
+  EXPECT_EQ(schf.status, PlanStatus::ExactSolution) << schf.message;
+  params.timeLimit = 5.0;
+  const auto decoupled = planOn(scene, "decoupled", params);
+  EXPECT_EQ(decoupled.status, PlanStatus::NotFollowable) << decoupled.message;
+  EXPECT_GT(decoupled.timing.objectPathsFound, 0);  // the object alone could always move
+  EXPECT_THAT(decoupled.message, HasSubstr("cannot follow the object"));
+}
+
+TEST(Planner, ThresholdOneFailsAsThePaperSays) {
+  PlanParams params;
+  params.timeLimit = 5.0;
+  const auto r = planOn(test::shippedPlanningScene("a"), "schf", params, 1.0);
+  EXPECT_EQ(r.status, PlanStatus::InvalidGoal);
+  EXPECT_THAT(r.message, HasSubstr("no configuration above the metric threshold"));
+}
+
+TEST(Planner, UnknownPlannerIsAnInvalidParameterListingTheValidOnes) {
+  PlanParams params;
+  params.planner = "RRTSharpest";
+  const auto r = planOn(test::shippedPlanningScene("a"), "schf", params);
+  EXPECT_EQ(r.status, PlanStatus::InvalidParameters);
+  EXPECT_THAT(r.message, HasSubstr("unknown planner 'RRTSharpest' (available: "));
+  EXPECT_THAT(r.message, HasSubstr("RRTConnect"));
+  EXPECT_GE(availablePlanners().size(), 6u);
+}
+
+TEST(Planner, InvalidStartNamesTheRobot) {
+  auto problem = std::make_shared<world::Problem>(*test::shippedPlanningScene("a").problem);
+  problem->startConfigurations[1][kBaseDof] += 0.3;
+  const PlanningScene scene{problem, test::shippedPlanningScene("a").checker, test::shippedPlanningScene("a").metric};
+  const auto r = planOn(scene, "schf", PlanParams{});
+  EXPECT_EQ(r.status, PlanStatus::InvalidStart);
+  EXPECT_THAT(r.message, HasSubstr("robot 'r2' (ur5_omni): closed chain broken"));
+}
+
+TEST(Planner, CancelStopsThePlanner) {
+  const auto& scene = test::shippedPlanningScene("c");
+  std::atomic<bool> cancel{true};
+  PlanParams params;
+  params.timeLimit = 60.0;
+  const auto r = ObjectMotionPlanner(scene, makeBuiltinSampler("schf")).plan(params, &cancel);
+  EXPECT_EQ(r.status, PlanStatus::Cancelled);
+  EXPECT_LT(r.timing.totalSeconds, 5.0);
+}
+
+TEST(PathValidation, CatchesACorruptedPath) {
+  const auto& scene = test::shippedPlanningScene("a");
+  PlanParams params;
+  params.threads = 1;
+  const auto r = planOn(scene, "schf", params);
+  ASSERT_TRUE(r.solved()) << r.message;
+  std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
+  for (std::size_t k = 0; k < r.objectPath.size(); ++k) {
+    for (const auto& t : r.trajectories) configurations[k].push_back(t.positions[k]);
+  }
+  ASSERT_TRUE(validateCompositePath(scene, r.objectPath, configurations, 0.005, params.resolver.tracking).valid);
+
+  auto broken = configurations;
+  const std::size_t k = broken.size() / 2;
+  broken[k][0][kBaseDof + 1] += 0.5;  // one arm joint of robot r1 at one waypoint
+  const auto v = validateCompositePath(scene, r.objectPath, broken, 0.005, params.resolver.tracking);
+  EXPECT_FALSE(v.valid);
+  EXPECT_GT(v.maxPositionResidual, 0.005);
+  EXPECT_GT(v.maxJointStep, params.resolver.tracking.maxJointStep);
+  EXPECT_THAT(v.firstFailure, HasSubstr("waypoint " + std::to_string(k)));
+  EXPECT_THAT(v.firstFailure, HasSubstr("robot 'r1'"));
+
+  auto outOfLimits = configurations;
+  outOfLimits[k][1][kBaseDof + 2] = 10.0;  // past the UR5 elbow limit
+  const auto w = validateCompositePath(scene, r.objectPath, outOfLimits, 0.005, params.resolver.tracking);
+  EXPECT_GE(w.limitViolations, 1);
+}
+
+}  // namespace
+}  // namespace m3plan::planning

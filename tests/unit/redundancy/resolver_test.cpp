@@ -1,0 +1,101 @@
+// Grasp tracking and the decentralized layer (Eq. (13)): continuity, closed chain, improvement.
+
+#include <gtest/gtest.h>
+
+#include "common/test_planning.hpp"
+#include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/redundancy/nominal_formation.hpp"
+#include "m3plan/redundancy/redundancy_resolver.hpp"
+
+namespace m3plan::redundancy {
+namespace {
+
+double residual(const planning::PlanningScene& s, int robot, const JointVector& q, const Pose& object) {
+  kinematics::KinematicsWorkspace ws(*s.problem->team->members[static_cast<std::size_t>(robot)].robot);
+  const Pose tip = kinematics::endEffectorPose(*s.problem->team->members[static_cast<std::size_t>(robot)].robot, q, ws);
+  return poseError(s.problem->team->graspInWorld(robot, object), tip).norm();
+}
+
+TEST(GraspTracking, FollowsASmallObjectMotionWithoutAJump) {
+  const auto& s = test::shippedPlanningScene("b");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  Pose to = from;
+  to.translation() += Eigen::Vector3d(0.04, 0.01, 0.01);
+  const TrackingParams params;
+  for (int i = 0; i < 2; ++i) {
+    const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+    const auto r = trackGrasp(s, i, q0, s.problem->team->graspInWorld(i, from), s.problem->team->graspInWorld(i, to), to,
+                              Eigen::Vector3d::Zero(), params, ws);
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_TRUE(withinStepLimits(q0, r.q, params));
+    EXPECT_LT(residual(s, i, r.q, to), 1e-3);
+    EXPECT_GT((r.q.head<2>() - q0.head<2>()).norm(), 0.02);  // the base travels with the object
+  }
+}
+
+TEST(GraspTracking, ATeleportIsRefused) {
+  const auto& s = test::shippedPlanningScene("b");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  Pose to = from;
+  to.translation().x() += 1.0;
+  TrackingParams params;
+  params.recentering = 0.0;
+  const auto r = trackGrasp(s, 0, s.problem->startConfigurations[0], s.problem->team->graspInWorld(0, from),
+                            s.problem->team->graspInWorld(0, to), to, Eigen::Vector3d::Zero(), params, ws);
+  EXPECT_FALSE(r.ok);
+}
+
+TEST(RedundancyResolution, NeverWorseThanTrackingAndKeepsTheChainClosed) {
+  const auto& s = test::shippedPlanningScene("c");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  Pose to = from;
+  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  ResolverParams plain;
+  plain.maxEvaluations = 0;  // tracking only
+  const ResolverParams optimised;
+  for (int i = 0; i < s.problem->team->size(); ++i) {
+    const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+    const auto base = resolveRedundancy(s, i, q0, from, to, plain, ws);
+    const auto best = resolveRedundancy(s, i, q0, from, to, optimised, ws);
+    ASSERT_TRUE(base.ok && best.ok);
+    EXPECT_GE(best.metric.value, base.metric.value - 1e-12);
+    EXPECT_GT(best.evaluations, 0);
+    EXPECT_LT(residual(s, i, best.q, to), 1e-3);
+    EXPECT_TRUE(withinStepLimits(q0, best.q, optimised.tracking));
+  }
+}
+
+TEST(RedundancyResolution, PathIsResolvedAndTimeParameterised) {
+  const auto& s = test::shippedPlanningScene("a");
+  std::vector<Pose> path;
+  for (int k = 0; k <= 20; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += 0.04 * k;
+    path.push_back(p);
+  }
+  const auto r = resolvePath(s, path, s.problem->startConfigurations, ResolverParams{});
+  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_EQ(r.configurations.size(), path.size());
+  ASSERT_EQ(r.times.size(), path.size());
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    EXPECT_GT(r.times[k], r.times[k - 1]);
+    for (int i = 0; i < 2; ++i) EXPECT_LT(residual(s, i, r.configurations[k][static_cast<std::size_t>(i)], path[k]), 1e-3);
+  }
+  // 0.8 m at the 1 m/s base limit takes at least 0.8 s.
+  EXPECT_GE(r.times.back(), 0.8 - 1e-9);
+}
+
+TEST(ResolverParams, ValidationNamesTheField) {
+  ResolverParams p;
+  p.velocityScale = 0.0;
+  EXPECT_EQ(p.validate(), "resolver.velocity_scale must be > 0");
+  p = ResolverParams{};
+  p.tracking.maxJointStep = -1.0;
+  EXPECT_EQ(p.validate(), "tracking.max_joint_step must be > 0");
+}
+
+}  // namespace
+}  // namespace m3plan::redundancy
