@@ -3,6 +3,8 @@
 //   m3plan-scene render <scene.yaml> <out.png> top-view picture
 //   m3plan-scene solve-start <scene.yaml>      suggest start configurations (YAML) that close the
 //                                              chain: each base behind its grasp, arm by IK
+//   m3plan-scene plan <scene.yaml> [--png out.png] [--planner P] [--framework F] [--time s]
+//                                              plan in process, print a summary, draw the path
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -14,6 +16,8 @@
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/kinematics/inverse_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
+#include "m3plan/planning/builtin_samplers.hpp"
+#include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/render/top_view.hpp"
 #include "m3plan/world/problem.hpp"
 
@@ -100,6 +104,56 @@ int solveStart(const std::string& path) {
   return report.valid() ? 0 : 1;
 }
 
+struct PlanOptions {
+  std::string png;
+  std::string planner = "RRTConnect";
+  std::string framework = "schf";
+  double time = 30.0;
+  std::uint64_t seed = 1;
+  int threads = 0;
+};
+
+int planScene(const std::string& path, const PlanOptions& o) {
+  auto problem = std::make_shared<const world::Problem>(world::loadProblem(path));
+  const planning::ObjectMotionPlanner planner(planning::PlanningScene::create(problem),
+                                              planning::makeBuiltinSampler(o.framework));
+  planning::PlanParams params;
+  params.planner = o.planner;
+  params.timeLimit = o.time;
+  params.seed = o.seed;
+  params.threads = o.threads;
+  const auto r = planner.plan(params);
+  const auto& t = r.timing;
+  std::printf("scene %s: %d robots, framework %s, planner %s, %d threads\n", problem->name.c_str(),
+              problem->team->size(), r.framework.c_str(), r.planner.c_str(), r.threads);
+  std::printf("status %s: %s\n", planning::toString(r.status), r.message.c_str());
+  std::printf("time %.3f s (centralized %.3f, simplification %.3f, decentralized %.3f, validation %.3f; CPU-seconds "
+              "over all threads)\n",
+              t.totalSeconds, t.centralizedSeconds, t.simplificationSeconds, t.decentralizedSeconds, t.validationSeconds);
+  std::printf("work: %ld validity checks, %ld edges, %ld ASR samples, %ld IK calls, %d object paths\n", t.validityChecks,
+              t.motionChecks, t.asrSamples, t.ikCalls, t.objectPathsFound);
+  if (r.solved()) {
+    const auto& v = r.validation;
+    std::printf("path: %zu waypoints, %.2f m and %.2f rad of object motion, %.1f s to execute, min f_RC %.3f\n",
+                r.objectPath.size(), r.pathLength, r.pathRotation, r.times.back(), r.minMetric);
+    std::printf("validation: %s; closed-chain residual %.2e m / %.2e rad, min base clearance %.3f m, max joint step "
+                "%.3f rad, max base step %.3f m, %d limit violations, %d collisions\n",
+                v.valid ? "passed" : v.firstFailure.c_str(), v.maxPositionResidual, v.maxOrientationResidual,
+                v.minBaseClearance, v.maxJointStep, v.maxBaseStep, v.limitViolations, v.collisions);
+  }
+  if (!o.png.empty()) {
+    std::vector<render::TeamSnapshot> snapshots;
+    for (std::size_t k = 0; k < r.objectPath.size(); ++k) {
+      render::TeamSnapshot snap{r.objectPath[k], {}};
+      for (const auto& traj : r.trajectories) snap.configurations.push_back(traj.positions[k]);
+      snapshots.push_back(std::move(snap));
+    }
+    render::renderTopView(*problem, snapshots).writePng(o.png);
+    std::printf("picture: %s\n", o.png.c_str());
+  }
+  return r.solved() ? 0 : 3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -113,11 +167,21 @@ int main(int argc, char** argv) {
   renderCmd->add_option("out", out, "PNG file")->required();
   auto* solveCmd = app.add_subcommand("solve-start", "print start configurations that close the chain");
   solveCmd->add_option("scene", scene, "problem YAML")->required();
+  PlanOptions planOptions;
+  auto* planCmd = app.add_subcommand("plan", "plan the scene in process and report");
+  planCmd->add_option("scene", scene, "problem YAML")->required();
+  planCmd->add_option("--png", planOptions.png, "write a top view with the planned path");
+  planCmd->add_option("--planner", planOptions.planner, "OMPL planner name");
+  planCmd->add_option("--framework", planOptions.framework, "schf, decoupled or centralized");
+  planCmd->add_option("--time", planOptions.time, "time limit [s]");
+  planCmd->add_option("--seed", planOptions.seed, "seed");
+  planCmd->add_option("--threads", planOptions.threads, "racing planner instances (0 = all cores)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*checkCmd) return checkScene(scene);
     if (*renderCmd) return renderScene(scene, out);
     if (*solveCmd) return solveStart(scene);
+    if (*planCmd) return planScene(scene, planOptions);
   } catch (const std::exception& e) {
     std::cerr << "m3plan-scene: " << e.what() << '\n';
     return 1;

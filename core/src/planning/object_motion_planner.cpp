@@ -460,7 +460,15 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     }
     const std::vector<Pose> dense = densify(path, teamRadius(problem), params.edgeResolution);
     t0 = Clock::now();
-    const auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, params.resolver, &stop);
+    auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, params.resolver, &stop);
+    if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {
+      // The optimised configurations can drift where the next waypoint is out of reach; plain
+      // tracking is what the edge checks verified, so try it before planning again.
+      redundancy::ResolverParams tracking = params.resolver;
+      tracking.maxEvaluations = 0;
+      auto tracked = redundancy::resolvePath(scene, dense, problem.startConfigurations, tracking, &stop);
+      if (tracked.ok) resolution = std::move(tracked);
+    }
     c.decentralized += seconds(Clock::now() - t0);
     c.resolverEvaluations += resolution.evaluations;
     if (!resolution.ok) {
