@@ -551,8 +551,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
     if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
       return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
     }
-    PlanParams goalParams = params;
-    PlannerInstance probe(scene_, *sampler_, goalParams, params.seed);
+    PlannerInstance probe(scene_, *sampler_, params, params.seed);
     auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
     ob::ScopedState<> goal(space);
     detail::poseToState(problem.goalObjectPose, goal.get());
