@@ -8,6 +8,7 @@
 #include <octomap/OcTree.h>
 
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "common/test_scenes.hpp"
@@ -205,13 +206,13 @@ TEST(Concurrency, EightThreadsAgreeWithSerial) {
     out.clear();
     for (const auto& s : samples) {
       const auto report = checkCompositeState(checker, s.object, s.q, 0.005, nullptr, ws);
-      std::string line = report.summary();
+      std::ostringstream line;
+      line << report.summary();
       for (int i = 0; i < team.size(); ++i) {
-        line += " " + std::to_string(checker.baseClearance(i, s.q[static_cast<std::size_t>(i)][0],
-                                                           s.q[static_cast<std::size_t>(i)][1],
-                                                           s.q[static_cast<std::size_t>(i)][2]));
+        const auto& q = s.q[static_cast<std::size_t>(i)];
+        line << ' ' << checker.baseClearance(i, q[0], q[1], q[2]);
       }
-      out.push_back(line);
+      out.push_back(line.str());
     }
   };
   std::vector<std::string> serial;
