@@ -91,7 +91,16 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
   objective.bestMetric = planning::safeMetric(scene, robot, tracked.q, objectPose, kws);
   objective.bestValue = objective.bestMetric.ok ? objective.bestMetric.value : -1.0;
 
-  if (params.maxEvaluations > 0) {
+  // Optimise only when tracking lost ground: if the tracked configuration scores at least what
+  // the robot had at the previous waypoint, the optimum has not moved away (paper, Sec. III-C:
+  // a configuration is improved when its metric becomes small).
+  bool degraded = true;
+  if (params.optimizeOnlyWhenDegraded && objective.bestMetric.ok) {
+    kinematics::computeFrames(model, previous, kws);
+    const MetricValue before = planning::safeMetric(scene, robot, previous, previousObjectPose, kws);
+    degraded = !before.ok || objective.bestValue < before.value;
+  }
+  if (params.maxEvaluations > 0 && degraded) {
     // Box: the base may move at most one step from where it was at the previous waypoint.
     const double s = params.tracking.maxBaseStep, r = params.tracking.maxJointStep;
     nlopt::opt opt(nlopt::LN_NELDERMEAD, 3);

@@ -55,7 +55,8 @@ TEST(RedundancyResolution, NeverWorseThanTrackingAndKeepsTheChainClosed) {
   to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
   ResolverParams plain;
   plain.maxEvaluations = 0;  // tracking only
-  const ResolverParams optimised;
+  ResolverParams optimised;
+  optimised.optimizeOnlyWhenDegraded = false;  // Nelder–Mead at every call
   for (int i = 0; i < s.problem->team->size(); ++i) {
     const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
     const auto base = resolveRedundancy(s, i, q0, from, to, plain, ws);
@@ -66,6 +67,35 @@ TEST(RedundancyResolution, NeverWorseThanTrackingAndKeepsTheChainClosed) {
     EXPECT_LT(residual(s, i, best.q, to), 1e-3);
     EXPECT_TRUE(withinStepLimits(q0, best.q, optimised.tracking));
   }
+}
+
+TEST(RedundancyResolution, OptimisesOnlyWhenTrackingLosesGround) {
+  const auto& s = test::shippedPlanningScene("c");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  Pose to = from;
+  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  const ResolverParams params;  // default: optimise when degraded
+  int optimised = 0, skipped = 0;
+  for (int i = 0; i < s.problem->team->size(); ++i) {
+    const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+    kinematics::KinematicsWorkspace kws(*s.problem->team->members[static_cast<std::size_t>(i)].robot);
+    kinematics::computeFrames(*s.problem->team->members[static_cast<std::size_t>(i)].robot, q0, kws);
+    const double before = s.metric->evaluate({i, q0, kws, from}).value;
+    ResolverParams trackingOnly = params;
+    trackingOnly.maxEvaluations = 0;
+    const double tracked = resolveRedundancy(s, i, q0, from, to, trackingOnly, ws).metric.value;
+    const auto r = resolveRedundancy(s, i, q0, from, to, params, ws);
+    ASSERT_TRUE(r.ok);
+    if (tracked < before) {
+      EXPECT_GT(r.evaluations, 0) << "robot " << i;
+      ++optimised;
+    } else {
+      EXPECT_EQ(r.evaluations, 0) << "robot " << i;
+      ++skipped;
+    }
+  }
+  EXPECT_EQ(optimised + skipped, s.problem->team->size());
 }
 
 TEST(RedundancyResolution, PathIsResolvedAndTimeParameterised) {

@@ -23,6 +23,9 @@ struct ResolverParams {
   double timeBudget = 0.0;
   /// \brief Initial simplex step of the base (x, y [m], yaw [rad]). Default 0.03.
   double initialStep = 0.03;
+  /// \brief Run Nelder–Mead only when plain tracking scores below the previous waypoint's
+  /// f_RC,i (the metric is degrading). Default true; false optimises at every waypoint.
+  bool optimizeOnlyWhenDegraded = true;
   /// \brief Tracking (and step limits) used for every evaluation.
   TrackingParams tracking;
   /// \brief Seconds per waypoint of the time parameterisation are scaled by 1 / velocityScale
