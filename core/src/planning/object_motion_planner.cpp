@@ -151,11 +151,7 @@ class PlannerInstance {
     }
   }
 
-  const PlanningScene& scene() const { return scene_; }
-  const AsrSampler& sampler() const { return sampler_; }
-  const PlanParams& params() const { return params_; }
   Counters& counters() { return counters_; }
-  collision::TeamWorkspace& workspace() { return ws_; }
 
   /// Alg. 1 validChecking: object collision-free and every robot's ASR non-empty (witnesses
   /// cached). Fills `why` on failure when asked.
@@ -192,6 +188,7 @@ class PlannerInstance {
     return true;
   }
 
+  /// Sets (or replaces) the witness of a state: the start's is the problem's start configuration.
   void setWitness(const ob::State* s, std::vector<JointVector> configurations) {
     cache_[keyOf(s)] = std::move(configurations);
   }
@@ -272,7 +269,9 @@ class PlannerInstance {
       if (lastValid) *lastValid = static_cast<double>(steps - 1) / steps;
       return false;
     }
-    setWitness(to, std::move(q));  // the continuous one, for the edges that start here
+    // The far end's witness becomes the configuration followed into it, so that along a tree the
+    // witnesses form one continuous motion from its root.
+    setWitness(to, std::move(q));
     return true;
   }
 
