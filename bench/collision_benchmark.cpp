@@ -33,10 +33,7 @@ Samples draw(const world::Problem& p, int n, std::uint64_t seed) {
     const int r = i % team.size();
     const auto& robot = *team.members[static_cast<std::size_t>(r)].robot;
     JointVector q = robot.neutralConfiguration(x(rng), y(rng), yaw(rng));
-    for (int k = 0; k < robot.armDof(); ++k) {
-      const auto& j = robot.armJoints()[static_cast<std::size_t>(k)];
-      q[kBaseDof + k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
-    }
+    robot.randomizeArm(q, rng);
     s.robots.emplace_back(r, kinematics::computeLinkPoses(robot, q, kws[static_cast<std::size_t>(r)]));
     MinimalPose t;
     for (int k = 0; k < 6; ++k) t[k] = std::uniform_real_distribution<double>(p.objectBounds.lower[k], p.objectBounds.upper[k])(rng);

@@ -44,10 +44,7 @@ nlohmann::json runIkBenchmark(const IkBenchmarkOptions& options) {
   const JointVector seed = model->neutralConfiguration();
   for (int i = 0; i < options.samples; ++i) {
     JointVector q = model->neutralConfiguration();
-    for (int k = 0; k < model->armDof(); ++k) {
-      const auto& j = model->armJoints()[static_cast<std::size_t>(k)];
-      q[kBaseDof + k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
-    }
+    model->randomizeArm(q, rng);
 
     auto t0 = Clock::now();
     for (int b = 0; b < kBatch; ++b) {

@@ -64,6 +64,13 @@ void RobotModel::enforceLimits(JointVector& q) const {
   }
 }
 
+void RobotModel::randomizeArm(JointVector& q, std::mt19937_64& rng) const {
+  for (int k = 0; k < armDof(); ++k) {
+    const auto& joint = parts_.armJoints[static_cast<std::size_t>(k)];
+    q[kBaseDof + k] = std::uniform_real_distribution<double>(joint.lower, joint.upper)(rng);
+  }
+}
+
 JointVector RobotModel::neutralConfiguration(double x, double y, double yaw) const {
   JointVector q(dof());
   q << x, y, yaw, parts_.neutral;

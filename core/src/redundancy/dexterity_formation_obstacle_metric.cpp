@@ -22,10 +22,7 @@ double estimateMaxManipulability(const model::RobotModel& robot, int samples) {
   double best = 0.0;
   JointVector q = robot.neutralConfiguration();
   for (int s = 0; s < samples; ++s) {
-    for (int k = 0; k < robot.armDof(); ++k) {
-      const auto& j = robot.armJoints()[static_cast<std::size_t>(k)];
-      q[kBaseDof + k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
-    }
+    robot.randomizeArm(q, rng);
     best = std::max(best, kinematics::manipulability(robot, q, ws));
   }
   return best;

@@ -21,10 +21,7 @@ inline std::shared_ptr<const model::RobotModel> loadShippedRobot(const std::stri
 inline JointVector randomConfiguration(const model::RobotModel& m, std::mt19937_64& rng, double x = 0.0,
                                        double y = 0.0, double yaw = 0.0) {
   JointVector q = m.neutralConfiguration(x, y, yaw);
-  for (int k = 0; k < m.armDof(); ++k) {
-    const auto& j = m.armJoints()[static_cast<std::size_t>(k)];
-    q[kBaseDof + k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
-  }
+  m.randomizeArm(q, rng);
   return q;
 }
 

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -104,6 +105,9 @@ class RobotModel {
   /// \brief Clamps the arm joints of q into their limits and wraps continuous joints (the base
   /// is left as it is: x, y and yaw are unbounded).
   void enforceLimits(JointVector& q) const;
+  /// \brief Sets the arm joints of q (size dof()) to uniformly random in-limit values drawn from
+  /// `rng`, joint by joint from the root; the base is left as it is.
+  void randomizeArm(JointVector& q, std::mt19937_64& rng) const;
   /// \brief A whole-robot configuration at base pose (x, y, yaw) with the neutral arm.
   JointVector neutralConfiguration(double x = 0.0, double y = 0.0, double yaw = 0.0) const;
 
