@@ -52,6 +52,27 @@ TeamWorkspace::TeamWorkspace(const model::Team& team) {
   for (const auto& m : team.members) robots.emplace_back(*m.robot);
 }
 
+std::optional<std::pair<int, int>> firstRobotPairContact(const SceneCollisionChecker& checker,
+                                                         const std::vector<JointVector>& configurations,
+                                                         TeamWorkspace& ws) {
+  const auto& team = checker.team();
+  const int n = team.size();
+  if (n < 2) return std::nullopt;
+  for (int i = 0; i < n; ++i) {
+    kinematics::computeLinkPoses(*team.members[static_cast<std::size_t>(i)].robot,
+                                 configurations[static_cast<std::size_t>(i)], ws.robots[static_cast<std::size_t>(i)]);
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      if (checker.robotRobotContact(i, ws.robots[static_cast<std::size_t>(i)].linkPoses, j,
+                                    ws.robots[static_cast<std::size_t>(j)].linkPoses)) {
+        return std::pair{i, j};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 StateReport checkCompositeState(const SceneCollisionChecker& checker, const Pose& objectPose,
                                 const std::vector<JointVector>& configurations, double tolerance,
                                 const world::PoseBounds* bounds, TeamWorkspace& ws) {

@@ -69,8 +69,8 @@ void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrPar
   bool more = true;
   if (params.nominalFirst && problem.team->size() > 0) {
     // The formation the team started in, carried to this grasp (the likeliest good placement).
-    const Eigen::Vector3d startOffset = redundancy::NominalFormation::relativeBase(
-        problem.team->graspInWorld(query.robot, problem.startObjectPose), startQ[0], startQ[1], startQ[2]);
+    const Eigen::Vector3d startOffset =
+        redundancy::NominalFormation::offsetOf(*problem.team, query.robot, problem.startObjectPose, startQ);
     more = consider(redundancy::NominalFormation::absoluteBase(query.grasp, startOffset), startArm);
   }
   const MobileBaseRegion region(robot, query.grasp, params);

@@ -142,14 +142,10 @@ class PlannerInstance {
  public:
   PlannerInstance(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, std::uint64_t seed)
       : scene_(scene), sampler_(sampler), params_(params), seed_(seed), ws_(*scene.problem->team),
-        radius_(teamRadius(*scene.problem)) {
-    const auto& team = *scene.problem->team;
-    for (int i = 0; i < team.size(); ++i) {
-      const JointVector& q = scene.problem->startConfigurations[static_cast<std::size_t>(i)];
-      nominal_.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, scene.problem->startObjectPose), q[0],
-                                                                    q[1], q[2]));
-    }
-  }
+        radius_(teamRadius(*scene.problem)),
+        nominal_(redundancy::NominalFormation::fromConfiguration(*scene.problem->team, scene.problem->startObjectPose,
+                                                                 scene.problem->startConfigurations)
+                     .offsets) {}
 
   Counters& counters() { return counters_; }
 
@@ -250,7 +246,7 @@ class PlannerInstance {
         }
         q[static_cast<std::size_t>(i)] = r.q;
       }
-      if (robotsCollide(q)) {
+      if (collision::firstRobotPairContact(*scene_.checker, q, ws_)) {
         if (lastValid) *lastValid = static_cast<double>(k - 1) / steps;
         return false;
       }
@@ -273,25 +269,6 @@ class PlannerInstance {
     // witnesses form one continuous motion from its root.
     setWitness(to, std::move(q));
     return true;
-  }
-
-  bool robotsCollide(const std::vector<JointVector>& q) {
-    const auto& team = *scene_.problem->team;
-    const int n = team.size();
-    if (n < 2) return false;
-    for (int i = 0; i < n; ++i) {
-      kinematics::computeLinkPoses(*team.members[static_cast<std::size_t>(i)].robot, q[static_cast<std::size_t>(i)],
-                                   ws_.robots[static_cast<std::size_t>(i)]);
-    }
-    for (int i = 0; i < n; ++i) {
-      for (int j = i + 1; j < n; ++j) {
-        if (scene_.checker->robotRobotContact(i, ws_.robots[static_cast<std::size_t>(i)].linkPoses, j,
-                                              ws_.robots[static_cast<std::size_t>(j)].linkPoses)) {
-          return true;
-        }
-      }
-    }
-    return false;
   }
 
   void attach(const ob::SpaceInformationPtr& si) { si_ = si; }

@@ -29,13 +29,15 @@ Eigen::Vector3d NominalFormation::absoluteBase(const Pose& grasp, const Eigen::V
   return {g.x() + c * offset.x() - s * offset.y(), g.y() + s * offset.x() + c * offset.y(), wrap(g.z() + offset.z())};
 }
 
+Eigen::Vector3d NominalFormation::offsetOf(const model::Team& team, int robot, const Pose& objectPose,
+                                           const JointVector& q) {
+  return relativeBase(team.graspInWorld(robot, objectPose), q[0], q[1], q[2]);
+}
+
 NominalFormation NominalFormation::fromConfiguration(const model::Team& team, const Pose& objectPose,
                                                      const std::vector<JointVector>& configurations) {
   NominalFormation f;
-  for (int i = 0; i < team.size(); ++i) {
-    const JointVector& q = configurations[static_cast<std::size_t>(i)];
-    f.offsets.push_back(relativeBase(team.graspInWorld(i, objectPose), q[0], q[1], q[2]));
-  }
+  for (int i = 0; i < team.size(); ++i) f.offsets.push_back(offsetOf(team, i, objectPose, configurations[static_cast<std::size_t>(i)]));
   return f;
 }
 

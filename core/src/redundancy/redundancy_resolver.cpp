@@ -24,8 +24,7 @@ namespace {
 /// The robot's place in the team's formation (from the problem's start).
 Eigen::Vector3d nominalOffset(const planning::PlanningScene& scene, int robot) {
   const auto& p = *scene.problem;
-  const JointVector& q = p.startConfigurations[static_cast<std::size_t>(robot)];
-  return NominalFormation::relativeBase(p.team->graspInWorld(robot, p.startObjectPose), q[0], q[1], q[2]);
+  return NominalFormation::offsetOf(*p.team, robot, p.startObjectPose, p.startConfigurations[static_cast<std::size_t>(robot)]);
 }
 
 struct Objective {
@@ -193,19 +192,10 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
       metrics[static_cast<std::size_t>(i)] = r.metric;
     }
     // Robots were optimised independently (Eq. (13) per robot): check them against each other.
-    for (int i = 0; i < n; ++i) {
-      const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
-      kinematics::computeLinkPoses(model, resolved[static_cast<std::size_t>(i)], ws.robots[static_cast<std::size_t>(i)]);
-    }
-    for (int i = 0; i < n; ++i) {
-      for (int j = i + 1; j < n; ++j) {
-        if (scene.checker->robotRobotContact(i, ws.robots[static_cast<std::size_t>(i)].linkPoses, j,
-                                             ws.robots[static_cast<std::size_t>(j)].linkPoses)) {
-          out.failure = "robots '" + team.members[static_cast<std::size_t>(i)].name + "' and '" +
-                        team.members[static_cast<std::size_t>(j)].name + "' collide at waypoint " + std::to_string(k);
-          return out;
-        }
-      }
+    if (const auto pair = collision::firstRobotPairContact(*scene.checker, resolved, ws)) {
+      out.failure = "robots '" + team.members[static_cast<std::size_t>(pair->first)].name + "' and '" +
+                    team.members[static_cast<std::size_t>(pair->second)].name + "' collide at waypoint " + std::to_string(k);
+      return out;
     }
     out.configurations.push_back(std::move(resolved));
     out.metrics.push_back(std::move(metrics));

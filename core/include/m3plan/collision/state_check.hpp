@@ -3,7 +3,9 @@
 /// \brief Full check of a composite configuration c = (q_1 … q_n, t_obj) (paper, Table II): the
 /// closed chain (Eq. (5)), joint limits, workspace, and every collision pair.
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "m3plan/collision/scene_collision_checker.hpp"
@@ -56,6 +58,12 @@ struct TeamWorkspace {
   explicit TeamWorkspace(const model::Team& team);
   std::vector<kinematics::KinematicsWorkspace> robots;
 };
+
+/// \brief The first pair (i, j), i < j, of robots in contact when every robot i stands at
+/// configurations[i] (link poses are left in ws); nothing when no two robots touch.
+std::optional<std::pair<int, int>> firstRobotPairContact(const SceneCollisionChecker& checker,
+                                                         const std::vector<JointVector>& configurations,
+                                                         TeamWorkspace& ws);
 
 /// \brief Checks c = (configurations, objectPose) completely and reports every issue found
 /// (not just the first). `closedChainTolerance` applies to position [m] and orientation [rad];

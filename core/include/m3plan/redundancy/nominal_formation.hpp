@@ -16,6 +16,8 @@ struct NominalFormation {
   /// \brief Base offset (forward, left, yaw) of robot i in its grasp ground frame [m, m, rad].
   std::vector<Eigen::Vector3d> offsets;
 
+  /// \brief Robot i's offset when it stands at q while the object is at `objectPose`.
+  static Eigen::Vector3d offsetOf(const model::Team& team, int robot, const Pose& objectPose, const JointVector& q);
   /// \brief The formation of a start configuration.
   static NominalFormation fromConfiguration(const model::Team& team, const Pose& objectPose,
                                             const std::vector<JointVector>& configurations);
