@@ -13,7 +13,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(M3planBuildOptions)
+include(M3planPlugin)
+# Where the built-in plugins go, relative to the library directory (builtinPluginDirectory()).
+set(M3PLAN_PLUGIN_SUBDIR m3plan/plugins)
+set(M3PLAN_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/${M3PLAN_PLUGIN_SUBDIR})
+set(M3PLAN_BUILD_PLUGINDIR ${PROJECT_BINARY_DIR}/lib/${M3PLAN_PLUGIN_SUBDIR})
+# Executables find libm3plan_core when installed as well as in the build tree.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -31,6 +39,18 @@ target_include_directories(m3plan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(m3plan_ompl INTERFACE ${OMPL_LIBRARIES})
 
 add_subdirectory(core)
+add_subdirectory(plugins)
+
+# find_package(m3plan) for out-of-tree plugins (plugins/template, docs/plugins.md).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/m3planConfig.cmake.in ${PROJECT_BINARY_DIR}/m3planConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/m3plan
+  PATH_VARS M3PLAN_INSTALL_PLUGINDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/m3planConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(EXPORT m3planTargets NAMESPACE m3plan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/m3plan)
+install(FILES ${PROJECT_BINARY_DIR}/m3planConfig.cmake ${PROJECT_BINARY_DIR}/m3planConfigVersion.cmake
+              cmake/M3planPlugin.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/m3plan)
 
 if(M3PLAN_BUILD_BENCH OR M3PLAN_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)

@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
   planCommand->add_option("--scene", plan.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
   planCommand->add_option("--framework", plan.framework, "schf, decoupled or centralized")
       ->check(CLI::IsMember({"schf", "semi_coupled", "decoupled", "centralized"}));
+  planCommand->add_option("--sampler", plan.sampler, "sampler (fCC) plugin by name (default: the framework's)");
+  planCommand->add_option("--sampler-config", plan.samplerConfig, "sampler parameters, YAML/JSON text");
+  planCommand->add_option("--metric", plan.metric, "metric (fRC) plugin by name");
+  planCommand->add_option("--metric-config", plan.metricConfig, "metric parameters, YAML/JSON text");
+  planCommand->add_option("--plugin-path", plan.pluginDirs, "extra plugin directory (repeatable)");
   planCommand->add_option("--planner", plan.planner, "OMPL planner name");
   planCommand->add_option("--runs", plan.runs, "number of runs")->check(CLI::PositiveNumber);
   planCommand->add_option("--time", plan.timeLimit, "time limit per run [s]")->check(CLI::PositiveNumber);

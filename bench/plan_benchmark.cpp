@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 
-#include "m3plan/planning/builtin_samplers.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
+#include "m3plan/plugin_host/planning_setup.hpp"
 #include "timing_statistics.hpp"
 
 namespace m3plan::bench {
@@ -12,10 +13,21 @@ namespace m3plan::bench {
 nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   auto problem = std::make_shared<const world::Problem>(world::loadProblem(options.scenePath));
-  planning::AsrParams asr;
-  asr.threshold = options.threshold;
-  const planning::ObjectMotionPlanner planner(planning::PlanningScene::create(problem),
-                                              planning::makeBuiltinSampler(options.framework, asr));
+  std::vector<std::filesystem::path> dirs(options.pluginDirs.begin(), options.pluginDirs.end());
+  const auto registry = plugin_host::PluginRegistry::load(plugin_host::pluginSearchPath(dirs), [](const std::string& line) {
+    if (line.starts_with("plugin rejected") || line.find("does not exist") != std::string::npos) {
+      std::cerr << line << "\n";
+    }
+  });
+  const std::string samplerName = options.sampler.empty() ? plugin_host::frameworkSampler(options.framework)
+                                                          : options.sampler;
+  std::string samplerConfig = options.samplerConfig;
+  if (options.threshold >= 0.0) {
+    samplerConfig = "threshold: " + std::to_string(options.threshold) + "\n" + samplerConfig;
+  }
+  const planning::ObjectMotionPlanner planner(
+      plugin_host::createPlanningScene(registry, problem, {options.metric, options.metricConfig}),
+      registry.createSampler(samplerName, samplerConfig));
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json runs = nlohmann::json::array();
@@ -64,7 +76,10 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
             {"planner", options.planner},
             {"threads", options.threads},
             {"time_limit_s", options.timeLimit},
-            {"threshold", options.threshold},
+            {"sampler", samplerName},
+            {"sampler_config", samplerConfig},
+            {"metric", options.metric},
+            {"metric_config", options.metricConfig},
             {"runs", options.runs},
             {"success", successes},
             {"median_time_s", all.median},

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,12 +14,17 @@ namespace m3plan::bench {
 struct PlanBenchmarkOptions {
   std::string scenePath;
   std::string framework = "schf";   ///< schf (semi_coupled), decoupled, centralized
+  std::string sampler;              ///< sampler plugin; empty = the framework's
+  std::string samplerConfig;        ///< its parameters (YAML/JSON text)
+  std::string metric = "dexterity_formation_obstacle";  ///< metric plugin
+  std::string metricConfig;         ///< its parameters
+  std::vector<std::string> pluginDirs;  ///< extra plugin directories (after the built-ins)
   std::string planner = "RRTConnect";
   int runs = 10;
   double timeLimit = 30.0;          ///< per run [s]
   std::uint64_t seed = 1;           ///< run k uses seed + k
   int threads = 0;                  ///< 0 = all hardware threads
-  double threshold = 0.4;           ///< thres of Eq. (15)
+  double threshold = -1.0;          ///< thres of Eq. (15) added to the sampler's parameters; < 0: none
 };
 
 /// \brief Runs the benchmark: `runs` (per run: success (validated), time_s, path_length, min_frc,

@@ -1,6 +1,8 @@
 # libm3plan_core: the planning library. One source folder per module, headers under
-# include/m3plan/<module>/. Nothing here knows about gRPC or plugins.
-add_library(m3plan_core
+# include/m3plan/<module>/. Nothing here knows about gRPC. Shared, so that the host and every
+# plugin (plugins/) use one copy of it: one vtable per interface, one implementation per part.
+add_library(m3plan_core SHARED
+  src/config/parameter_map.cpp
   src/math/pose.cpp
   src/model/robot_description.cpp
   src/model/robot_model.cpp
@@ -20,25 +22,45 @@ add_library(m3plan_core
   src/collision/state_check.cpp
   src/render/image.cpp
   src/render/top_view.cpp
+  src/redundancy/redundancy_metric.cpp
+  src/redundancy/metric_factors.cpp
   src/redundancy/nominal_formation.cpp
-  src/redundancy/dexterity_formation_obstacle_metric.cpp
   src/redundancy/grasp_tracking.cpp
   src/redundancy/redundancy_resolver.cpp
   src/planning/planning_scene.cpp
   src/planning/base_candidate.cpp
   src/planning/mobile_base_region.cpp
-  src/planning/asr_samplers.cpp
+  src/planning/asr_search.cpp
   src/planning/path_validation.cpp
   src/planning/plan_types.cpp
   src/planning/ompl_object_space.cpp
   src/planning/object_motion_planner.cpp
-  src/planning/builtin_samplers.cpp
+  src/plugin_host/plugin_registry.cpp
+  src/plugin_host/planning_setup.cpp
 )
+configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/m3plan/version.hpp @ONLY)
 add_library(m3plan::core ALIAS m3plan_core)
 target_include_directories(m3plan_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/plugins/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(m3plan_core
   PUBLIC Eigen3::Eigen
-  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap ZLIB::ZLIB m3plan::ompl NLopt::nlopt)
-set_target_properties(m3plan_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap ZLIB::ZLIB
+          m3plan::ompl NLopt::nlopt ${CMAKE_DL_LIBS})
+# -fno-semantic-interposition: calls inside the library may be inlined as in a static build.
+target_compile_options(m3plan_core PRIVATE -fno-semantic-interposition)
+# The library sits in <build>/lib, the built-in plugins in <build>/lib/m3plan/plugins: the same
+# layout as an install, which is how builtinPluginDirectory() finds them in both.
+set_target_properties(m3plan_core PROPERTIES
+  EXPORT_NAME core
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+install(TARGETS m3plan_core EXPORT m3planTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/generated/m3plan/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/m3plan)

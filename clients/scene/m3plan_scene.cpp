@@ -5,6 +5,8 @@
 //                                              chain: each base behind its grasp, arm by IK
 //   m3plan-scene plan <scene.yaml> [--png out.png] [--planner P] [--framework F] [--time s]
 //                                              plan in process, print a summary, draw the path
+//                     [--sampler S] [--metric M] [--sampler-config Y] [--metric-config Y] [--plugin-path D]
+//   m3plan-scene plugins [--plugin-path D]       list the sampler and metric plugins that load
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -16,7 +18,7 @@
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/kinematics/inverse_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
-#include "m3plan/planning/builtin_samplers.hpp"
+#include "m3plan/plugin_host/planning_setup.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/render/top_view.hpp"
 #include "m3plan/world/problem.hpp"
@@ -104,10 +106,34 @@ int solveStart(const std::string& path) {
   return report.valid() ? 0 : 1;
 }
 
+/// The plugin directories after the built-ins: --plugin-path, then M3PLAN_PLUGIN_PATH.
+plugin_host::PluginRegistry loadPlugins(const std::vector<std::string>& extra, bool verbose) {
+  const std::vector<std::filesystem::path> dirs(extra.begin(), extra.end());
+  return plugin_host::PluginRegistry::load(plugin_host::pluginSearchPath(dirs), [verbose](const std::string& line) {
+    if (verbose || line.starts_with("plugin rejected")) std::cerr << line << '\n';
+  });
+}
+
+int listPlugins(const std::vector<std::string>& extra) {
+  const auto registry = loadPlugins(extra, false);
+  std::printf("%-8s %-30s %-8s %s\n", "kind", "name", "version", "file (build id)");
+  for (const auto& p : registry.plugins()) {
+    std::printf("%-8s %-30s %-8s %s (%s)\n", plugin_host::toString(p.kind), p.name.c_str(), p.version.c_str(),
+                p.file.c_str(), p.buildId.c_str());
+  }
+  for (const auto& r : registry.rejections()) std::printf("rejected %s: %s\n", r.file.c_str(), r.reason.c_str());
+  return registry.rejections().empty() ? 0 : 4;
+}
+
 struct PlanOptions {
   std::string png;
   std::string planner = "RRTConnect";
   std::string framework = "schf";
+  std::string sampler;
+  std::string samplerConfig;
+  std::string metric = plugin_host::kDefaultMetric;
+  std::string metricConfig;
+  std::vector<std::string> pluginDirs;
   double time = 30.0;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -115,8 +141,11 @@ struct PlanOptions {
 
 int planScene(const std::string& path, const PlanOptions& o) {
   auto problem = std::make_shared<const world::Problem>(world::loadProblem(path));
-  const planning::ObjectMotionPlanner planner(planning::PlanningScene::create(problem),
-                                              planning::makeBuiltinSampler(o.framework));
+  const auto registry = loadPlugins(o.pluginDirs, false);
+  const planning::ObjectMotionPlanner planner(
+      plugin_host::createPlanningScene(registry, problem, {o.metric, o.metricConfig}),
+      registry.createSampler(o.sampler.empty() ? plugin_host::frameworkSampler(o.framework) : o.sampler,
+                             o.samplerConfig));
   planning::PlanParams params;
   params.planner = o.planner;
   params.timeLimit = o.time;
@@ -124,8 +153,8 @@ int planScene(const std::string& path, const PlanOptions& o) {
   params.threads = o.threads;
   const auto r = planner.plan(params);
   const auto& t = r.timing;
-  std::printf("scene %s: %d robots, framework %s, planner %s, %d threads\n", problem->name.c_str(),
-              problem->team->size(), r.framework.c_str(), r.planner.c_str(), r.threads);
+  std::printf("scene %s: %d robots, sampler %s, metric %s, planner %s, %d threads\n", problem->name.c_str(),
+              problem->team->size(), r.framework.c_str(), o.metric.c_str(), r.planner.c_str(), r.threads);
   std::printf("status %s: %s\n", planning::toString(r.status), r.message.c_str());
   std::printf("time %.3f s (centralized %.3f, simplification %.3f, decentralized %.3f, validation %.3f; CPU-seconds "
               "over all threads)\n",
@@ -173,6 +202,14 @@ int main(int argc, char** argv) {
   planCmd->add_option("--png", planOptions.png, "write a top view with the planned path");
   planCmd->add_option("--planner", planOptions.planner, "OMPL planner name");
   planCmd->add_option("--framework", planOptions.framework, "schf, decoupled or centralized");
+  planCmd->add_option("--sampler", planOptions.sampler, "sampler (fCC) plugin (default: the framework's)");
+  planCmd->add_option("--sampler-config", planOptions.samplerConfig, "sampler parameters, YAML/JSON text");
+  planCmd->add_option("--metric", planOptions.metric, "metric (fRC) plugin");
+  planCmd->add_option("--metric-config", planOptions.metricConfig, "metric parameters, YAML/JSON text");
+  planCmd->add_option("--plugin-path", planOptions.pluginDirs, "extra plugin directory (repeatable)");
+  std::vector<std::string> listDirs;
+  auto* pluginsCmd = app.add_subcommand("plugins", "list the plugins that load (and those refused)");
+  pluginsCmd->add_option("--plugin-path", listDirs, "extra plugin directory (repeatable)");
   planCmd->add_option("--time", planOptions.time, "time limit [s]");
   planCmd->add_option("--seed", planOptions.seed, "seed");
   planCmd->add_option("--threads", planOptions.threads, "racing planner instances (0 = all cores)");
@@ -182,6 +219,7 @@ int main(int argc, char** argv) {
     if (*renderCmd) return renderScene(scene, out);
     if (*solveCmd) return solveStart(scene);
     if (*planCmd) return planScene(scene, planOptions);
+    if (*pluginsCmd) return listPlugins(listDirs);
   } catch (const std::exception& e) {
     std::cerr << "m3plan-scene: " << e.what() << '\n';
     return 1;

@@ -6,6 +6,7 @@ function(m3plan_unit_test name)
   target_link_libraries(${name} PRIVATE m3plan::core m3plan::build_options GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE M3PLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(${name} m3plan_plugins)  # the planning tests load the built-in plugins
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

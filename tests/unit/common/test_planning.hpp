@@ -6,9 +6,24 @@
 #include <mutex>
 
 #include "common/test_scenes.hpp"
-#include "m3plan/planning/planning_scene.hpp"
+#include "m3plan/planning/asr_search.hpp"
+#include "m3plan/plugin_host/planning_setup.hpp"
 
 namespace m3plan::test {
+
+/// The built-in plugins of this build (<build>/lib/m3plan/plugins), loaded once.
+inline const plugin_host::PluginRegistry& builtinPlugins() {
+  static const plugin_host::PluginRegistry registry =
+      plugin_host::PluginRegistry::load({plugin_host::builtinPluginDirectory()});
+  return registry;
+}
+
+/// A sampler plugin ("schf" = "semi_coupled") with `params`.
+inline std::shared_ptr<const planning::AsrSampler> makeSampler(const std::string& framework,
+                                                               const planning::AsrParams& params = {}) {
+  const std::string name = plugin_host::frameworkSampler(framework);
+  return builtinPlugins().createSampler(name, name == "decoupled" ? "" : planning::formatAsrParams(params));
+}
 
 inline const planning::PlanningScene& planningScene(const std::filesystem::path& path) {
   static std::mutex mutex;
@@ -17,7 +32,7 @@ inline const planning::PlanningScene& planningScene(const std::filesystem::path&
   auto& slot = cache[path.string()];
   if (!slot) {
     auto problem = std::make_shared<const world::Problem>(world::loadProblem(path));
-    slot = std::make_unique<planning::PlanningScene>(planning::PlanningScene::create(problem));
+    slot = std::make_unique<planning::PlanningScene>(plugin_host::createPlanningScene(builtinPlugins(), problem));
   }
   return *slot;
 }

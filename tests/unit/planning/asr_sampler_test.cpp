@@ -5,7 +5,6 @@
 
 #include "common/test_planning.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
-#include "m3plan/planning/builtin_samplers.hpp"
 #include "m3plan/planning/mobile_base_region.hpp"
 #include "m3plan/redundancy/grasp_tracking.hpp"
 
@@ -33,7 +32,7 @@ class AsrTest : public ::testing::Test {
 };
 
 TEST_F(AsrTest, SemiCoupledFindsAWitnessForEveryRobotAtTheStart) {
-  const auto sampler = makeBuiltinSampler("semi_coupled");
+  const auto sampler = test::makeSampler("semi_coupled");
   EXPECT_TRUE(sampler->checksRobots());
   collision::TeamWorkspace ws(*scene.problem->team);
   for (int i = 0; i < scene.problem->team->size(); ++i) {
@@ -46,7 +45,7 @@ TEST_F(AsrTest, WitnessesAwayFromTheNominalPlacementAreValidToo) {
   AsrParams p;
   p.nominalFirst = false;  // only the random samples of the base region
   p.threshold = 0.2;
-  const auto sampler = makeBuiltinSampler("semi_coupled", p);
+  const auto sampler = test::makeSampler("semi_coupled", p);
   collision::TeamWorkspace ws(*scene.problem->team);
   Pose moved = scene.problem->startObjectPose;
   moved.translation() += Eigen::Vector3d(1.0, 0.5, 0.1);
@@ -61,7 +60,7 @@ TEST_F(AsrTest, ThresholdOneEmptiesTheRegion) {
   AsrParams p;
   p.threshold = 1.0;
   collision::TeamWorkspace ws(*scene.problem->team);
-  const auto r = makeBuiltinSampler("semi_coupled", p)->sample(scene, queryFor(0, scene.problem->startObjectPose), ws);
+  const auto r = test::makeSampler("semi_coupled", p)->sample(scene, queryFor(0, scene.problem->startObjectPose), ws);
   EXPECT_FALSE(r.nonEmpty);
   EXPECT_EQ(r.samples, p.maxSamples);
   EXPECT_FALSE(r.reason.empty());
@@ -71,13 +70,13 @@ TEST_F(AsrTest, ObjectInsideAWallHasNoWitness) {
   Pose inWall = scene.problem->startObjectPose;
   inWall.translation().head<2>() << 7.0, 3.0;  // scene (c)'s first wall
   collision::TeamWorkspace ws(*scene.problem->team);
-  EXPECT_FALSE(makeBuiltinSampler("semi_coupled")->sample(scene, queryFor(0, inWall), ws).nonEmpty);
+  EXPECT_FALSE(test::makeSampler("semi_coupled")->sample(scene, queryFor(0, inWall), ws).nonEmpty);
 }
 
 TEST_F(AsrTest, CentralizedKeepsTheBestWitness) {
   collision::TeamWorkspace ws(*scene.problem->team);
-  const auto semi = makeBuiltinSampler("semi_coupled")->sample(scene, queryFor(1, scene.problem->startObjectPose), ws);
-  const auto best = makeBuiltinSampler("centralized")->sample(scene, queryFor(1, scene.problem->startObjectPose), ws);
+  const auto semi = test::makeSampler("semi_coupled")->sample(scene, queryFor(1, scene.problem->startObjectPose), ws);
+  const auto best = test::makeSampler("centralized")->sample(scene, queryFor(1, scene.problem->startObjectPose), ws);
   expectWitness(best, 1, scene.problem->startObjectPose, 0.4);
   EXPECT_GE(best.metric.value, semi.metric.value);
   EXPECT_EQ(best.samples, AsrParams{}.maxSamples);  // argmax looks at every sample
@@ -85,7 +84,7 @@ TEST_F(AsrTest, CentralizedKeepsTheBestWitness) {
 }
 
 TEST_F(AsrTest, DecoupledChecksNoRobot) {
-  const auto sampler = makeBuiltinSampler("decoupled");
+  const auto sampler = test::makeSampler("decoupled");
   collision::TeamWorkspace ws(*scene.problem->team);
   const auto r = sampler->sample(scene, queryFor(0, scene.problem->startObjectPose), ws);
   EXPECT_FALSE(sampler->checksRobots());
@@ -100,11 +99,11 @@ TEST_F(AsrTest, SameSeedSameWitnessAndLowDiscrepancyWorks) {
   collision::TeamWorkspace ws(*scene.problem->team);
   Pose moved = scene.problem->startObjectPose;
   moved.translation().x() += 0.7;
-  const auto a = makeBuiltinSampler("semi_coupled", p)->sample(scene, queryFor(0, moved, 5), ws);
-  const auto b = makeBuiltinSampler("semi_coupled", p)->sample(scene, queryFor(0, moved, 5), ws);
+  const auto a = test::makeSampler("semi_coupled", p)->sample(scene, queryFor(0, moved, 5), ws);
+  const auto b = test::makeSampler("semi_coupled", p)->sample(scene, queryFor(0, moved, 5), ws);
   EXPECT_EQ(a.witness, b.witness);
   p.lowDiscrepancy = true;
-  expectWitness(makeBuiltinSampler("semi_coupled", p)->sample(scene, queryFor(0, moved, 5), ws), 0, moved, 0.2);
+  expectWitness(test::makeSampler("semi_coupled", p)->sample(scene, queryFor(0, moved, 5), ws), 0, moved, 0.2);
 }
 
 TEST(MobileBaseRegion, SamplesLieInTheAnnulusBehindTheGraspFacingIt) {
@@ -127,8 +126,36 @@ TEST(AsrParams, ValidationNamesTheField) {
   AsrParams p;
   p.maxSamples = 0;
   EXPECT_EQ(p.validate(), "asr.max_samples must be ≥ 1");
-  EXPECT_THROW(makeBuiltinSampler("semi_coupled", p), std::invalid_argument);
-  EXPECT_THROW(makeBuiltinSampler("no_such_sampler"), std::invalid_argument);
+  try {
+    test::makeSampler("semi_coupled", p);
+    FAIL() << "max_samples 0 accepted";
+  } catch (const plugin_host::PluginError& e) {
+    EXPECT_EQ(e.code(), plugin_host::PluginError::Code::FactoryFailed);
+    EXPECT_NE(std::string(e.what()).find("asr.max_samples must be ≥ 1"), std::string::npos) << e.what();
+  }
+  try {
+    test::makeSampler("no_such_sampler");
+    FAIL() << "unknown sampler accepted";
+  } catch (const plugin_host::PluginError& e) {
+    EXPECT_EQ(e.code(), plugin_host::PluginError::Code::UnknownPlugin);
+    EXPECT_NE(std::string(e.what()).find("centralized, decoupled, semi_coupled"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AsrParams, ConfigurationTextRoundTrips) {
+  AsrParams p;
+  p.threshold = 0.123456789;
+  p.maxSamples = 37;
+  p.lowDiscrepancy = true;
+  p.ik.tolerance = 0.002;
+  auto map = config::ParameterMap::parse(formatAsrParams(p), "test");
+  const AsrParams q = readAsrParams(map);
+  EXPECT_NO_THROW(map.rejectUnused());
+  EXPECT_DOUBLE_EQ(q.threshold, p.threshold);
+  EXPECT_EQ(q.maxSamples, 37);
+  EXPECT_TRUE(q.lowDiscrepancy);
+  EXPECT_DOUBLE_EQ(q.ik.tolerance, 0.002);
+  EXPECT_EQ(q.ik.maxAttempts, p.ik.maxAttempts);
 }
 
 }  // namespace

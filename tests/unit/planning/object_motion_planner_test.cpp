@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "common/test_planning.hpp"
-#include "m3plan/planning/builtin_samplers.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
 
 namespace m3plan::planning {
@@ -16,7 +15,7 @@ using ::testing::HasSubstr;
 PlanResult planOn(const PlanningScene& scene, const std::string& framework, PlanParams params, double threshold = 0.4) {
   AsrParams asr;
   asr.threshold = threshold;
-  return ObjectMotionPlanner(scene, makeBuiltinSampler(framework, asr)).plan(params);
+  return ObjectMotionPlanner(scene, test::makeSampler(framework, asr)).plan(params);
 }
 
 class EveryListedPlanner : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
@@ -137,7 +136,7 @@ TEST(Planner, CancelStopsThePlanner) {
   std::atomic<bool> cancel{true};
   PlanParams params;
   params.timeLimit = 60.0;
-  const auto r = ObjectMotionPlanner(scene, makeBuiltinSampler("schf")).plan(params, &cancel);
+  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params, &cancel);
   EXPECT_EQ(r.status, PlanStatus::Cancelled);
   EXPECT_LT(r.timing.totalSeconds, 5.0);
 }

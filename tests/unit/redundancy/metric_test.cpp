@@ -1,12 +1,14 @@
-// The default redundancy metric μ·F·B (Eq. (16)) and the formation it measures against.
+// The default redundancy metric μ·F·B (Eq. (16), the dexterity_formation_obstacle plugin), its
+// factors and the formation it measures against.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "common/test_planning.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
-#include "m3plan/redundancy/dexterity_formation_obstacle_metric.hpp"
+#include "m3plan/redundancy/metric_factors.hpp"
 
 namespace m3plan::redundancy {
 namespace {
@@ -87,17 +89,33 @@ TEST(DefaultMetric, BaseUpperBoundNeverUnderestimates) {
   }
 }
 
-TEST(DefaultMetric, ManipulabilityMaximumIsSharedByIdenticalRobots) {
+TEST(DexterityScale, ManipulabilityMaximumIsSharedByIdenticalRobots) {
   const auto& s = test::shippedPlanningScene("b");
-  const auto& metric = dynamic_cast<const DexterityFormationObstacleMetric&>(*s.metric);
-  EXPECT_GT(metric.maxManipulability(0), 0.0);
-  EXPECT_DOUBLE_EQ(metric.maxManipulability(0), metric.maxManipulability(1));
+  const DexterityScale scale(*s.problem->team, 2000);
+  EXPECT_GT(scale.maxManipulability(0), 0.0);
+  EXPECT_DOUBLE_EQ(scale.maxManipulability(0), scale.maxManipulability(1));
+  EXPECT_DOUBLE_EQ(scale.maxManipulability(0), estimateMaxManipulability(*s.problem->team->members[0].robot, 2000));
 }
 
-TEST(DefaultMetric, InvalidParametersAreRefused) {
-  DexterityFormationObstacleParams p;
-  p.safeClearance = 0.0;
-  EXPECT_EQ(p.validate(), "metric.safe_clearance must be > 0");
+TEST(DefaultMetric, InvalidParametersAreRefusedWithTheKey) {
+  const auto& s = test::shippedPlanningScene("a");
+  const MetricContext context{s.problem, s.checker,
+                              NominalFormation::fromConfiguration(*s.problem->team, s.problem->startObjectPose,
+                                                                  s.problem->startConfigurations)};
+  const auto refusal = [&](const std::string& config) {
+    try {
+      test::builtinPlugins().createMetric("dexterity_formation_obstacle", context, config);
+    } catch (const plugin_host::PluginError& e) {
+      EXPECT_EQ(e.code(), plugin_host::PluginError::Code::FactoryFailed);
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_THAT(refusal("safe_clearance: 0"), ::testing::HasSubstr("safe_clearance: must be > 0"));
+  EXPECT_THAT(refusal("safe_clerance: 0.3"), ::testing::HasSubstr("unknown parameter 'safe_clerance'"));
+  EXPECT_THAT(refusal("formation_yaw_sigma: wide"), ::testing::HasSubstr("expected a finite number, got 'wide'"));
+  EXPECT_THAT(refusal("[1, 2"), ::testing::HasSubstr("invalid configuration"));
+  EXPECT_EQ(refusal("{\"safe_clearance\": 0.3}"), "accepted");  // JSON text works as well
 }
 
 }  // namespace

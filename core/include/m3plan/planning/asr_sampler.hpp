@@ -77,7 +77,7 @@ struct AsrResult {
 /// \brief fCC: decides whether a grasp pose is acceptable for robot i. Immutable, thread-safe.
 class AsrSampler {
  public:
-  virtual ~AsrSampler() = default;
+  virtual ~AsrSampler();
   /// \brief Variant name ("semi_coupled", "decoupled", "centralized").
   virtual std::string name() const = 0;
   /// \brief False for the decoupled framework: no robot is checked, no witness returned.

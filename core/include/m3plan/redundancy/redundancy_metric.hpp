@@ -29,10 +29,11 @@ struct BaseBoundInput {
 };
 
 /// \brief f_RC,i: a normalised score of robot i's configuration (1 = best). Implementations are
-/// immutable after construction and safe to call from many threads at once.
+/// immutable after construction and safe to call from many threads at once. This is the
+/// interface metric plugins implement (docs/plugins.md).
 class RedundancyMetric {
  public:
-  virtual ~RedundancyMetric() = default;
+  virtual ~RedundancyMetric();
   /// \brief Name of the variant (e.g. "dexterity_formation_obstacle").
   virtual std::string name() const = 0;
   /// \brief Evaluates f_RC,i; value and factors in [0, 1].

@@ -1,18 +1,18 @@
-// The robot-checking ASR samplers (Alg. 2): semi-coupled (first witness above thres) and
-// centralized (best witness of all samples). Both walk the same sample sequence: the nominal
-// formation placement first, then maxSample points of the base region.
+// The sampling loop of Alg. 2 shared by the robot-checking fCC variants, and their parameters.
 
+#include "m3plan/planning/asr_search.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <random>
-#include <stdexcept>
+#include <sstream>
 
-#include "m3plan/planning/base_candidate.hpp"
-#include "m3plan/planning/centralized_sampler.hpp"
 #include "m3plan/planning/mobile_base_region.hpp"
-#include "m3plan/planning/semi_coupled_sampler.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
 
 namespace m3plan::planning {
+
+AsrSampler::~AsrSampler() = default;  // out of line: one vtable, in libm3plan_core (see RedundancyMetric)
 
 std::string AsrParams::validate() const {
   if (!(threshold >= 0.0) || !std::isfinite(threshold)) return "asr.threshold must be ≥ 0";
@@ -25,13 +25,10 @@ std::string AsrParams::validate() const {
   return {};
 }
 
-namespace {
-
-/// Walks the samples of one query, calling `visit(candidate)` until it returns false. A base
-/// whose metric bound cannot beat `mustBeat()` is rejected before its IK.
-template <typename Visit, typename Bar>
-void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrParams& params,
-                 collision::TeamWorkspace& ws, AsrResult& result, Visit&& visit, Bar&& mustBeat) {
+AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery& query, const AsrParams& params,
+                                      collision::TeamWorkspace& ws, const AsrCandidateVisitor& visit,
+                                      const AsrBar& bar) {
+  AsrResult result;
   const auto& problem = *scene.problem;
   const auto& robot = *problem.team->members[static_cast<std::size_t>(query.robot)].robot;
   const JointVector& startQ = problem.startConfigurations[static_cast<std::size_t>(query.robot)];
@@ -46,7 +43,7 @@ void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrPar
     } catch (...) {
       bound = 1.0;  // a failing bound only costs the IK it would have saved
     }
-    if (!(bound > mustBeat())) {
+    if (!(bound > bar(result))) {
       ++low;
       return true;
     }
@@ -59,11 +56,11 @@ void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrPar
       case CandidateOutcome::MetricFailure: ++result.metricFailures; return true;
       case CandidateOutcome::Accepted: break;
     }
-    if (!(c.metric.value > mustBeat())) {
+    if (!(c.metric.value > bar(result))) {
       ++low;
       return true;
     }
-    return visit(c);
+    return visit(c, result);
   };
 
   bool more = true;
@@ -90,46 +87,37 @@ void walkSamples(const PlanningScene& scene, const AsrQuery& query, const AsrPar
                     : worst == low           ? "no configuration above the metric threshold"
                                              : "the metric failed on every sample";
   }
-}
-
-}  // namespace
-
-SemiCoupledSampler::SemiCoupledSampler(AsrParams params) : params_(std::move(params)) {
-  if (const auto e = params_.validate(); !e.empty()) throw std::invalid_argument(e);
-}
-
-AsrResult SemiCoupledSampler::sample(const PlanningScene& scene, const AsrQuery& query,
-                                     collision::TeamWorkspace& ws) const {
-  AsrResult result;
-  walkSamples(
-      scene, query, params_, ws, result,
-      [&](const BaseCandidate& c) {
-        result.nonEmpty = true;
-        result.witness = c.q;
-        result.metric = c.metric;
-        return false;  // Alg. 2: the first witness proves the region non-empty
-      },
-      [&] { return params_.threshold; });
   return result;
 }
 
-CentralizedSampler::CentralizedSampler(AsrParams params) : params_(std::move(params)) {
-  if (const auto e = params_.validate(); !e.empty()) throw std::invalid_argument(e);
+
+AsrParams readAsrParams(config::ParameterMap& map) {
+  AsrParams p;
+  p.threshold = map.number("threshold", p.threshold);
+  p.maxSamples = map.integer("max_samples", p.maxSamples);
+  p.minDistance = map.number("min_distance", p.minDistance);
+  p.maxDistance = map.number("max_distance", p.maxDistance);
+  p.bearingRange = map.number("bearing_range", p.bearingRange);
+  p.headingRange = map.number("heading_range", p.headingRange);
+  p.nominalFirst = map.flag("nominal_first", p.nominalFirst);
+  p.lowDiscrepancy = map.flag("low_discrepancy", p.lowDiscrepancy);
+  p.ik.maxAttempts = map.integer("ik_max_attempts", p.ik.maxAttempts);
+  p.ik.maxIterations = map.integer("ik_max_iterations", p.ik.maxIterations);
+  p.ik.tolerance = map.number("ik_tolerance", p.ik.tolerance);
+  if (const auto error = p.validate(); !error.empty()) map.fail(error);
+  return p;
 }
 
-AsrResult CentralizedSampler::sample(const PlanningScene& scene, const AsrQuery& query,
-                                     collision::TeamWorkspace& ws) const {
-  AsrResult result;
-  walkSamples(
-      scene, query, params_, ws, result,
-      [&](const BaseCandidate& c) {
-        result.nonEmpty = true;  // c beat the bar, so it is the best so far
-        result.witness = c.q;
-        result.metric = c.metric;
-        return true;  // argmax: keep looking through every sample
-      },
-      [&] { return result.nonEmpty ? std::max(params_.threshold, result.metric.value) : params_.threshold; });
-  return result;
+std::string formatAsrParams(const AsrParams& p) {
+  std::ostringstream out;
+  out.precision(17);
+  out << std::boolalpha << "threshold: " << p.threshold << "\nmax_samples: " << p.maxSamples
+      << "\nmin_distance: " << p.minDistance << "\nmax_distance: " << p.maxDistance
+      << "\nbearing_range: " << p.bearingRange << "\nheading_range: " << p.headingRange
+      << "\nnominal_first: " << p.nominalFirst << "\nlow_discrepancy: " << p.lowDiscrepancy
+      << "\nik_max_attempts: " << p.ik.maxAttempts << "\nik_max_iterations: " << p.ik.maxIterations
+      << "\nik_tolerance: " << p.ik.tolerance << "\n";
+  return out.str();
 }
 
 }  // namespace m3plan::planning

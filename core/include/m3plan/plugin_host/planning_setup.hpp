@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// \brief Building planning scenes and samplers from plugins chosen by name: the entry points
+/// the bench, the command-line tools and the server share.
+
+#include <memory>
+#include <string>
+
+#include "m3plan/planning/planning_scene.hpp"
+#include "m3plan/plugin_host/plugin_registry.hpp"
+
+namespace m3plan::plugin_host {
+
+/// \brief A plugin chosen by name, with its parameters (YAML or JSON text; empty = defaults).
+struct PluginChoice {
+  std::string name;
+  std::string config;
+};
+
+/// \brief The default metric: μ · F · B (paper, Eq. (16)).
+inline constexpr const char* kDefaultMetric = "dexterity_formation_obstacle";
+/// \brief The default fCC: SCHF's f_RC,i > thres (Alg. 2).
+inline constexpr const char* kDefaultSampler = "semi_coupled";
+
+/// \brief The sampler plugin of a hierarchical framework's name: "schf" → "semi_coupled"; the
+/// others ("semi_coupled", "decoupled", "centralized", or any plugin's name) are themselves.
+std::string frameworkSampler(const std::string& framework);
+
+/// \brief PlanningScene::create with the metric plugin `metric`. Throws PluginError.
+planning::PlanningScene createPlanningScene(const PluginRegistry& registry,
+                                            std::shared_ptr<const world::Problem> problem,
+                                            const PluginChoice& metric = {kDefaultMetric, ""},
+                                            const collision::CollisionParams& collisionParams = {});
+
+}  // namespace m3plan::plugin_host

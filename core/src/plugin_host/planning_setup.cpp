@@ -1,0 +1,19 @@
+#include "m3plan/plugin_host/planning_setup.hpp"
+
+namespace m3plan::plugin_host {
+
+std::string frameworkSampler(const std::string& framework) {
+  return framework == "schf" ? kDefaultSampler : framework;
+}
+
+planning::PlanningScene createPlanningScene(const PluginRegistry& registry,
+                                            std::shared_ptr<const world::Problem> problem,
+                                            const PluginChoice& metric,
+                                            const collision::CollisionParams& collisionParams) {
+  return planning::PlanningScene::create(
+      std::move(problem),
+      [&](const redundancy::MetricContext& context) { return registry.createMetric(metric.name, context, metric.config); },
+      collisionParams);
+}
+
+}  // namespace m3plan::plugin_host
