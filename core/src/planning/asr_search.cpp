@@ -86,6 +86,11 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
                     : worst == collision     ? "every IK solution collides"
                     : worst == low           ? "no configuration above the metric threshold"
                                              : "the metric failed on every sample";
+    // The other rejections too: a failing metric plugin must show even where IK fails more often.
+    std::ostringstream counts;
+    counts << " (" << result.samples << " samples: " << noIk << " without IK, " << collision << " in collision, "
+           << low << " below the threshold, " << result.metricFailures << " metric failures)";
+    result.reason += counts.str();
   }
   return result;
 }

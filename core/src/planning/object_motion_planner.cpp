@@ -532,7 +532,14 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
     ob::ScopedState<> goal(space);
     detail::poseToState(problem.goalObjectPose, goal.get());
     std::string why;
-    if (!probe.validChecking(goal.get(), &why)) return finish(PlanStatus::InvalidGoal, "goal: " + why);
+    if (!probe.validChecking(goal.get(), &why)) {
+      const Counters& c = probe.counters();
+      result.timing.validityChecks = c.validityChecks;
+      result.timing.asrSamples = c.asrSamples;
+      result.timing.ikCalls = c.ikCalls;
+      result.timing.metricFailures = c.metricFailures;
+      return finish(PlanStatus::InvalidGoal, "goal: " + why);
+    }
   }
 
   const auto deadline = startTime + std::chrono::duration<double>(params.timeLimit);

@@ -37,7 +37,10 @@ struct ConformanceFixture {
     static std::map<std::string, std::unique_ptr<ConformanceFixture>> cache;
     std::lock_guard lock(mutex);
     std::string key = p.problemFile.string();
-    for (const auto& d : p.directories) key += "|" + d.string();
+    for (const auto& d : p.directories) {
+      key += '|';
+      key += d.string();
+    }
     auto& slot = cache[key];
     if (!slot) {
       slot = std::make_unique<ConformanceFixture>();

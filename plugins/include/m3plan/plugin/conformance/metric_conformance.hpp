@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <thread>
 
@@ -64,12 +65,12 @@ class MetricConformance : public ::testing::TestWithParam<PluginUnderTest> {
     return metric_->evaluate({s.robot, s.q, ws, s.object});
   }
 
-  static void expectWellFormed(const redundancy::MetricValue& v, const std::string& what) {
-    EXPECT_TRUE(v.ok) << what;
+  static void expectWellFormed(const redundancy::MetricValue& v, const char* what, int robot) {
+    EXPECT_TRUE(v.ok) << what << ", robot " << robot;
     for (const double x : {v.value, v.dexterity, v.formation, v.clearance}) {
-      EXPECT_TRUE(std::isfinite(x)) << what;
-      EXPECT_GE(x, 0.0) << what;
-      EXPECT_LE(x, 1.0) << what;
+      EXPECT_TRUE(std::isfinite(x)) << what << ", robot " << robot;
+      EXPECT_GE(x, 0.0) << what << ", robot " << robot;
+      EXPECT_LE(x, 1.0) << what << ", robot " << robot;
     }
   }
 
@@ -83,7 +84,7 @@ TEST_P(MetricConformance, NameIsThePluginName) { EXPECT_EQ(metric_->name(), GetP
 TEST_P(MetricConformance, ValuesAreInRangeDeterministicAndBelowTheBaseBound) {
   for (const auto& s : randomSamples(300, 11)) {
     const auto a = evaluate(s), b = evaluate(s);
-    expectWellFormed(a, "robot " + std::to_string(s.robot));
+    expectWellFormed(a, "random configuration", s.robot);
     EXPECT_EQ(a.value, b.value);
     EXPECT_EQ(a.dexterity, b.dexterity);
     const double bound = metric_->baseUpperBound({s.robot, s.q.head<3>(), s.object});
@@ -112,7 +113,7 @@ TEST_P(MetricConformance, DegenerateConfigurationsGiveNoNaN) {
     const auto& robot = *team.members[static_cast<std::size_t>(i)].robot;
     JointVector singular = problem_->startConfigurations[static_cast<std::size_t>(i)];
     singular.tail(robot.armDof()).setZero();  // stretched or folded: the Jacobian loses rank
-    expectWellFormed(evaluate({i, singular, problem_->startObjectPose}), "singular arm");
+    expectWellFormed(evaluate({i, singular, problem_->startObjectPose}), "singular arm", i);
     // Base on an obstacle: the first occupied ground cell of the map.
     JointVector onObstacle = problem_->startConfigurations[static_cast<std::size_t>(i)];
     const auto& env = *problem_->environment;
@@ -126,10 +127,10 @@ TEST_P(MetricConformance, DegenerateConfigurationsGiveNoNaN) {
       }
     }
     EXPECT_TRUE(found) << "the conformance scene needs an obstacle on the ground";
-    expectWellFormed(evaluate({i, onObstacle, problem_->startObjectPose}), "base on an obstacle");
+    expectWellFormed(evaluate({i, onObstacle, problem_->startObjectPose}), "base on an obstacle", i);
     JointVector faraway = problem_->startConfigurations[static_cast<std::size_t>(i)];
     faraway.head<2>() << 1.0e4, -1.0e4;
-    expectWellFormed(evaluate({i, faraway, problem_->startObjectPose}), "base outside the map");
+    expectWellFormed(evaluate({i, faraway, problem_->startObjectPose}), "base outside the map", i);
   }
 }
 
