@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   planCommand->add_option("--time", plan.timeLimit, "time limit per run [s]")->check(CLI::PositiveNumber);
   planCommand->add_option("--seed", plan.seed, "seed of the first run (run k: seed + k)");
   planCommand->add_option("--threads", plan.threads, "racing planner instances (0 = all cores)");
+  planCommand->add_option("--range", plan.range, "planner extension range (default: PlanParams')");
   planCommand->add_option("--thres", plan.threshold, "fRC threshold of the ASR (Eq. 15)");
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 

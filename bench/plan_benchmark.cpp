@@ -39,6 +39,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     params.timeLimit = options.timeLimit;
     params.seed = options.seed + static_cast<std::uint64_t>(k);
     params.threads = options.threads;
+    if (options.range > 0.0) params.range = options.range;
     const auto r = planner.plan(params);
     const bool ok = r.solved() && r.validation.valid;
     successes += ok;

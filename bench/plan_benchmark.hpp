@@ -24,6 +24,7 @@ struct PlanBenchmarkOptions {
   double timeLimit = 30.0;          ///< per run [s]
   std::uint64_t seed = 1;           ///< run k uses seed + k
   int threads = 0;                  ///< 0 = all hardware threads
+  double range = 0.0;               ///< planner extension range; 0 = PlanParams' default
   double threshold = -1.0;          ///< thres of Eq. (15) added to the sampler's parameters; < 0: none
 };
 

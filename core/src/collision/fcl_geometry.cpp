@@ -20,6 +20,20 @@ std::shared_ptr<fcl::CollisionGeometry<double>> makeFclShape(const model::Collis
   return nullptr;
 }
 
+void coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius) {
+  const Eigen::Vector3i cells = (extents / cell).array().ceil().max(1.0).cast<int>();
+  const Eigen::Vector3d size = extents.cwiseQuotient(cells.cast<double>());
+  radius = 0.5 * size.norm();
+  centres.clear();
+  for (int i = 0; i < cells.x(); ++i) {
+    for (int j = 0; j < cells.y(); ++j) {
+      for (int k = 0; k < cells.z(); ++k) {
+        centres.push_back(-0.5 * extents + size.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5)));
+      }
+    }
+  }
+}
+
 bool fclIntersect(const fcl::CollisionGeometry<double>& a, const Pose& pose, const fcl::CollisionGeometry<double>& b,
                   const Pose& otherPose) {
   const fcl::CollisionRequest<double> request(1, false);

@@ -28,7 +28,16 @@ struct ShapeGeometry {
   Pose origin = Pose::Identity();          // shape in link frame
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // bounding-sphere centre in link frame
   double radius = 0.0;                     // bounding-sphere radius [m]
+  // Smaller spheres whose union covers the shape (centres in link frame; empty when the shape is
+  // small enough for its bounding sphere): they let the distance field prove a long link free
+  // close to an obstacle, where its one bounding sphere cannot.
+  std::vector<Eigen::Vector3d> coverCentres;
+  double coverRadius = 0.0;
 };
+
+/// Centres (in the box frame, the box centred at the origin) and the common radius of spheres
+/// covering a box of `extents`, cut into cells of at most `cell` per side.
+void coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius);
 
 /// FCL geometry of one robot and the pair lists derived from its model.
 struct RobotCollisionGeometry {

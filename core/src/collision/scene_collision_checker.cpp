@@ -12,6 +12,11 @@ namespace m3plan::collision {
 struct SceneCollisionChecker::ObjectGeometry {
   std::shared_ptr<fcl::CollisionGeometry<double>> box;
   double radius = 0.0;
+  /// Spheres whose union covers the box (centres in the object frame, one radius): a long flat
+  /// object's one bounding sphere reaches far beyond it, these do not, so the distance field
+  /// proves the object free much closer to obstacles.
+  std::vector<Eigen::Vector3d> coverCentres;
+  double coverRadius = 0.0;
 };
 
 namespace {
@@ -27,6 +32,16 @@ bool provenFree(const CollisionWorld& world, const Eigen::Vector3d& centre, doub
   return field.nearest(centre) - fieldMargin(field) > radius;
 }
 
+/// Largest cell of a link's sphere cover [m].
+constexpr double kLinkCoverCell = 0.2;
+
+/// True when the field proves every sphere of the shape's cover free.
+bool coverProvenFree(const CollisionWorld& world, const ShapeGeometry& s, const Pose& linkPose) {
+  if (s.coverCentres.empty() || !world.params().distanceFieldPrefilter) return false;
+  return std::all_of(s.coverCentres.begin(), s.coverCentres.end(),
+                     [&](const Eigen::Vector3d& c) { return provenFree(world, linkPose * c, s.coverRadius); });
+}
+
 std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot) {
   auto g = std::make_unique<RobotCollisionGeometry>();
   const auto& links = robot.links();
@@ -37,6 +52,15 @@ std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotMod
       s.geometry = makeFclShape(shape, s.radius);
       s.origin = shape.origin;
       s.center = shape.origin.translation();
+      // Cover the shape's own bounding box (a cylinder's: 2r x 2r x length) when it is long.
+      const Eigen::Vector3d extents = shape.type == model::CollisionShape::Type::Box ? shape.size
+                                      : shape.type == model::CollisionShape::Type::Cylinder
+                                          ? Eigen::Vector3d(2 * shape.size.x(), 2 * shape.size.x(), shape.size.y())
+                                          : Eigen::Vector3d::Constant(2 * shape.size.x());
+      if (extents.maxCoeff() > kLinkCoverCell) {
+        coverBox(extents, kLinkCoverCell, s.coverCentres, s.coverRadius);
+        for (auto& c : s.coverCentres) c = shape.origin * c;
+      }
       g->shapes.push_back(std::move(s));
     }
   }
@@ -107,18 +131,27 @@ SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorl
   for (const auto& member : team_->members) robots_.push_back(buildRobotGeometry(*member.robot));
   objectGeometry_->box = std::make_shared<fcl::Box<double>>(object_->size.x(), object_->size.y(), object_->size.z());
   objectGeometry_->radius = 0.5 * object_->size.norm();
+  coverBox(object_->size, 0.3, objectGeometry_->coverCentres, objectGeometry_->coverRadius);
 }
 
 SceneCollisionChecker::~SceneCollisionChecker() = default;
 
 bool SceneCollisionChecker::objectCollides(const Pose& objectPose) const {
   if (provenFree(*world_, objectPose.translation(), objectGeometry_->radius)) return false;
+  const auto& cover = objectGeometry_->coverCentres;
+  if (world_->params().distanceFieldPrefilter && cover.size() > 1 &&
+      std::all_of(cover.begin(), cover.end(), [&](const Eigen::Vector3d& c) {
+        return provenFree(*world_, objectPose * c, objectGeometry_->coverRadius);
+      })) {
+    return false;
+  }
   return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());
 }
 
 std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const {
   for (const auto& s : robots_[static_cast<std::size_t>(robot)]->shapes) {
     if (provenFree(*world_, sphereCentre(s, linkPoses), s.radius)) continue;
+    if (coverProvenFree(*world_, s, linkPoses[static_cast<std::size_t>(s.link)])) continue;
     if (fclIntersect(*s.geometry, shapePose(s, linkPoses), *world_->fclOctree().tree, Pose::Identity())) {
       return Contact{s.link, -1};
     }

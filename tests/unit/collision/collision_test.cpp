@@ -185,6 +185,28 @@ TEST(Prefilter, AgreesWithExactReference) {
   EXPECT_LT(colliding, 270);
 }
 
+TEST(Prefilter, RobotLinksAgreeWithThePlainFclCheck) {
+  // The bounding spheres and the smaller sphere covers of long links may only skip FCL calls,
+  // never change an answer: compare with a checker whose prefilter is off, bases near obstacles.
+  auto& w = small();
+  CollisionParams exact;
+  exact.distanceFieldPrefilter = false;
+  const SceneCollisionChecker plain(std::make_shared<const CollisionWorld>(w.env, exact), w.team, w.object);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(3.0, 9.5), y(3.0, 9.5), yaw(-3, 3);
+  int colliding = 0;
+  for (int i = 0; i < 400; ++i) {
+    JointVector q = w.neutral(x(rng), y(rng), yaw(rng));
+    w.team->members[0].robot->randomizeArm(q, rng);
+    const auto poses = w.links(0, q);
+    const bool expected = plain.robotEnvironmentContact(0, poses).has_value();
+    colliding += expected;
+    ASSERT_EQ(w.checker->robotEnvironmentContact(0, poses).has_value(), expected) << q.transpose();
+  }
+  EXPECT_GT(colliding, 40);
+  EXPECT_LT(colliding, 360);
+}
+
 TEST(Concurrency, EightThreadsAgreeWithSerial) {
   const auto& scene = test::shippedScene("c");
   const auto& checker = *scene.checker;
