@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "m3plan/planning/mobile_base_region.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
@@ -13,6 +14,12 @@
 namespace m3plan::planning {
 
 AsrSampler::~AsrSampler() = default;  // out of line: one vtable, in libm3plan_core (see RedundancyMetric)
+
+RobotCheckingSampler::RobotCheckingSampler(AsrParams params) : params_(std::move(params)) {
+  if (const auto error = params_.validate(); !error.empty()) throw std::invalid_argument(error);
+}
+
+RobotCheckingSampler::~RobotCheckingSampler() = default;
 
 std::string AsrParams::validate() const {
   if (!(threshold >= 0.0) || !std::isfinite(threshold)) return "asr.threshold must be ≥ 0";

@@ -10,17 +10,15 @@ namespace {
 
 using namespace m3plan;
 
-class CentralizedSampler final : public planning::AsrSampler {
+class CentralizedSampler final : public planning::RobotCheckingSampler {
  public:
-  explicit CentralizedSampler(planning::AsrParams params) : params_(std::move(params)) {}
+  using RobotCheckingSampler::RobotCheckingSampler;
   std::string name() const override { return "centralized"; }
-  bool checksRobots() const override { return true; }
-  double threshold() const override { return params_.threshold; }
 
   planning::AsrResult sample(const planning::PlanningScene& scene, const planning::AsrQuery& query,
                              collision::TeamWorkspace& ws) const override {
     return planning::searchAllowedSamplingRegion(
-        scene, query, params_, ws,
+        scene, query, params(), ws,
         [](const planning::BaseCandidate& c, planning::AsrResult& result) {
           result.nonEmpty = true;  // c beat the bar, so it is the best so far
           result.witness = c.q;
@@ -30,12 +28,9 @@ class CentralizedSampler final : public planning::AsrSampler {
         // The bar rises to the best value found, so only better candidates reach the visitor
         // (and bases whose upper bound cannot beat it skip their IK).
         [this](const planning::AsrResult& result) {
-          return result.nonEmpty ? std::max(params_.threshold, result.metric.value) : params_.threshold;
+          return result.nonEmpty ? std::max(params().threshold, result.metric.value) : params().threshold;
         });
   }
-
- private:
-  planning::AsrParams params_;
 };
 
 std::unique_ptr<planning::AsrSampler> makeSampler(config::ParameterMap& config) {

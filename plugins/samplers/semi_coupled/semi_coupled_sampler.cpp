@@ -8,28 +8,23 @@ namespace {
 
 using namespace m3plan;
 
-class SemiCoupledSampler final : public planning::AsrSampler {
+class SemiCoupledSampler final : public planning::RobotCheckingSampler {
  public:
-  explicit SemiCoupledSampler(planning::AsrParams params) : params_(std::move(params)) {}
+  using RobotCheckingSampler::RobotCheckingSampler;
   std::string name() const override { return "semi_coupled"; }
-  bool checksRobots() const override { return true; }
-  double threshold() const override { return params_.threshold; }
 
   planning::AsrResult sample(const planning::PlanningScene& scene, const planning::AsrQuery& query,
                              collision::TeamWorkspace& ws) const override {
     return planning::searchAllowedSamplingRegion(
-        scene, query, params_, ws,
+        scene, query, params(), ws,
         [](const planning::BaseCandidate& c, planning::AsrResult& result) {
           result.nonEmpty = true;
           result.witness = c.q;
           result.metric = c.metric;
           return false;  // Alg. 2: the first witness proves the region non-empty
         },
-        [this](const planning::AsrResult&) { return params_.threshold; });
+        [this](const planning::AsrResult&) { return params().threshold; });
   }
-
- private:
-  planning::AsrParams params_;
 };
 
 std::unique_ptr<planning::AsrSampler> makeSampler(config::ParameterMap& config) {

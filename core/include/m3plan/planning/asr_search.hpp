@@ -26,6 +26,21 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
                                       collision::TeamWorkspace& ws, const AsrCandidateVisitor& visit,
                                       const AsrBar& bar);
 
+/// \brief Base of the robot-checking fCC variants: holds the AsrParams; a witness must beat
+/// params().threshold (validated on construction: std::invalid_argument). Subclasses give name() and sample() (usually searchAllowedSamplingRegion
+/// with their own visitor).
+class RobotCheckingSampler : public AsrSampler {
+ public:
+  explicit RobotCheckingSampler(AsrParams params);
+  ~RobotCheckingSampler() override;
+  bool checksRobots() const final { return true; }
+  double threshold() const final { return params_.threshold; }
+  const AsrParams& params() const { return params_; }
+
+ private:
+  AsrParams params_;
+};
+
 /// \brief AsrParams from a configuration: threshold, max_samples, min_distance, max_distance,
 /// bearing_range, heading_range, nominal_first, low_discrepancy, ik_max_attempts,
 /// ik_max_iterations, ik_tolerance; absent keys keep AsrParams' defaults. Validates the result.
