@@ -80,6 +80,11 @@ TEST(PluginLoader, MissingDirectoriesAndEnvironmentPathsAreHandled) {
   ASSERT_EQ(log.size(), 1u);
   EXPECT_THAT(log[0], HasSubstr("/nonexistent/m3plan does not exist"));
 
+  // A directory listed twice is read once (no "duplicate" refusals of its own plugins).
+  const auto twice = PluginRegistry::load({builtinPluginDirectory(), builtinPluginDirectory() / "."});
+  EXPECT_TRUE(twice.rejections().empty());
+  EXPECT_EQ(twice.plugins().size(), 6u);
+
   ::setenv("M3PLAN_PLUGIN_PATH", ("/a/b::" + kFaultyDir.string()).c_str(), 1);
   const auto dirs = pluginSearchPath({"/from/config"});
   ::unsetenv("M3PLAN_PLUGIN_PATH");

@@ -102,7 +102,6 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   return result;
 }
 
-
 AsrParams readAsrParams(config::ParameterMap& map) {
   AsrParams p;
   p.threshold = map.number("threshold", p.threshold);

@@ -99,12 +99,19 @@ PluginRegistry PluginRegistry::load(const std::vector<std::filesystem::path>& di
     registry.rejections_.push_back({file, reason});
     say("plugin rejected: " + file.string() + ": " + reason);
   };
+  std::vector<std::filesystem::path> visited;
   for (const auto& dir : directories) {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) {
       say("plugin directory " + dir.string() + " does not exist; skipped");
       continue;
     }
+    const auto canonical = std::filesystem::canonical(dir, ec);
+    if (std::find(visited.begin(), visited.end(), canonical) != visited.end()) {
+      say("plugin directory " + dir.string() + " is already on the search path; skipped");
+      continue;
+    }
+    visited.push_back(canonical);
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
       if (entry.path().extension() == ".so" && entry.is_regular_file(ec)) files.push_back(entry.path());
