@@ -20,6 +20,8 @@ foreach(entry IN LISTS m3plan_builtin_plugins)
     SOURCES ${kind}s/${name}/${name}_${kind}.cpp
     OUTPUT_DIRECTORY ${M3PLAN_BUILD_PLUGINDIR})
   target_link_libraries(${target} PRIVATE m3plan::build_options)
+  # Installed in <libdir>/m3plan/plugins: libm3plan_core is two levels up.
+  set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
   install(TARGETS ${target} LIBRARY DESTINATION ${M3PLAN_INSTALL_PLUGINDIR})
   add_dependencies(m3plan_plugins ${target})
 endforeach()
