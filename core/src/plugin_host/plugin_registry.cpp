@@ -30,8 +30,8 @@ struct PluginRegistry::Library {
   void* handle;
 };
 
+/// What creating an instance needs, at the index of its PluginInfo in plugins_.
 struct PluginRegistry::Entry {
-  PluginInfo info;
   std::shared_ptr<const Library> library;
   const m3plan_plugin_descriptor* descriptor = nullptr;
 };
@@ -148,8 +148,8 @@ PluginRegistry PluginRegistry::load(const std::vector<std::filesystem::path>& di
       }
       PluginInfo info{kind, descriptor->name, descriptor->version ? descriptor->version : "",
                       file, descriptor->build_id ? descriptor->build_id : ""};
-      registry.plugins_.push_back(info);
-      registry.entries_.push_back({std::move(info), std::move(library), descriptor});
+      registry.plugins_.push_back(std::move(info));
+      registry.entries_.push_back({std::move(library), descriptor});
       say(std::string("plugin loaded: ") + toString(kind) + " '" + descriptor->name + "' " +
           (descriptor->version ? descriptor->version : "") + " from " + file.string());
     }
@@ -179,16 +179,16 @@ const PluginInfo* PluginRegistry::find(PluginKind kind, const std::string& name)
 void* PluginRegistry::create(PluginKind kind, const std::string& name, const void* context,
                              const std::string& config, std::shared_ptr<const Library>& library,
                              void (*&destroy)(void*)) const {
-  const auto it = std::find_if(entries_.begin(), entries_.end(),
-                               [&](const Entry& e) { return e.info.kind == kind && e.info.name == name; });
-  if (it == entries_.end()) {
+  const PluginInfo* info = find(kind, name);
+  if (info == nullptr) {
     throw PluginError(PluginError::Code::UnknownPlugin, std::string("unknown ") + toString(kind) + " '" + name +
                                                             "' (loaded: " + joined(names(kind)) + ")");
   }
+  const Entry& entry = entries_[static_cast<std::size_t>(info - plugins_.data())];
   std::array<char, 1024> error{};
   void* instance = nullptr;
   try {
-    instance = it->descriptor->create(context, config.c_str(), error.data(), error.size());
+    instance = entry.descriptor->create(context, config.c_str(), error.data(), error.size());
   } catch (...) {
     // A plugin not built with plugin.hpp's glue let an exception out: contain it here.
     std::strncpy(error.data(), "the factory threw an exception", error.size() - 1);
@@ -196,11 +196,11 @@ void* PluginRegistry::create(PluginKind kind, const std::string& name, const voi
   if (instance == nullptr) {
     error.back() = '\0';
     throw PluginError(PluginError::Code::FactoryFailed, std::string(toString(kind)) + " '" + name + "' (" +
-                                                            it->info.file.string() + ") refused to start: " +
+                                                            info->file.string() + ") refused to start: " +
                                                             (error[0] ? error.data() : "no reason given"));
   }
-  library = it->library;
-  destroy = it->descriptor->destroy;
+  library = entry.library;
+  destroy = entry.descriptor->destroy;
   return instance;
 }
 
