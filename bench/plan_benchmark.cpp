@@ -13,12 +13,7 @@ namespace m3plan::bench {
 nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   auto problem = std::make_shared<const world::Problem>(world::loadProblem(options.scenePath));
-  std::vector<std::filesystem::path> dirs(options.pluginDirs.begin(), options.pluginDirs.end());
-  const auto registry = plugin_host::PluginRegistry::load(plugin_host::pluginSearchPath(dirs), [](const std::string& line) {
-    if (line.starts_with("plugin rejected") || line.find("does not exist") != std::string::npos) {
-      std::cerr << line << "\n";
-    }
-  });
+  const auto registry = plugin_host::loadPlugins({options.pluginDirs.begin(), options.pluginDirs.end()}, std::cerr);
   const std::string samplerName = options.sampler.empty() ? plugin_host::frameworkSampler(options.framework)
                                                           : options.sampler;
   std::string samplerConfig = options.samplerConfig;

@@ -107,15 +107,12 @@ int solveStart(const std::string& path) {
 }
 
 /// The plugin directories after the built-ins: --plugin-path, then M3PLAN_PLUGIN_PATH.
-plugin_host::PluginRegistry loadPlugins(const std::vector<std::string>& extra, bool verbose) {
-  const std::vector<std::filesystem::path> dirs(extra.begin(), extra.end());
-  return plugin_host::PluginRegistry::load(plugin_host::pluginSearchPath(dirs), [verbose](const std::string& line) {
-    if (verbose || line.starts_with("plugin rejected")) std::cerr << line << '\n';
-  });
+plugin_host::PluginRegistry loadPlugins(const std::vector<std::string>& extra) {
+  return plugin_host::loadPlugins({extra.begin(), extra.end()}, std::cerr);
 }
 
 int listPlugins(const std::vector<std::string>& extra) {
-  const auto registry = loadPlugins(extra, false);
+  const auto registry = loadPlugins(extra);
   std::printf("%-8s %-30s %-8s %s\n", "kind", "name", "version", "file (build id)");
   for (const auto& p : registry.plugins()) {
     std::printf("%-8s %-30s %-8s %s (%s)\n", plugin_host::toString(p.kind), p.name.c_str(), p.version.c_str(),
@@ -141,7 +138,7 @@ struct PlanOptions {
 
 int planScene(const std::string& path, const PlanOptions& o) {
   auto problem = std::make_shared<const world::Problem>(world::loadProblem(path));
-  const auto registry = loadPlugins(o.pluginDirs, false);
+  const auto registry = loadPlugins(o.pluginDirs);
   const planning::ObjectMotionPlanner planner(
       plugin_host::createPlanningScene(registry, problem, {o.metric, o.metricConfig}),
       registry.createSampler(o.sampler.empty() ? plugin_host::frameworkSampler(o.framework) : o.sampler,

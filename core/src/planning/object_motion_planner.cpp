@@ -350,6 +350,21 @@ struct RaceOutcome {
   Counters total;
 };
 
+/// The counters in the result's timing (its wall time is set apart).
+void reportCounters(const Counters& c, PlanTiming& t) {
+  t.centralizedSeconds = c.centralized;
+  t.simplificationSeconds = c.simplification;
+  t.decentralizedSeconds = c.decentralized;
+  t.validationSeconds = c.validation;
+  t.validityChecks = c.validityChecks;
+  t.motionChecks = c.motionChecks;
+  t.asrSamples = c.asrSamples;
+  t.ikCalls = c.ikCalls;
+  t.metricFailures = c.metricFailures;
+  t.resolverEvaluations = c.resolverEvaluations;
+  t.objectPathsFound = c.objectPathsFound;
+}
+
 void addCounters(Counters& to, const Counters& c) {
   to.validityChecks += c.validityChecks;
   to.motionChecks += c.motionChecks;
@@ -533,11 +548,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
     detail::poseToState(problem.goalObjectPose, goal.get());
     std::string why;
     if (!probe.validChecking(goal.get(), &why)) {
-      const Counters& c = probe.counters();
-      result.timing.validityChecks = c.validityChecks;
-      result.timing.asrSamples = c.asrSamples;
-      result.timing.ikCalls = c.ikCalls;
-      result.timing.metricFailures = c.metricFailures;
+      reportCounters(probe.counters(), result.timing);  // e.g. how often a metric plugin failed
       return finish(PlanStatus::InvalidGoal, "goal: " + why);
     }
   }
@@ -562,17 +573,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   result.framework = sampler_->name();
   result.seed = params.seed;
   result.threads = threads;
-  result.timing.centralizedSeconds = c.centralized;
-  result.timing.simplificationSeconds = c.simplification;
-  result.timing.decentralizedSeconds = c.decentralized;
-  result.timing.validationSeconds = c.validation;
-  result.timing.validityChecks = c.validityChecks;
-  result.timing.motionChecks = c.motionChecks;
-  result.timing.asrSamples = c.asrSamples;
-  result.timing.ikCalls = c.ikCalls;
-  result.timing.metricFailures = c.metricFailures;
-  result.timing.resolverEvaluations = c.resolverEvaluations;
-  result.timing.objectPathsFound = c.objectPathsFound;
+  reportCounters(c, result.timing);
   if (outcome.solved) {
     for (std::size_t k = 1; k < result.objectPath.size(); ++k) {
       result.pathLength += (result.objectPath[k].translation() - result.objectPath[k - 1].translation()).norm();

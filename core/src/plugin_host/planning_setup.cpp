@@ -1,6 +1,14 @@
 #include "m3plan/plugin_host/planning_setup.hpp"
 
+#include <ostream>
+
 namespace m3plan::plugin_host {
+
+PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& configured, std::ostream& log, bool verbose) {
+  return PluginRegistry::load(pluginSearchPath(configured), [&log, verbose](const std::string& line) {
+    if (verbose || !line.starts_with("plugin loaded")) log << line << '\n';
+  });
+}
 
 std::string frameworkSampler(const std::string& framework) {
   return framework == "schf" ? kDefaultSampler : framework;

@@ -3,6 +3,7 @@
 /// \brief Building planning scenes and samplers from plugins chosen by name: the entry points
 /// the bench, the command-line tools and the server share.
 
+#include <iosfwd>
 #include <memory>
 #include <string>
 
@@ -21,6 +22,11 @@ struct PluginChoice {
 inline constexpr const char* kDefaultMetric = "dexterity_formation_obstacle";
 /// \brief The default fCC: SCHF's f_RC,i > thres (Alg. 2).
 inline constexpr const char* kDefaultSampler = "semi_coupled";
+
+/// \brief PluginRegistry::load over pluginSearchPath(configured), writing every refused library
+/// and missing directory to `log` (every loaded plugin too when `verbose`). For programs.
+PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& configured, std::ostream& log,
+                           bool verbose = false);
 
 /// \brief The sampler plugin of a hierarchical framework's name: "schf" → "semi_coupled"; the
 /// others ("semi_coupled", "decoupled", "centralized", or any plugin's name) are themselves.
