@@ -1,5 +1,5 @@
-// A minimal metric plugin to copy: f_RC,i = μ · L, with L the arm's joint-limit margin
-// (1 with every joint mid-range, 0 with one at a limit). Rename the metric, change evaluate(),
+// A minimal metric plugin to copy: f_RC,i = μ · L^e, with L the arm's joint-limit margin
+// (1 with every joint mid-range, 0 with one at a limit) and e the `exponent` parameter. Rename the metric, change evaluate(),
 // keep the factory and the macro. See docs/plugins.md.
 
 #include <algorithm>
@@ -14,7 +14,7 @@ using namespace m3plan;
 class JointLimitMarginMetric final : public redundancy::RedundancyMetric {
  public:
   JointLimitMarginMetric(const redundancy::MetricContext& context, double exponent)
-      : context_(context), scale_(context.checker->team(), 20000), exponent_(exponent) {}
+      : context_(context), scale_(context.checker->team(), redundancy::DexterityScale::kDefaultSamples), exponent_(exponent) {}
 
   std::string name() const override { return "joint_limit_margin"; }
 

@@ -32,14 +32,17 @@ bool provenFree(const CollisionWorld& world, const Eigen::Vector3d& centre, doub
   return field.nearest(centre) - fieldMargin(field) > radius;
 }
 
-/// Largest cell of a link's sphere cover [m].
+/// Largest cell of a sphere cover [m]: a link's, the object's.
 constexpr double kLinkCoverCell = 0.2;
+constexpr double kObjectCoverCell = 0.3;
 
-/// True when the field proves every sphere of the shape's cover free.
-bool coverProvenFree(const CollisionWorld& world, const ShapeGeometry& s, const Pose& linkPose) {
-  if (s.coverCentres.empty() || !world.params().distanceFieldPrefilter) return false;
-  return std::all_of(s.coverCentres.begin(), s.coverCentres.end(),
-                     [&](const Eigen::Vector3d& c) { return provenFree(world, linkPose * c, s.coverRadius); });
+/// True when the field proves every sphere of a cover (centres in `frame`) free; false for an
+/// empty cover.
+bool coverProvenFree(const CollisionWorld& world, const std::vector<Eigen::Vector3d>& centres, double radius,
+                     const Pose& frame) {
+  if (centres.empty() || !world.params().distanceFieldPrefilter) return false;
+  return std::all_of(centres.begin(), centres.end(),
+                     [&](const Eigen::Vector3d& c) { return provenFree(world, frame * c, radius); });
 }
 
 std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot) {
@@ -131,27 +134,21 @@ SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorl
   for (const auto& member : team_->members) robots_.push_back(buildRobotGeometry(*member.robot));
   objectGeometry_->box = std::make_shared<fcl::Box<double>>(object_->size.x(), object_->size.y(), object_->size.z());
   objectGeometry_->radius = 0.5 * object_->size.norm();
-  coverBox(object_->size, 0.3, objectGeometry_->coverCentres, objectGeometry_->coverRadius);
+  coverBox(object_->size, kObjectCoverCell, objectGeometry_->coverCentres, objectGeometry_->coverRadius);
 }
 
 SceneCollisionChecker::~SceneCollisionChecker() = default;
 
 bool SceneCollisionChecker::objectCollides(const Pose& objectPose) const {
   if (provenFree(*world_, objectPose.translation(), objectGeometry_->radius)) return false;
-  const auto& cover = objectGeometry_->coverCentres;
-  if (world_->params().distanceFieldPrefilter && cover.size() > 1 &&
-      std::all_of(cover.begin(), cover.end(), [&](const Eigen::Vector3d& c) {
-        return provenFree(*world_, objectPose * c, objectGeometry_->coverRadius);
-      })) {
-    return false;
-  }
+  if (coverProvenFree(*world_, objectGeometry_->coverCentres, objectGeometry_->coverRadius, objectPose)) return false;
   return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());
 }
 
 std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const {
   for (const auto& s : robots_[static_cast<std::size_t>(robot)]->shapes) {
     if (provenFree(*world_, sphereCentre(s, linkPoses), s.radius)) continue;
-    if (coverProvenFree(*world_, s, linkPoses[static_cast<std::size_t>(s.link)])) continue;
+    if (coverProvenFree(*world_, s.coverCentres, s.coverRadius, linkPoses[static_cast<std::size_t>(s.link)])) continue;
     if (fclIntersect(*s.geometry, shapePose(s, linkPoses), *world_->fclOctree().tree, Pose::Identity())) {
       return Contact{s.link, -1};
     }

@@ -21,6 +21,12 @@ double estimateMaxManipulability(const model::RobotModel& robot, int samples) {
   return best;
 }
 
+int DexterityScale::readSamples(config::ParameterMap& config) {
+  const int samples = config.integer("manipulability_samples", kDefaultSamples);
+  if (samples < 100) config.fail("manipulability_samples", "must be ≥ 100");
+  return samples;
+}
+
 DexterityScale::DexterityScale(const model::Team& team, int samples) : team_(&team) {
   // One estimate per distinct model (teams often repeat a robot).
   for (std::size_t i = 0; i < team.members.size(); ++i) {

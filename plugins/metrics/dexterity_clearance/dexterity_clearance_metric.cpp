@@ -38,9 +38,8 @@ class DexterityClearanceMetric final : public redundancy::RedundancyMetric {
 
 std::unique_ptr<redundancy::RedundancyMetric> makeMetric(const redundancy::MetricContext& context,
                                                          config::ParameterMap& config) {
-  const int samples = config.integer("manipulability_samples", 20000);
+  const int samples = redundancy::DexterityScale::readSamples(config);
   const double safe = config.number("safe_clearance", 0.5);
-  if (samples < 100) config.fail("manipulability_samples", "must be ≥ 100");
   if (!(safe > 0.0)) config.fail("safe_clearance", "must be > 0");
   return std::make_unique<DexterityClearanceMetric>(context, samples, safe);
 }

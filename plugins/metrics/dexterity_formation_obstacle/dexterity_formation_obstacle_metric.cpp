@@ -16,7 +16,7 @@ struct DexterityFormationObstacleParams {
   /// Base clearance at which B saturates at 1 [m] (safe_clearance). Default 0.5.
   double safeClearance = 0.5;
   /// Random arm configurations estimating each arm's maximum μ (manipulability_samples). Default 20000.
-  int manipulabilitySamples = 20000;
+  int manipulabilitySamples = redundancy::DexterityScale::kDefaultSamples;
 };
 
 class DexterityFormationObstacleMetric final : public redundancy::RedundancyMetric {
@@ -59,11 +59,10 @@ std::unique_ptr<redundancy::RedundancyMetric> makeMetric(const redundancy::Metri
   p.formationPositionSigma = config.number("formation_position_sigma", p.formationPositionSigma);
   p.formationYawSigma = config.number("formation_yaw_sigma", p.formationYawSigma);
   p.safeClearance = config.number("safe_clearance", p.safeClearance);
-  p.manipulabilitySamples = config.integer("manipulability_samples", p.manipulabilitySamples);
+  p.manipulabilitySamples = redundancy::DexterityScale::readSamples(config);
   if (!(p.formationPositionSigma > 0.0)) config.fail("formation_position_sigma", "must be > 0");
   if (!(p.formationYawSigma > 0.0)) config.fail("formation_yaw_sigma", "must be > 0");
   if (!(p.safeClearance > 0.0)) config.fail("safe_clearance", "must be > 0");
-  if (p.manipulabilitySamples < 100) config.fail("manipulability_samples", "must be ≥ 100");
   if (context.formation.offsets.size() != context.checker->team().members.size()) {
     throw std::invalid_argument("the formation has " + std::to_string(context.formation.offsets.size()) +
                                 " robots, the team " + std::to_string(context.checker->team().members.size()));

@@ -31,8 +31,7 @@ class ManipulabilityMetric final : public redundancy::RedundancyMetric {
 
 std::unique_ptr<redundancy::RedundancyMetric> makeMetric(const redundancy::MetricContext& context,
                                                          config::ParameterMap& config) {
-  const int samples = config.integer("manipulability_samples", 20000);
-  if (samples < 100) config.fail("manipulability_samples", "must be ≥ 100");
+  const int samples = redundancy::DexterityScale::readSamples(config);
   return std::make_unique<ManipulabilityMetric>(context, samples);
 }
 

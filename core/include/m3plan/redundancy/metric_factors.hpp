@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "m3plan/config/parameter_map.hpp"
 #include "m3plan/kinematics/kinematics_workspace.hpp"
 #include "m3plan/redundancy/metric_context.hpp"
 
@@ -14,6 +15,12 @@ namespace m3plan::redundancy {
 /// maximum estimated once per distinct robot model of the team (deterministic).
 class DexterityScale {
  public:
+  /// \brief Default number of random arm configurations of the estimate.
+  static constexpr int kDefaultSamples = 20000;
+  /// \brief The sample count from a metric's configuration (key `manipulability_samples`,
+  /// default kDefaultSamples, at least 100).
+  static int readSamples(config::ParameterMap& config);
+
   /// \brief Estimates every robot's maximum from `samples` random in-limit arm configurations.
   DexterityScale(const model::Team& team, int samples);
   /// \brief μ_i / max μ_i for the configuration whose frames are in `frames`, clamped to [0, 1].
