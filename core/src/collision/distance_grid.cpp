@@ -96,16 +96,23 @@ double DistanceGrid::nearest(const Eigen::Vector3d& p) const {
 
 double DistanceGrid::bilinear2d(double x, double y) const {
   if (distance_.empty()) return 0.0;
-  const double edge = boundaryDistance(Eigen::Vector3d(x, y, origin_.z()));
+  // boundaryDistance() in the plane, inline: this is the base clearance's inner loop.
+  const double rx = x - origin_.x(), ry = y - origin_.y();
+  const double edge = std::min(std::min(rx, dims_.x() * cell_ - rx), std::min(ry, dims_.y() * cell_ - ry));
   if (!(edge > 0.0)) return std::min(edge, 0.0);
-  // Sample points are cell centres.
-  const double u = (x - origin_.x()) / cell_ - 0.5, w = (y - origin_.y()) / cell_ - 0.5;
-  const int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, dims_.x() - 1);
-  const int j0 = std::clamp(static_cast<int>(std::floor(w)), 0, dims_.y() - 1);
+  // Sample points are cell centres. Inside the grid u, w > -0.5, where truncation equals floor
+  // after the clamp to 0.
+  const double u = rx / cell_ - 0.5, w = ry / cell_ - 0.5;
+  const int i0 = std::min(std::max(static_cast<int>(u), 0), dims_.x() - 1);
+  const int j0 = std::min(std::max(static_cast<int>(w), 0), dims_.y() - 1);
   const int i1 = std::min(i0 + 1, dims_.x() - 1), j1 = std::min(j0 + 1, dims_.y() - 1);
   const double fu = std::clamp(u - i0, 0.0, 1.0), fw = std::clamp(w - j0, 0.0, 1.0);
-  const double d = (1 - fu) * (1 - fw) * at(i0, j0, 0) + fu * (1 - fw) * at(i1, j0, 0) +
-                   (1 - fu) * fw * at(i0, j1, 0) + fu * fw * at(i1, j1, 0);
+  const auto row0 = static_cast<std::size_t>(j0) * static_cast<std::size_t>(dims_.x());
+  const auto row1 = static_cast<std::size_t>(j1) * static_cast<std::size_t>(dims_.x());
+  const auto value = [this](std::size_t index) { return static_cast<double>(distance_[index]); };
+  const double d00 = value(row0 + static_cast<std::size_t>(i0)), d10 = value(row0 + static_cast<std::size_t>(i1));
+  const double d01 = value(row1 + static_cast<std::size_t>(i0)), d11 = value(row1 + static_cast<std::size_t>(i1));
+  const double d = (1 - fu) * (1 - fw) * d00 + fu * (1 - fw) * d10 + (1 - fu) * fw * d01 + fu * fw * d11;
   return std::min(d, edge);
 }
 
