@@ -90,6 +90,12 @@ ObjectStateSampler::ObjectStateSampler(const ob::StateSpace* space, std::uint32_
     upper_[3 + k] = tb.high[static_cast<std::size_t>(k)];
   }
   yawWraps_ = dynamic_cast<const ob::SO2StateSpace*>(compoundSpace->getSubspace(2).get()) != nullptr;
+  // A distance d moves a coordinate by at most d / (its subspace's weight): angles count at the
+  // object's half length (makeObjectStateSpace).
+  for (int k = 0; k < 6; ++k) {
+    const double weight = compoundSpace->getSubspaceWeight(k < 3 ? 0 : k < 5 ? 1 : 2);
+    perUnitDistance_[k] = weight > 0.0 ? 1.0 / weight : 1.0;
+  }
   if (yawWraps_) {
     lower_[5] = -std::numbers::pi;
     upper_[5] = std::numbers::pi;
@@ -115,16 +121,25 @@ void ObjectStateSampler::sampleUniform(ob::State* state) {
 }
 
 void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+  // Uniform in the box of half-width distance / weight around `near`, cut by the bounds (not
+  // clamped to them: clamping would pile samples up on the bounds, e.g. at the largest tilt).
   MinimalPose m = stateToMinimal(near);
-  for (int k = 0; k < 6; ++k) m[k] += random_.uniformReal(-distance, distance);
+  for (int k = 0; k < 6; ++k) {
+    const double h = distance * perUnitDistance_[k];
+    if (k == 5 && yawWraps_) {
+      m[5] = std::remainder(m[5] + random_.uniformReal(-h, h), 2.0 * std::numbers::pi);
+    } else {
+      const double lo = std::clamp(m[k] - h, lower_[k], upper_[k]), hi = std::clamp(m[k] + h, lower_[k], upper_[k]);
+      m[k] = lo < hi ? random_.uniformReal(lo, hi) : lo;
+    }
+  }
   space_->copyState(state, near);
   writeMinimal(state, m);
-  clampAndWrap(state);
 }
 
 void ObjectStateSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) {
   MinimalPose m = stateToMinimal(mean);
-  for (int k = 0; k < 6; ++k) m[k] += random_.gaussian(0.0, stdDev);
+  for (int k = 0; k < 6; ++k) m[k] += random_.gaussian(0.0, stdDev * perUnitDistance_[k]);
   space_->copyState(state, mean);
   writeMinimal(state, m);
   clampAndWrap(state);

@@ -25,7 +25,8 @@ Pose stateToPose(const ob::State* state);
 void poseToState(const Pose& pose, ob::State* state);
 
 /// Uniform sampling in the bounds with its own seeded generator (reproducible, unlike OMPL's
-/// process-wide seed sequence).
+/// process-wide seed sequence). Near and Gaussian samples scale each coordinate by its
+/// subspace's weight, so that `distance` means the same as the space's distance.
 class ObjectStateSampler : public ob::StateSampler {
  public:
   ObjectStateSampler(const ob::StateSpace* space, std::uint32_t seed);
@@ -37,6 +38,7 @@ class ObjectStateSampler : public ob::StateSampler {
   void clampAndWrap(ob::State* state) const;
   ompl::RNG random_;
   MinimalPose lower_, upper_;
+  MinimalPose perUnitDistance_;  // coordinate change per unit of state distance
   bool yawWraps_;
 };
 
