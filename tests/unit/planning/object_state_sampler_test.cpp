@@ -21,11 +21,20 @@ world::PoseBounds bounds() {
   return b;
 }
 
-TEST(ObjectStateSampler, NearSamplesScaleAnglesByTheRotationWeightAndStayOffTheBounds) {
-  const auto space = makeObjectStateSpace(bounds(), kRotationWeight);
-  ObjectStateSampler sampler(space.get(), 7);
+/// The space with a reference state and a sample state it owns.
+class ObjectStateSamplerTest : public ::testing::Test {
+ protected:
+  ~ObjectStateSamplerTest() override {
+    space->freeState(near);
+    space->freeState(sample);
+  }
+  std::shared_ptr<ob::CompoundStateSpace> space = makeObjectStateSpace(bounds(), kRotationWeight);
   ob::State* near = space->allocState();
   ob::State* sample = space->allocState();
+};
+
+TEST_F(ObjectStateSamplerTest, NearSamplesScaleAnglesByTheRotationWeightAndStayOffTheBounds) {
+  ObjectStateSampler sampler(space.get(), 7);
   MinimalPose centre;
   centre << 10.0, 7.0, 1.0, 0.25, 0.0, 0.0;  // at the largest roll
   poseToState(fromMinimalPose(centre), near);
@@ -48,15 +57,10 @@ TEST(ObjectStateSampler, NearSamplesScaleAnglesByTheRotationWeightAndStayOffTheB
   EXPECT_LT(onBound, kSamples / 100) << "samples clamped onto the tilt bounds";
   // Roll lies in [0.25 − 0.5, 0.25]: uniform there, so about half of it above 0.
   EXPECT_NEAR(static_cast<double>(aboveZeroRoll) / kSamples, 0.5, 0.05);
-  space->freeState(near);
-  space->freeState(sample);
 }
 
-TEST(ObjectStateSampler, NearSamplesWrapTheYaw) {
-  const auto space = makeObjectStateSpace(bounds(), kRotationWeight);
+TEST_F(ObjectStateSamplerTest, NearSamplesWrapTheYaw) {
   ObjectStateSampler sampler(space.get(), 11);
-  ob::State* near = space->allocState();
-  ob::State* sample = space->allocState();
   MinimalPose centre;
   centre << 10.0, 7.0, 1.0, 0.0, 0.0, std::numbers::pi - 0.05;
   poseToState(fromMinimalPose(centre), near);
@@ -69,15 +73,11 @@ TEST(ObjectStateSampler, NearSamplesWrapTheYaw) {
     if (yaw < 0.0) ++wrapped;
   }
   EXPECT_GT(wrapped, 300);  // 0.45 of the 1.0 rad window lies beyond +π
-  space->freeState(near);
-  space->freeState(sample);
 }
 
-TEST(ObjectStateSampler, GaussianSamplesScaleAnglesByTheRotationWeight) {
-  const auto space = makeObjectStateSpace(bounds(), kRotationWeight);
+TEST_F(ObjectStateSamplerTest, GaussianSamplesScaleAnglesByTheRotationWeight) {
   ObjectStateSampler sampler(space.get(), 13);
-  ob::State* mean = space->allocState();
-  ob::State* sample = space->allocState();
+  ob::State* mean = near;
   MinimalPose centre;
   centre << 10.0, 7.0, 1.0, 0.0, 0.0, 0.0;
   poseToState(fromMinimalPose(centre), mean);
@@ -92,8 +92,6 @@ TEST(ObjectStateSampler, GaussianSamplesScaleAnglesByTheRotationWeight) {
   }
   EXPECT_NEAR(std::sqrt(sumX / kSamples), stdDev, 0.01);
   EXPECT_NEAR(std::sqrt(sumYaw / kSamples), stdDev / kRotationWeight, 0.01);
-  space->freeState(mean);
-  space->freeState(sample);
 }
 
 }  // namespace
