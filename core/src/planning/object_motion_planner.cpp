@@ -36,8 +36,6 @@
 #include <thread>
 #include <unordered_map>
 
-#include "m3plan/kinematics/forward_kinematics.hpp"
-#include "m3plan/planning/base_candidate.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
 #include "ompl_object_space.hpp"
 
@@ -191,7 +189,8 @@ class PlannerInstance {
 
   /// Edge check: object collision every `edgeResolution`, both ends valid (validChecking), then
   /// every robot follows its witness from one end to the other (warm-started IK, no jumps, no
-  /// collision); the far end's witness becomes the followed configuration. Returns the last valid fraction in `lastValid`.
+  /// collision); the far end's witness becomes the followed configuration. Returns the last
+  /// valid fraction in `lastValid`.
   bool checkEdge(const ob::State* s1, const ob::State* s2, double* lastValid) {
     ++counters_.motionChecks;
     const auto& space = *si_->getStateSpace();
@@ -221,7 +220,7 @@ class PlannerInstance {
 
     // Both ends must pass Alg. 1's validChecking before anything is followed: a far end whose ASR
     // is empty costs one ASR search, where following first would spend the whole edge's IK and
-    // collision checks only to fail there (about 1.5x fewer seconds on scenes (c) and (f)).
+    // collision checks only to fail there (half the time on scenes (c) and (f): docs/benchmarks.md).
     // Follow from the end that already had a witness (a tree node, whose witness continues its
     // tree's motion) — s1 when both or neither had one, and always when the caller needs the last
     // valid point (it is measured from s1).
