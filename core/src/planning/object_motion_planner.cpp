@@ -220,7 +220,8 @@ class PlannerInstance {
 
     // Both ends must pass Alg. 1's validChecking before anything is followed: a far end whose ASR
     // is empty costs one ASR search, where following first would spend the whole edge's IK and
-    // collision checks only to fail there (half the time on scenes (c) and (f): docs/benchmarks.md).
+    // collision checks only to fail there (scene (c): half the time, (f): two thirds; see
+    // docs/benchmarks.md).
     // Follow from the end that already had a witness (a tree node, whose witness continues its
     // tree's motion) — s1 when both or neither had one, and always when the caller needs the last
     // valid point (it is measured from s1).
