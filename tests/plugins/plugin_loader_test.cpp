@@ -12,6 +12,7 @@
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/base_candidate.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
+#include "m3plan/plugin/abi.h"
 
 namespace m3plan::plugin_host {
 namespace {
@@ -57,7 +58,10 @@ TEST(PluginLoader, BadLibrariesAreRefusedWithTheReasonAndTheRestLoad) {
   std::vector<std::string> log;
   const auto registry =
       PluginRegistry::load({builtinPluginDirectory(), kFaultyDir}, [&](const std::string& line) { log.push_back(line); });
-  EXPECT_THAT(rejectionOf(registry, "m3plan_test_wrong_abi"), HasSubstr("ABI version 99 (this host needs 1)"));
+  // The faulty plugin claims this host's version + 98.
+  EXPECT_THAT(rejectionOf(registry, "m3plan_test_wrong_abi"),
+              HasSubstr("ABI version " + std::to_string(M3PLAN_PLUGIN_ABI_VERSION + 98) + " (this host needs " +
+                        std::to_string(M3PLAN_PLUGIN_ABI_VERSION) + ")"));
   EXPECT_THAT(rejectionOf(registry, "m3plan_test_no_entry"), HasSubstr("no entry point 'm3plan_plugin_entry'"));
   EXPECT_THAT(rejectionOf(registry, "m3plan_test_duplicate_name"),
               HasSubstr("duplicate metric 'manipulability' (already loaded from " +

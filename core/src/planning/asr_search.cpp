@@ -46,7 +46,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
     ++result.samples;
     double bound = 1.0;
     try {
-      bound = scene.metric->baseUpperBound({query.robot, base, query.objectPose});
+      bound = scene.metric->baseUpperBound({query.robot, base, query.objectPose, bar(result)});
     } catch (...) {
       bound = 1.0;  // a failing bound only costs the IK it would have saved
     }

@@ -36,10 +36,13 @@ class DexterityFormationObstacleMetric final : public redundancy::RedundancyMetr
     return v;
   }
 
-  /// F · B: μ ≤ 1 whatever the arm does.
+  /// F · B: μ ≤ 1 whatever the arm does. F alone when it cannot beat the bar (B ≤ 1): the
+  /// clearance is the expensive factor, and most sampled bases are too far from their formation
+  /// place for it to matter.
   double baseUpperBound(const redundancy::BaseBoundInput& in) const override {
     const double f = formation(in.robot, in.base, in.objectPose);
-    return f > 0.0 ? f * redundancy::clearanceFactor(context_, in.robot, in.base, params_.safeClearance) : 0.0;
+    if (!(f > in.bar)) return f;
+    return f * redundancy::clearanceFactor(context_, in.robot, in.base, params_.safeClearance);
   }
 
  private:

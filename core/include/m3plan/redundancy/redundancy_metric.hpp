@@ -26,6 +26,9 @@ struct BaseBoundInput {
   int robot = 0;
   Eigen::Vector3d base = Eigen::Vector3d::Zero();
   const Pose& objectPose;
+  /// \brief What the caller compares the bound with: only a bound above `bar` keeps the base.
+  /// A metric may stop refining as soon as a partial bound (still ≥ the true value) is ≤ bar.
+  double bar = 0.0;
 };
 
 /// \brief f_RC,i: a normalised score of robot i's configuration (1 = best). Implementations are
@@ -40,7 +43,8 @@ class RedundancyMetric {
   virtual MetricValue evaluate(const MetricInput& input) const = 0;
   /// \brief An upper bound of f_RC,i over every arm configuration with this base (default 1:
   /// no bound). Samplers skip the IK of a base whose bound cannot beat the threshold, so a tight
-  /// bound makes Alg. 2 much cheaper; it must never be below the true value.
+  /// bound makes Alg. 2 much cheaper; it must never be below the true value. Once a cheap
+  /// factor alone proves the bound ≤ input.bar, that factor may be returned (it is still a bound).
   virtual double baseUpperBound(const BaseBoundInput& input) const {
     (void)input;
     return 1.0;

@@ -87,8 +87,12 @@ TEST_P(MetricConformance, ValuesAreInRangeDeterministicAndBelowTheBaseBound) {
     expectWellFormed(a, "random configuration", s.robot);
     EXPECT_EQ(a.value, b.value);
     EXPECT_EQ(a.dexterity, b.dexterity);
-    const double bound = metric_->baseUpperBound({s.robot, s.q.head<3>(), s.object});
-    EXPECT_GE(bound + 1e-12, a.value) << "baseUpperBound underestimates for robot " << s.robot;
+    // Whatever the bar, a metric may stop refining early but never go below the true value.
+    for (const double bar : {0.0, 0.4, 0.9}) {
+      const double bound = metric_->baseUpperBound({s.robot, s.q.head<3>(), s.object, bar});
+      EXPECT_GE(bound + 1e-12, a.value) << "baseUpperBound underestimates for robot " << s.robot << " (bar " << bar
+                                        << ")";
+    }
   }
 }
 
