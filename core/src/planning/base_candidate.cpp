@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "m3plan/kinematics/arm_reach.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 
 namespace m3plan::planning {
@@ -28,6 +29,13 @@ BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const
   auto& kws = ws.robots[static_cast<std::size_t>(robot)];
   JointVector seed(model.dof());
   seed << base, armSeed;
+  // Most bases Alg. 2 samples that fail IK hold the grasp out of the arm's reach: refusing them
+  // from the link lengths saves the solver's attempts (same outcome, IK could not succeed).
+  if (!kinematics::armMayReach(model, base, grasp, ik.tolerance)) {
+    c.q = seed;
+    c.outcome = CandidateOutcome::NoIk;
+    return c;
+  }
   const auto r = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, ik, kws);
   c.q = r.q;
   if (r.status != kinematics::IkStatus::Solved) {
