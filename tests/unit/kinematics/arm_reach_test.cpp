@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "common/test_robots.hpp"
 #include "m3plan/kinematics/arm_reach.hpp"
@@ -58,6 +59,36 @@ TEST_P(ArmReachTest, RefusesFarPosesAndOnlyPosesIkCannotSolve) {
   }
   // Targets up to 1.6 m away on each axis: a good share lies beyond any arm of ~1 m reach.
   EXPECT_GT(refused, kSamples / 5);
+}
+
+// Grasps as Alg. 2 poses them: approach horizontal, bases in the reach annulus behind. The share
+// refused is what saves IK calls; the UR5's needs the parallel-axis bridge (with the plain sum
+// of its link lengths only 93 of its 460 failures are refused).
+TEST_P(ArmReachTest, RefusesManyOfTheAsrRegionsUnreachableGrasps) {
+  KinematicsWorkspace ws(*model);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> distance(0.3, 1.4), height(0.7, 1.4), bearing(-1.2, 1.2),
+      heading(-0.6, 0.6), tilt(-0.25, 0.25);
+  IkParams asr;  // the ASR samplers' budget
+  asr.maxAttempts = 3;
+  asr.maxIterations = 60;
+  int unsolved = 0, refused = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const double d = distance(rng), b = bearing(rng);
+    const Pose target = makePose(0.0, 0.0, height(rng), tilt(rng), 1.5707963, tilt(rng));
+    const Eigen::Vector3d base(-d * std::cos(b), -d * std::sin(b), b + heading(rng));
+    const bool may = armMayReach(*model, base, target, asr.tolerance);
+    const IkResult r =
+        solveIk(*model, target, model->neutralConfiguration(base.x(), base.y(), base.z()), IkMode::BaseFixed, asr, ws);
+    if (r.status == IkStatus::Solved) {
+      EXPECT_TRUE(may) << "refused a grasp IK reaches, sample " << i;
+    } else {
+      ++unsolved;
+      refused += may ? 0 : 1;
+    }
+  }
+  const double minimumShare = std::string(GetParam()) == "ur5_omni" ? 0.35 : 0.10;  // measured 0.46, 0.14
+  EXPECT_GT(refused, minimumShare * unsolved) << refused << " of " << unsolved;
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedRobots, ArmReachTest, ::testing::Values("ur5_omni", "iiwa14_omni"));
