@@ -55,17 +55,14 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
       return true;
     }
     ++result.ikCalls;
-    const BaseCandidate c =
-        evaluateBaseCandidate(scene, query.robot, base, query.grasp, query.objectPose, armSeed, params.ik, ws);
+    const BaseCandidate c = evaluateBaseCandidate(scene, query.robot, base, query.grasp, query.objectPose, armSeed,
+                                                  params.ik, bar(result), ws);
     switch (c.outcome) {
       case CandidateOutcome::NoIk: ++noIk; return true;
+      case CandidateOutcome::BelowBar: ++low; return true;
       case CandidateOutcome::Collision: ++collision; return true;
       case CandidateOutcome::MetricFailure: ++result.metricFailures; return true;
       case CandidateOutcome::Accepted: break;
-    }
-    if (!(c.metric.value > bar(result))) {
-      ++low;
-      return true;
     }
     return visit(c, result);
   };

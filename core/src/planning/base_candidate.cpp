@@ -23,7 +23,7 @@ redundancy::MetricValue safeMetric(const PlanningScene& scene, int robot, const 
 
 BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const Eigen::Vector3d& base,
                                     const Pose& grasp, const Pose& objectPose, const JointVector& armSeed,
-                                    const kinematics::IkParams& ik, collision::TeamWorkspace& ws) {
+                                    const kinematics::IkParams& ik, double bar, collision::TeamWorkspace& ws) {
   BaseCandidate c;
   const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
   auto& kws = ws.robots[static_cast<std::size_t>(robot)];
@@ -43,14 +43,22 @@ BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const
     return c;
   }
   kinematics::computeLinkPoses(model, c.q, kws);
+  c.metric = safeMetric(scene, robot, c.q, objectPose, kws);
+  if (!c.metric.ok) {
+    c.outcome = CandidateOutcome::MetricFailure;
+    return c;
+  }
+  if (!(c.metric.value > bar)) {
+    c.outcome = CandidateOutcome::BelowBar;
+    return c;
+  }
   const auto& checker = *scene.checker;
   if (checker.robotEnvironmentContact(robot, kws.linkPoses) || checker.selfContact(robot, kws.linkPoses) ||
       checker.robotObjectContact(robot, kws.linkPoses, objectPose)) {
     c.outcome = CandidateOutcome::Collision;
     return c;
   }
-  c.metric = safeMetric(scene, robot, c.q, objectPose, kws);
-  c.outcome = c.metric.ok ? CandidateOutcome::Accepted : CandidateOutcome::MetricFailure;
+  c.outcome = CandidateOutcome::Accepted;
   return c;
 }
 
