@@ -33,6 +33,9 @@ struct ShapeGeometry {
   // close to an obstacle, where its one bounding sphere cannot.
   std::vector<Eigen::Vector3d> coverCentres;
   double coverRadius = 0.0;
+  // On the base frame, inside the footprint and below the ground-obstacle height: free whenever
+  // the ground field proves the footprint free (see footprintProvenFree).
+  bool underFootprint = false;
 };
 
 /// Centres (in the box frame, the box centred at the origin) and the common radius of spheres
@@ -47,6 +50,11 @@ struct RobotCollisionGeometry {
   std::vector<Eigen::Vector2d> footprintBoundary;  // base-frame samples of the footprint's outline
   std::vector<Eigen::Vector2d> footprintAxis;      // samples of its medial axis (long centre line)
   double footprintHalfWidth = 0.0;
+  // A link on the base frame and the inverse of its offset: recovers the base pose (x, y, yaw)
+  // from link poses; −1 when no shape is underFootprint.
+  int footprintLink = -1;
+  Pose footprintLinkToBase = Pose::Identity();
+  Eigen::Vector2d footprintHalfExtents = Eigen::Vector2d::Zero();  // of the rectangle tested
 };
 
 /// An FCL primitive for a model shape, with its bounding radius about the shape origin.

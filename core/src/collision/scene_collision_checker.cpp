@@ -36,6 +36,43 @@ bool provenFree(const CollisionWorld& world, const Eigen::Vector3d& centre, doub
 constexpr double kLinkCoverCell = 0.2;
 constexpr double kObjectCoverCell = 0.3;
 
+/// Base-frame shapes may overhang the footprint by this much and still count as under it; the
+/// rectangle tested is larger by kFootprintTestMargin, so that an obstacle merely touching such
+/// a shape overlaps the tested rectangle with positive area.
+constexpr double kFootprintShapeMargin = 0.005;
+constexpr double kFootprintTestMargin = 0.02;
+/// Halvings of the footprint before footprintProvenFree gives up (64 pieces at most).
+constexpr int kFootprintDepth = 6;
+
+/// Axis-aligned half extents of a shape in a frame where it sits at `pose`.
+Eigen::Vector3d shapeHalfExtents(const model::CollisionShape& shape, const Eigen::Matrix3d& rotation) {
+  using Type = model::CollisionShape::Type;
+  if (shape.type == Type::Sphere) return Eigen::Vector3d::Constant(shape.size.x());
+  if (shape.type == Type::Box) return rotation.cwiseAbs() * (0.5 * shape.size);
+  const Eigen::Vector3d axis = rotation.col(2);  // cylinder: radius, length along its z
+  const double r = shape.size.x(), half = 0.5 * shape.size.y();
+  return (axis.cwiseAbs() * half).array() + r * (1.0 - axis.array().square()).max(0.0).sqrt();
+}
+
+/// True when the 2-D ground field proves that no ground-obstacle cell meets the rectangle of
+/// half extents (a, b) along (u, u⟂) around `centre`. A cell meeting a piece of half-diagonal δ
+/// has its centre within δ + √2·h of the centre cell of the piece, so a nearest-obstacle
+/// distance beyond that clears the piece; otherwise the piece is halved along its long side.
+bool groundRectangleProvenFree(const DistanceGrid& field, const Eigen::Vector2d& centre, const Eigen::Vector2d& u,
+                               double a, double b, int depth) {
+  const double d = field.nearest(Eigen::Vector3d(centre.x(), centre.y(), 0.0));
+  if (d - std::sqrt(2.0) * field.cellSize() - 1e-6 > std::hypot(a, b)) return true;
+  if (depth == 0 || !(d > 0.0)) return false;  // out of budget, or the centre cell is occupied
+  if (a >= b) {
+    const Eigen::Vector2d step = 0.5 * a * u;
+    return groundRectangleProvenFree(field, centre - step, u, 0.5 * a, b, depth - 1) &&
+           groundRectangleProvenFree(field, centre + step, u, 0.5 * a, b, depth - 1);
+  }
+  const Eigen::Vector2d step = 0.5 * b * Eigen::Vector2d(-u.y(), u.x());
+  return groundRectangleProvenFree(field, centre - step, u, a, 0.5 * b, depth - 1) &&
+         groundRectangleProvenFree(field, centre + step, u, a, 0.5 * b, depth - 1);
+}
+
 /// True when the field proves every sphere of a cover (centres in `frame`) free; false for an
 /// empty cover.
 bool coverProvenFree(const CollisionWorld& world, const std::vector<Eigen::Vector3d>& centres, double radius,
@@ -45,7 +82,7 @@ bool coverProvenFree(const CollisionWorld& world, const std::vector<Eigen::Vecto
                      [&](const Eigen::Vector3d& c) { return provenFree(world, frame * c, radius); });
 }
 
-std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot) {
+std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot, double groundHeight) {
   auto g = std::make_unique<RobotCollisionGeometry>();
   const auto& links = robot.links();
   for (std::size_t l = 0; l < links.size(); ++l) {
@@ -63,6 +100,25 @@ std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotMod
       if (extents.maxCoeff() > kLinkCoverCell) {
         coverBox(extents, kLinkCoverCell, s.coverCentres, s.coverRadius);
         for (auto& c : s.coverCentres) c = shape.origin * c;
+      }
+      // Shapes the ground field can vouch for: fixed to the base frame (the footprint is centred
+      // on the base's (x, y) only when the base offset has no planar part), within the footprint
+      // and entirely below the ground-obstacle height, so that any obstacle they could touch is
+      // a ground obstacle inside the footprint.
+      const Eigen::Vector2d footprintHalf(0.5 * robot.footprintLength(), 0.5 * robot.footprintWidth());
+      if (links[l].frame == 0 && robot.baseOffset().translation().head<2>().isZero(0.0) &&
+          footprintHalf.minCoeff() > 0.0) {
+        const Pose inBase = links[l].offset * shape.origin;
+        const Eigen::Vector3d half = shapeHalfExtents(shape, inBase.linear());
+        const Eigen::Vector3d c = inBase.translation();
+        s.underFootprint = ((c.head<2>().cwiseAbs() + half.head<2>()).array() <=
+                            footprintHalf.array() + kFootprintShapeMargin).all() &&
+                           robot.baseOffset().translation().z() + c.z() + half.z() < groundHeight;
+        if (s.underFootprint && g->footprintLink < 0) {
+          g->footprintLink = static_cast<int>(l);
+          g->footprintLinkToBase = links[l].offset.inverse();
+          g->footprintHalfExtents = footprintHalf.array() + kFootprintTestMargin;
+        }
       }
       g->shapes.push_back(std::move(s));
     }
@@ -131,7 +187,9 @@ SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorl
                                              std::shared_ptr<const model::ObjectModel> object)
     : world_(std::move(world)), team_(std::move(team)), object_(std::move(object)),
       objectGeometry_(std::make_unique<ObjectGeometry>()) {
-  for (const auto& member : team_->members) robots_.push_back(buildRobotGeometry(*member.robot));
+  for (const auto& member : team_->members) {
+    robots_.push_back(buildRobotGeometry(*member.robot, world_->params().groundObstacleHeight));
+  }
   objectGeometry_->box = std::make_shared<fcl::Box<double>>(object_->size.x(), object_->size.y(), object_->size.z());
   objectGeometry_->radius = 0.5 * object_->size.norm();
   coverBox(object_->size, kObjectCoverCell, objectGeometry_->coverCentres, objectGeometry_->coverRadius);
@@ -146,7 +204,20 @@ bool SceneCollisionChecker::objectCollides(const Pose& objectPose) const {
 }
 
 std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const {
-  for (const auto& s : robots_[static_cast<std::size_t>(robot)]->shapes) {
+  const auto& g = *robots_[static_cast<std::size_t>(robot)];
+  // The base box and wheels sit low, close to ground obstacles, where neither their bounding
+  // spheres nor their covers clear them; the 2-D ground field clears the whole footprint at once.
+  int footprint = -1;  // unknown, then 0 (not proven) or 1 (free)
+  for (const auto& s : g.shapes) {
+    if (s.underFootprint && world_->params().distanceFieldPrefilter) {
+      if (footprint < 0) {
+        const Pose base = linkPoses[static_cast<std::size_t>(g.footprintLink)] * g.footprintLinkToBase;
+        const Eigen::Vector2d u = base.linear().col(0).head<2>().normalized();
+        footprint = groundRectangleProvenFree(world_->groundField(), base.translation().head<2>(), u,
+                                              g.footprintHalfExtents.x(), g.footprintHalfExtents.y(), kFootprintDepth);
+      }
+      if (footprint == 1) continue;
+    }
     if (provenFree(*world_, sphereCentre(s, linkPoses), s.radius)) continue;
     if (coverProvenFree(*world_, s.coverCentres, s.coverRadius, linkPoses[static_cast<std::size_t>(s.link)])) continue;
     if (fclIntersect(*s.geometry, shapePose(s, linkPoses), *world_->fclOctree().tree, Pose::Identity())) {

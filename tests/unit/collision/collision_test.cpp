@@ -207,6 +207,38 @@ TEST(Prefilter, RobotLinksAgreeWithThePlainFclCheck) {
   EXPECT_LT(colliding, 360);
 }
 
+TEST(Prefilter, BasesCloseToGroundObstaclesAgreeWithThePlainFclCheck) {
+  // The ground field clears a whole footprint (base box, wheels, arm mount) at once: bases of
+  // scene (c)'s UR5 and iiwa within a few decimetres of its low boxes, pillars and walls, where
+  // that shortcut and FCL disagree first if they disagree at all.
+  const auto& scene = test::shippedScene("c");
+  CollisionParams exact;
+  exact.distanceFieldPrefilter = false;
+  const SceneCollisionChecker plain(std::make_shared<const CollisionWorld>(scene.problem.environment, exact),
+                                    scene.problem.team, scene.problem.object);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> jitter(-1.2, 1.2), yaw(-3.2, 3.2);
+  const std::vector<Eigen::Vector2d> obstacles = {{10, 7.5}, {10, 4}, {16.5, 7}, {17, 12}, {20, 9.5}, {13, 4.5}, {7, 5.5}};
+  int colliding = 0, checked = 0;
+  for (const int robot : {0, 2}) {
+    const auto& model = *scene.problem.team->members[static_cast<std::size_t>(robot)].robot;
+    kinematics::KinematicsWorkspace ws(model);
+    for (int i = 0; i < 1500; ++i) {
+      const Eigen::Vector2d& o = obstacles[static_cast<std::size_t>(i) % obstacles.size()];
+      JointVector q = model.neutralConfiguration(o.x() + jitter(rng), o.y() + jitter(rng), yaw(rng));
+      model.randomizeArm(q, rng);
+      const auto& poses = kinematics::computeLinkPoses(model, q, ws);
+      const bool expected = plain.robotEnvironmentContact(robot, poses).has_value();
+      colliding += expected;
+      ++checked;
+      ASSERT_EQ(scene.checker->robotEnvironmentContact(robot, poses).has_value(), expected)
+          << "robot " << robot << " at " << q.transpose();
+    }
+  }
+  EXPECT_GT(colliding, checked / 10);
+  EXPECT_LT(colliding, checked * 9 / 10);
+}
+
 TEST(Concurrency, EightThreadsAgreeWithSerial) {
   const auto& scene = test::shippedScene("c");
   const auto& checker = *scene.checker;
