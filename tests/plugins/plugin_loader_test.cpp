@@ -157,7 +157,7 @@ TEST(PluginLoader, InstancesKeepTheirLibraryLoaded) {
   const auto& scene = test::shippedPlanningScene("a");
   collision::TeamWorkspace ws(*scene.problem->team);
   const auto r = sampler->sample(
-      scene, {0, scene.problem->team->graspInWorld(0, scene.problem->startObjectPose), scene.problem->startObjectPose, 1},
+      scene, {0, scene.problem->team->graspInWorld(0, scene.problem->startObjectPose), scene.problem->startObjectPose, 1, {}},
       ws);
   EXPECT_TRUE(r.nonEmpty) << r.reason;
 }

@@ -148,8 +148,9 @@ class PlannerInstance {
   Counters& counters() { return counters_; }
 
   /// Alg. 1 validChecking: object collision-free and every robot's ASR non-empty (witnesses
-  /// cached). Fills `why` on failure when asked.
-  bool validChecking(const ob::State* s, std::string* why = nullptr) {
+  /// cached). Fills `why` on failure when asked. `neighbour`: a valid state whose witnesses each
+  /// robot's search tries first, carried to this state's grasps.
+  bool validChecking(const ob::State* s, std::string* why = nullptr, const ob::State* neighbour = nullptr) {
     ++counters_.validityChecks;
     const StateKey key = keyOf(s);
     if (cache_.count(key)) return true;
@@ -162,10 +163,24 @@ class PlannerInstance {
     if (sampler_.checksRobots()) {
       const auto& team = *scene_.problem->team;
       witnesses.resize(static_cast<std::size_t>(team.size()));
+      const std::vector<JointVector>* carried = nullptr;
+      Pose neighbourPose = Pose::Identity();
+      if (neighbour) {
+        if (auto it = cache_.find(keyOf(neighbour)); it != cache_.end() && !it->second.empty()) {
+          carried = &it->second;
+          neighbourPose = detail::stateToPose(neighbour);
+        }
+      }
       // The robot that failed last is the likeliest to fail again: ask it first.
       for (int k = 0; k < team.size(); ++k) {
         const int i = (k + lastFailed_) % team.size();
-        AsrQuery q{i, team.graspInWorld(i, pose), pose, mix(mix(seed_, StateKeyHash{}(key)), static_cast<std::uint64_t>(i))};
+        AsrQuery q{i, team.graspInWorld(i, pose), pose, mix(mix(seed_, StateKeyHash{}(key)), static_cast<std::uint64_t>(i)), {}};
+        if (carried) {
+          const JointVector& w = (*carried)[static_cast<std::size_t>(i)];
+          q.preferred = w;
+          q.preferred.head<3>() = redundancy::NominalFormation::absoluteBase(
+              q.grasp, redundancy::NominalFormation::relativeBase(team.graspInWorld(i, neighbourPose), w[0], w[1], w[2]));
+        }
         const AsrResult r = sampler_.sample(scene_, q, ws_);
         counters_.asrSamples += r.samples;
         counters_.ikCalls += r.ikCalls;
@@ -231,7 +246,7 @@ class PlannerInstance {
       if (lastValid) *lastValid = 0.0;
       return false;
     }
-    if (!validChecking(s2)) {
+    if (!validChecking(s2, nullptr, s1)) {
       if (lastValid) *lastValid = static_cast<double>(steps - 1) / steps;
       return false;
     }

@@ -15,7 +15,7 @@ class AsrTest : public ::testing::Test {
  protected:
   const PlanningScene& scene = test::shippedPlanningScene("c");
   AsrQuery queryFor(int robot, const Pose& object, std::uint64_t seed = 1) const {
-    return {robot, scene.problem->team->graspInWorld(robot, object), object, seed};
+    return {robot, scene.problem->team->graspInWorld(robot, object), object, seed, {}};
   }
   void expectWitness(const AsrResult& r, int robot, const Pose& object, double threshold) {
     ASSERT_TRUE(r.nonEmpty) << r.reason;
@@ -53,6 +53,29 @@ TEST_F(AsrTest, WitnessesAwayFromTheNominalPlacementAreValidToo) {
     const auto r = sampler->sample(scene, queryFor(i, moved, 9), ws);
     expectWitness(r, i, moved, 0.2);
     EXPECT_GT(r.samples, 1);
+  }
+}
+
+TEST_F(AsrTest, ThePreferredConfigurationIsTriedFirst) {
+  // A witness found away from the nominal placement, offered back as the preferred
+  // configuration: accepted at the first sample, before the nominal one and the random ones.
+  AsrParams p;
+  p.nominalFirst = false;
+  p.threshold = 0.2;
+  const auto sampler = test::makeSampler("semi_coupled", p);
+  collision::TeamWorkspace ws(*scene.problem->team);
+  Pose moved = scene.problem->startObjectPose;
+  moved.translation() += Eigen::Vector3d(1.0, 0.5, 0.1);
+  for (int i = 0; i < scene.problem->team->size(); ++i) {
+    const auto first = sampler->sample(scene, queryFor(i, moved, 9), ws);
+    ASSERT_TRUE(first.nonEmpty) << first.reason;
+    ASSERT_GT(first.samples, 1);
+    AsrQuery again = queryFor(i, moved, 10);
+    again.preferred = first.witness;
+    const auto r = sampler->sample(scene, again, ws);
+    expectWitness(r, i, moved, 0.2);
+    EXPECT_EQ(r.samples, 1);
+    EXPECT_TRUE(r.witness.head<3>().isApprox(first.witness.head<3>()));
   }
 }
 

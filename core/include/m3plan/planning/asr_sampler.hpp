@@ -54,6 +54,10 @@ struct AsrQuery {
   Pose objectPose = Pose::Identity();
   /// \brief Seeds this query's samples (derive it from the state so results are reproducible).
   std::uint64_t seed = 0;
+  /// \brief A configuration to try before any other (size dof(); empty for none): its base as
+  /// the first sample, its arm as that sample's IK seed. The planner passes a neighbouring
+  /// state's witness carried to this grasp, so that a tree keeps the placement it has.
+  JointVector preferred;
 };
 
 /// \brief Outcome of an ASR check.

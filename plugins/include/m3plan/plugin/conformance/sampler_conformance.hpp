@@ -33,7 +33,7 @@ class SamplerConformance : public ::testing::TestWithParam<PluginUnderTest> {
   }
 
   planning::AsrQuery queryFor(int robot, const Pose& object, std::uint64_t seed) const {
-    return {robot, scene_->problem->team->graspInWorld(robot, object), object, seed};
+    return {robot, scene_->problem->team->graspInWorld(robot, object), object, seed, {}};
   }
 
   const planning::PlanningScene* scene_ = nullptr;
