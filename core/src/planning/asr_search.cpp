@@ -68,7 +68,9 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   };
 
   bool more = true;
-  if (query.preferred.size() == robot.dof()) more = consider(query.preferred.head<3>(), query.preferred.tail(robot.armDof()));
+  if (query.preferred.size() == robot.dof()) {
+    more = consider(query.preferred.head<3>(), query.preferred.tail(robot.armDof()));
+  }
   if (more && params.nominalFirst && problem.team->size() > 0) {
     // The formation the team started in, carried to this grasp (the likeliest good placement).
     const Eigen::Vector3d startOffset =
