@@ -17,6 +17,19 @@ class AsrTest : public ::testing::Test {
   AsrQuery queryFor(int robot, const Pose& object, std::uint64_t seed = 1) const {
     return {robot, scene.problem->team->graspInWorld(robot, object), object, seed, {}};
   }
+  /// Random bases only and thres 0.2, at the start pose moved by (1.0, 0.5, 0.1) m: its
+  /// witnesses lie away from the nominal placement.
+  static auto randomBasesSampler() {
+    AsrParams p;
+    p.nominalFirst = false;
+    p.threshold = 0.2;
+    return test::makeSampler("semi_coupled", p);
+  }
+  Pose movedStart() const {
+    Pose moved = scene.problem->startObjectPose;
+    moved.translation() += Eigen::Vector3d(1.0, 0.5, 0.1);
+    return moved;
+  }
   void expectWitness(const AsrResult& r, int robot, const Pose& object, double threshold) {
     ASSERT_TRUE(r.nonEmpty) << r.reason;
     const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
@@ -42,13 +55,9 @@ TEST_F(AsrTest, SemiCoupledFindsAWitnessForEveryRobotAtTheStart) {
 }
 
 TEST_F(AsrTest, WitnessesAwayFromTheNominalPlacementAreValidToo) {
-  AsrParams p;
-  p.nominalFirst = false;  // only the random samples of the base region
-  p.threshold = 0.2;
-  const auto sampler = test::makeSampler("semi_coupled", p);
+  const auto sampler = randomBasesSampler();
   collision::TeamWorkspace ws(*scene.problem->team);
-  Pose moved = scene.problem->startObjectPose;
-  moved.translation() += Eigen::Vector3d(1.0, 0.5, 0.1);
+  const Pose moved = movedStart();
   for (int i = 0; i < scene.problem->team->size(); ++i) {
     const auto r = sampler->sample(scene, queryFor(i, moved, 9), ws);
     expectWitness(r, i, moved, 0.2);
@@ -59,13 +68,9 @@ TEST_F(AsrTest, WitnessesAwayFromTheNominalPlacementAreValidToo) {
 TEST_F(AsrTest, ThePreferredConfigurationIsTriedFirst) {
   // A witness found away from the nominal placement, offered back as the preferred
   // configuration: accepted at the first sample, before the nominal one and the random ones.
-  AsrParams p;
-  p.nominalFirst = false;
-  p.threshold = 0.2;
-  const auto sampler = test::makeSampler("semi_coupled", p);
+  const auto sampler = randomBasesSampler();
   collision::TeamWorkspace ws(*scene.problem->team);
-  Pose moved = scene.problem->startObjectPose;
-  moved.translation() += Eigen::Vector3d(1.0, 0.5, 0.1);
+  const Pose moved = movedStart();
   for (int i = 0; i < scene.problem->team->size(); ++i) {
     const auto first = sampler->sample(scene, queryFor(i, moved, 9), ws);
     ASSERT_TRUE(first.nonEmpty) << first.reason;
