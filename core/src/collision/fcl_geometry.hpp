@@ -34,7 +34,7 @@ struct ShapeGeometry {
   std::vector<Eigen::Vector3d> coverCentres;
   double coverRadius = 0.0;
   // On the base frame, inside the footprint and below the ground-obstacle height: free whenever
-  // the ground field proves the footprint free (see footprintProvenFree).
+  // the ground field proves the footprint free (see groundRectangleProvenFree).
   bool underFootprint = false;
 };
 

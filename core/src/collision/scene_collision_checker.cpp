@@ -41,10 +41,10 @@ constexpr double kObjectCoverCell = 0.3;
 /// a shape overlaps the tested rectangle with positive area.
 constexpr double kFootprintShapeMargin = 0.005;
 constexpr double kFootprintTestMargin = 0.02;
-/// Halvings of the footprint before footprintProvenFree gives up (64 pieces at most).
+/// Halvings of the footprint before groundRectangleProvenFree gives up (64 pieces at most).
 constexpr int kFootprintDepth = 6;
 
-/// Axis-aligned half extents of a shape in a frame where it sits at `pose`.
+/// Axis-aligned half extents of a shape whose orientation in some frame is `rotation`.
 Eigen::Vector3d shapeHalfExtents(const model::CollisionShape& shape, const Eigen::Matrix3d& rotation) {
   using Type = model::CollisionShape::Type;
   if (shape.type == Type::Sphere) return Eigen::Vector3d::Constant(shape.size.x());
