@@ -198,10 +198,36 @@ SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorl
 SceneCollisionChecker::~SceneCollisionChecker() = default;
 
 bool SceneCollisionChecker::objectCollides(const Pose& objectPose) const {
-  if (provenFree(*world_, objectPose.translation(), objectGeometry_->radius)) return false;
-  if (coverProvenFree(*world_, objectGeometry_->coverCentres, objectGeometry_->coverRadius, objectPose)) return false;
+  double freeMargin = 0.0;
+  return objectCollides(objectPose, freeMargin);
+}
+
+bool SceneCollisionChecker::objectCollides(const Pose& objectPose, double& freeMargin) const {
+  freeMargin = 0.0;
+  if (world_->params().distanceFieldPrefilter) {
+    // The field's distance less its error bounds the true distance from below, so a sphere
+    // proven free with slack s stays free while its centre moves less than s.
+    const auto& field = world_->obstacleField();
+    const double margin = fieldMargin(field);
+    const double whole = field.nearest(objectPose.translation()) - margin - objectGeometry_->radius;
+    if (whole > 0.0) {
+      freeMargin = whole;
+      return false;
+    }
+    double cover = std::numeric_limits<double>::infinity();
+    for (const auto& c : objectGeometry_->coverCentres) {
+      cover = std::min(cover, field.nearest(objectPose * c) - margin - objectGeometry_->coverRadius);
+      if (!(cover > 0.0)) break;
+    }
+    if (cover > 0.0 && !objectGeometry_->coverCentres.empty()) {
+      freeMargin = cover;
+      return false;
+    }
+  }
   return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());
 }
+
+double SceneCollisionChecker::objectRadius() const { return objectGeometry_->radius; }
 
 std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const {
   const auto& g = *robots_[static_cast<std::size_t>(robot)];

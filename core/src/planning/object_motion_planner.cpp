@@ -221,11 +221,24 @@ class PlannerInstance {
     }
     space.freeState(tmp);
     int lastFree = steps;
+    // A pose the distance field proves free with margin m vouches for the following poses whose
+    // points are all within m of it: |Δt| + r·‖ΔR‖_F bounds how far any point of the object
+    // moved (r its bounding radius), and the edge's small steps mostly stay within it.
+    const double radius = scene_.checker->objectRadius();
+    const Pose* proven = nullptr;
+    double margin = 0.0;
     for (int k = 1; k <= steps; ++k) {
-      if (scene_.checker->objectCollides(poses[static_cast<std::size_t>(k)])) {
+      const Pose& pose = poses[static_cast<std::size_t>(k)];
+      if (proven && (pose.translation() - proven->translation()).norm() +
+                            radius * (pose.linear() - proven->linear()).norm() < margin) {
+        continue;
+      }
+      proven = nullptr;
+      if (scene_.checker->objectCollides(pose, margin)) {
         lastFree = k - 1;
         break;
       }
+      if (margin > 0.0) proven = &pose;
     }
     if (lastFree < steps) {
       if (lastValid) *lastValid = static_cast<double>(lastFree) / steps;

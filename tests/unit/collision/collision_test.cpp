@@ -185,6 +185,40 @@ TEST(Prefilter, AgreesWithExactReference) {
   EXPECT_LT(colliding, 270);
 }
 
+TEST(Prefilter, TheObjectsFreeMarginHolds) {
+  // Poses the field proves free with margin m: every pose whose points moved less than m from
+  // it (|Δt| + r·‖ΔR‖_F < m) must be free for the plain FCL check too.
+  const auto& scene = test::shippedScene("c");
+  CollisionParams exact;
+  exact.distanceFieldPrefilter = false;
+  const SceneCollisionChecker plain(std::make_shared<const CollisionWorld>(scene.problem.environment, exact),
+                                    scene.problem.team, scene.problem.object);
+  const auto& checker = *scene.checker;
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> x(1.0, 24.0), y(1.0, 14.0), z(0.6, 1.6), angle(-0.3, 0.3),
+      yaw(-3.2, 3.2), unit(-1.0, 1.0), share(0.0, 1.0);
+  int proven = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Pose pose = makePose(x(rng), y(rng), z(rng), angle(rng), angle(rng), yaw(rng));
+    double margin = 0.0;
+    if (checker.objectCollides(pose, margin) || !(margin > 0.0)) continue;
+    ++proven;
+    // Spend a random share of the margin on a translation, the rest on a rotation.
+    const double budget = 0.999 * margin, t = share(rng) * budget;
+    Pose moved = pose;
+    moved.translation() += t * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    const Eigen::Vector3d axis = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    // ‖R(θ) − I‖_F = 2√2 · sin(θ/2) ≤ √2 · θ.
+    const double theta = (budget - t) / (checker.objectRadius() * std::sqrt(2.0));
+    moved.linear() = Eigen::AngleAxisd(theta, axis).toRotationMatrix() * pose.linear();
+    ASSERT_LT((moved.translation() - pose.translation()).norm() +
+                  checker.objectRadius() * (moved.linear() - pose.linear()).norm(),
+              margin);
+    ASSERT_FALSE(plain.objectCollides(moved)) << "margin " << margin << " at " << pose.translation().transpose();
+  }
+  EXPECT_GT(proven, 300);
+}
+
 TEST(Prefilter, RobotLinksAgreeWithThePlainFclCheck) {
   // The bounding spheres and the smaller sphere covers of long links may only skip FCL calls,
   // never change an answer: compare with a checker whose prefilter is off, bases near obstacles.

@@ -41,6 +41,12 @@ class SceneCollisionChecker {
 
   /// \brief The object at `objectPose` intersects an obstacle.
   bool objectCollides(const Pose& objectPose) const;
+  /// \brief objectCollides, and when the distance field alone proves the object free, how far
+  /// [m] every point of the object may move from this pose and stay free (`freeMargin` > 0;
+  /// 0 when FCL decided). A caller stepping along a path may skip the poses within that margin.
+  bool objectCollides(const Pose& objectPose, double& freeMargin) const;
+  /// \brief Radius of the sphere about the object's origin that contains the object [m].
+  double objectRadius() const;
   /// \brief First link of robot i (links at `linkPoses`) that intersects an obstacle.
   std::optional<Contact> robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const;
   /// \brief First pair of non-adjacent, not-allowed links of robot i that intersect.
