@@ -185,14 +185,23 @@ TEST(Prefilter, AgreesWithExactReference) {
   EXPECT_LT(colliding, 270);
 }
 
+/// Scene (c)'s checker with the distance-field prefilter off: the reference for its shortcuts.
+const SceneCollisionChecker& plainCheckerOfSceneC() {
+  static const SceneCollisionChecker plain = [] {
+    const auto& scene = test::shippedScene("c");
+    CollisionParams exact;
+    exact.distanceFieldPrefilter = false;
+    return SceneCollisionChecker(std::make_shared<const CollisionWorld>(scene.problem.environment, exact),
+                                 scene.problem.team, scene.problem.object);
+  }();
+  return plain;
+}
+
 TEST(Prefilter, TheObjectsFreeMarginHolds) {
   // Poses the field proves free with margin m: every pose whose points moved less than m from
   // it (|Δt| + r·‖ΔR‖_F < m) must be free for the plain FCL check too.
   const auto& scene = test::shippedScene("c");
-  CollisionParams exact;
-  exact.distanceFieldPrefilter = false;
-  const SceneCollisionChecker plain(std::make_shared<const CollisionWorld>(scene.problem.environment, exact),
-                                    scene.problem.team, scene.problem.object);
+  const SceneCollisionChecker& plain = plainCheckerOfSceneC();
   const auto& checker = *scene.checker;
   std::mt19937_64 rng(10);
   std::uniform_real_distribution<double> x(1.0, 24.0), y(1.0, 14.0), z(0.6, 1.6), angle(-0.3, 0.3),
@@ -246,10 +255,7 @@ TEST(Prefilter, BasesCloseToGroundObstaclesAgreeWithThePlainFclCheck) {
   // scene (c)'s UR5 and iiwa within a few decimetres of its low boxes, pillars and walls, where
   // that shortcut and FCL disagree first if they disagree at all.
   const auto& scene = test::shippedScene("c");
-  CollisionParams exact;
-  exact.distanceFieldPrefilter = false;
-  const SceneCollisionChecker plain(std::make_shared<const CollisionWorld>(scene.problem.environment, exact),
-                                    scene.problem.team, scene.problem.object);
+  const SceneCollisionChecker& plain = plainCheckerOfSceneC();
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> jitter(-1.2, 1.2), yaw(-3.2, 3.2);
   const std::vector<Eigen::Vector2d> obstacles = {{10, 7.5}, {10, 4}, {16.5, 7}, {17, 12}, {20, 9.5}, {13, 4.5}, {7, 5.5}};
