@@ -25,11 +25,18 @@ namespace {
 /// the cell they fall in (half a cell diagonal each).
 double fieldMargin(const DistanceGrid& field) { return std::sqrt(3.0) * field.cellSize(); }
 
+/// How far the field proves a sphere of `radius` at `centre` clear of obstacles [m]: the field's
+/// distance less its error bounds the true distance from below, so a sphere with slack s > 0 is
+/// free and stays free while its centre moves less than s. ≤ 0: not proven (or prefilter off).
+double freeSlack(const CollisionWorld& world, const Eigen::Vector3d& centre, double radius) {
+  if (!world.params().distanceFieldPrefilter) return 0.0;
+  const auto& field = world.obstacleField();
+  return field.nearest(centre) - fieldMargin(field) - radius;
+}
+
 /// True when the field proves a sphere of `radius` at `centre` free of obstacles.
 bool provenFree(const CollisionWorld& world, const Eigen::Vector3d& centre, double radius) {
-  if (!world.params().distanceFieldPrefilter) return false;
-  const auto& field = world.obstacleField();
-  return field.nearest(centre) - fieldMargin(field) > radius;
+  return freeSlack(world, centre, radius) > 0.0;
 }
 
 /// Largest cell of a sphere cover [m]: a link's, the object's.
@@ -73,13 +80,24 @@ bool groundRectangleProvenFree(const DistanceGrid& field, const Eigen::Vector2d&
          groundRectangleProvenFree(field, centre + step, u, a, 0.5 * b, depth - 1);
 }
 
+/// The smallest freeSlack of a cover's spheres (centres in `frame`), stopping at the first one
+/// not proven; 0 for an empty cover.
+double coverFreeSlack(const CollisionWorld& world, const std::vector<Eigen::Vector3d>& centres, double radius,
+                      const Pose& frame) {
+  if (centres.empty()) return 0.0;
+  double slack = std::numeric_limits<double>::infinity();
+  for (const auto& c : centres) {
+    slack = std::min(slack, freeSlack(world, frame * c, radius));
+    if (!(slack > 0.0)) break;
+  }
+  return slack;
+}
+
 /// True when the field proves every sphere of a cover (centres in `frame`) free; false for an
 /// empty cover.
 bool coverProvenFree(const CollisionWorld& world, const std::vector<Eigen::Vector3d>& centres, double radius,
                      const Pose& frame) {
-  if (centres.empty() || !world.params().distanceFieldPrefilter) return false;
-  return std::all_of(centres.begin(), centres.end(),
-                     [&](const Eigen::Vector3d& c) { return provenFree(world, frame * c, radius); });
+  return coverFreeSlack(world, centres, radius, frame) > 0.0;
 }
 
 std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot, double groundHeight) {
@@ -204,25 +222,15 @@ bool SceneCollisionChecker::objectCollides(const Pose& objectPose) const {
 
 bool SceneCollisionChecker::objectCollides(const Pose& objectPose, double& freeMargin) const {
   freeMargin = 0.0;
-  if (world_->params().distanceFieldPrefilter) {
-    // The field's distance less its error bounds the true distance from below, so a sphere
-    // proven free with slack s stays free while its centre moves less than s.
-    const auto& field = world_->obstacleField();
-    const double margin = fieldMargin(field);
-    const double whole = field.nearest(objectPose.translation()) - margin - objectGeometry_->radius;
-    if (whole > 0.0) {
-      freeMargin = whole;
-      return false;
-    }
-    double cover = std::numeric_limits<double>::infinity();
-    for (const auto& c : objectGeometry_->coverCentres) {
-      cover = std::min(cover, field.nearest(objectPose * c) - margin - objectGeometry_->coverRadius);
-      if (!(cover > 0.0)) break;
-    }
-    if (cover > 0.0 && !objectGeometry_->coverCentres.empty()) {
-      freeMargin = cover;
-      return false;
-    }
+  const double whole = freeSlack(*world_, objectPose.translation(), objectGeometry_->radius);
+  if (whole > 0.0) {
+    freeMargin = whole;
+    return false;
+  }
+  const double cover = coverFreeSlack(*world_, objectGeometry_->coverCentres, objectGeometry_->coverRadius, objectPose);
+  if (cover > 0.0) {
+    freeMargin = cover;
+    return false;
   }
   return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());
 }
