@@ -35,6 +35,9 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     params.seed = options.seed + static_cast<std::uint64_t>(k);
     params.threads = options.threads;
     if (options.range > 0.0) params.range = options.range;
+    if (options.guideBias >= 0.0) params.guideBias = options.guideBias;
+    if (options.guideSpread > 0.0) params.guideSpread = options.guideSpread;
+    if (options.guideTime >= 0.0) params.guideTime = options.guideTime;
     const auto r = planner.plan(params);
     const bool ok = r.solved() && r.validation.valid;
     successes += ok;
@@ -46,6 +49,8 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
                     {"status", planning::toString(r.status)},
                     {"message", r.message},
                     {"time_s", r.timing.totalSeconds},
+                    {"guide_s", r.timing.guideSeconds},
+                    {"guide_paths", r.timing.guidePathsFound},
                     {"centralized_s", r.timing.centralizedSeconds},
                     {"simplification_s", r.timing.simplificationSeconds},
                     {"decentralized_s", r.timing.decentralizedSeconds},

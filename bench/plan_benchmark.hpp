@@ -25,6 +25,9 @@ struct PlanBenchmarkOptions {
   std::uint64_t seed = 1;           ///< run k uses seed + k
   int threads = 0;                  ///< 0 = all hardware threads
   double range = 0.0;               ///< planner extension range; 0 = PlanParams' default
+  double guideBias = -1.0;          ///< corridor guidance bias; < 0 = PlanParams' default
+  double guideSpread = 0.0;         ///< guide spread; 0 = PlanParams' default
+  double guideTime = -1.0;          ///< guide time [s]; < 0 = PlanParams' default
   double threshold = -1.0;          ///< thres of Eq. (15) added to the sampler's parameters; < 0: none
 };
 

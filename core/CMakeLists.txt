@@ -35,6 +35,7 @@ add_library(m3plan_core SHARED
   src/planning/path_validation.cpp
   src/planning/plan_types.cpp
   src/planning/ompl_object_space.cpp
+  src/planning/corridor_guide.cpp
   src/planning/object_motion_planner.cpp
   src/plugin_host/plugin_registry.cpp
   src/plugin_host/planning_setup.cpp

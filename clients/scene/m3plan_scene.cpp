@@ -153,11 +153,12 @@ int planScene(const std::string& path, const PlanOptions& o) {
   std::printf("scene %s: %d robots, sampler %s, metric %s, planner %s, %d threads\n", problem->name.c_str(),
               problem->team->size(), r.framework.c_str(), o.metric.c_str(), r.planner.c_str(), r.threads);
   std::printf("status %s: %s\n", planning::toString(r.status), r.message.c_str());
-  std::printf("time %.3f s (centralized %.3f, simplification %.3f, decentralized %.3f, validation %.3f; CPU-seconds "
-              "over all threads)\n",
-              t.totalSeconds, t.centralizedSeconds, t.simplificationSeconds, t.decentralizedSeconds, t.validationSeconds);
-  std::printf("work: %ld validity checks, %ld edges, %ld ASR samples, %ld IK calls, %d object paths\n", t.validityChecks,
-              t.motionChecks, t.asrSamples, t.ikCalls, t.objectPathsFound);
+  std::printf("time %.3f s (guide %.3f, centralized %.3f, simplification %.3f, decentralized %.3f, validation %.3f; "
+              "CPU-seconds over all threads)\n",
+              t.totalSeconds, t.guideSeconds, t.centralizedSeconds, t.simplificationSeconds, t.decentralizedSeconds,
+              t.validationSeconds);
+  std::printf("work: %ld validity checks, %ld edges, %ld ASR samples, %ld IK calls, %d object paths, %d guide paths\n",
+              t.validityChecks, t.motionChecks, t.asrSamples, t.ikCalls, t.objectPathsFound, t.guidePathsFound);
   if (r.solved()) {
     const auto& v = r.validation;
     std::printf("path: %zu waypoints, %.2f m and %.2f rad of object motion, %.1f s to execute, min f_RC %.3f\n",

@@ -37,7 +37,10 @@
 #include <unordered_map>
 
 #include "m3plan/redundancy/nominal_formation.hpp"
+#include "corridor_guide.hpp"
+#include "edge_steps.hpp"
 #include "ompl_object_space.hpp"
+#include "seeded_ompl.hpp"
 
 namespace m3plan::planning {
 namespace {
@@ -45,23 +48,11 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
+using detail::edgeSteps;
+using detail::Seeded;
+using detail::SeededSimplifier;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-/// Gives an OMPL planner its own reproducible random generator (its rng_ is protected).
-template <typename Planner>
-class Seeded : public Planner {
- public:
-  Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : Planner(si) { this->rng_.setLocalSeed(seed); }
-};
-
-/// The path simplifier's shortcuts are random too: same treatment.
-class SeededSimplifier : public og::PathSimplifier {
- public:
-  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
 
 using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
 
@@ -120,19 +111,11 @@ StateKey keyOf(const ob::State* s) {
 
 double teamRadius(const world::Problem& problem);
 
-/// Steps along an edge so that no base moves more than `resolution` per step: the object's
-/// translation, or its rotation times the team's radius, whichever is larger.
-int edgeSteps(const Pose& a, const Pose& b, double radius, double resolution) {
-  const double translation = (b.translation() - a.translation()).norm();
-  const double rotation = rotationLog(b.linear() * a.linear().transpose()).norm();
-  return std::max(1, static_cast<int>(std::ceil(std::max(translation, radius * rotation) / resolution)));
-}
-
 /// Counters of one instance.
 struct Counters {
   long validityChecks = 0, motionChecks = 0, asrSamples = 0, ikCalls = 0, metricFailures = 0, resolverEvaluations = 0;
-  int objectPathsFound = 0;
-  double centralized = 0, simplification = 0, decentralized = 0, validation = 0;
+  int objectPathsFound = 0, guidesFound = 0;
+  double guide = 0, centralized = 0, simplification = 0, decentralized = 0, validation = 0;
 };
 
 /// Everything one planner instance (one thread) mutates.
@@ -375,6 +358,7 @@ struct RaceOutcome {
 
 /// The counters in the result's timing (its wall time is set apart).
 void reportCounters(const Counters& c, PlanTiming& t) {
+  t.guideSeconds = c.guide;
   t.centralizedSeconds = c.centralized;
   t.simplificationSeconds = c.simplification;
   t.decentralizedSeconds = c.decentralized;
@@ -386,6 +370,7 @@ void reportCounters(const Counters& c, PlanTiming& t) {
   t.metricFailures = c.metricFailures;
   t.resolverEvaluations = c.resolverEvaluations;
   t.objectPathsFound = c.objectPathsFound;
+  t.guidePathsFound = c.guidesFound;
 }
 
 void addCounters(Counters& to, const Counters& c) {
@@ -396,6 +381,8 @@ void addCounters(Counters& to, const Counters& c) {
   to.metricFailures += c.metricFailures;
   to.resolverEvaluations += c.resolverEvaluations;
   to.objectPathsFound += c.objectPathsFound;
+  to.guide += c.guide;
+  to.guidesFound += c.guidesFound;
   to.centralized += c.centralized;
   to.simplification += c.simplification;
   to.decentralized += c.decentralized;
@@ -419,9 +406,24 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   const auto& problem = *scene.problem;
   auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
   space->registerDefaultProjection(std::make_shared<detail::GroundProjection>(space.get()));
+  auto& c = instance.counters();
+  std::shared_ptr<const detail::GuidePath> guide;
+  if (params.guideBias > 0.0 && sampler.checksRobots()) {
+    const auto t0 = Clock::now();
+    const auto guideDeadline = t0 + std::chrono::duration<double>(params.guideTime);
+    const ob::PlannerTerminationCondition guideStop([&] { return stopRequested() || Clock::now() > guideDeadline; });
+    const auto formation = redundancy::NominalFormation::fromConfiguration(*problem.team, problem.startObjectPose,
+                                                                           problem.startConfigurations);
+    guide = detail::planGuidePath(scene, formation.offsets, teamRadius(problem), {},
+                                  static_cast<std::uint32_t>(mix(seed, 0x67756964ULL)), guideStop);
+    c.guide += seconds(Clock::now() - t0);
+    if (guide) ++c.guidesFound;
+  }
   std::uint32_t samplerCount = 0;
-  space->setStateSamplerAllocator([seed, &samplerCount](const ob::StateSpace* s) {
-    return std::make_shared<detail::ObjectStateSampler>(s, static_cast<std::uint32_t>(mix(seed, ++samplerCount)));
+  space->setStateSamplerAllocator([seed, &samplerCount, guide, &params](const ob::StateSpace* s) {
+    auto stateSampler = std::make_shared<detail::ObjectStateSampler>(s, static_cast<std::uint32_t>(mix(seed, ++samplerCount)));
+    if (guide) stateSampler->setGuide(guide, params.guideBias, params.guideSpread);
+    return stateSampler;
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   instance.attach(si);
@@ -447,7 +449,6 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   planner->setup();
   const ob::PlannerTerminationCondition ptc(stopRequested);
 
-  auto& c = instance.counters();
   while (!stopRequested()) {
     auto t0 = Clock::now();
     const ob::PlannerStatus status = planner->solve(ptc);

@@ -1,5 +1,7 @@
 #include "ompl_object_space.hpp"
 
+#include "corridor_guide.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -114,11 +116,28 @@ void ObjectStateSampler::clampAndWrap(ob::State* state) const {
   writeMinimal(state, m);
 }
 
+void ObjectStateSampler::setGuide(std::shared_ptr<const GuidePath> guide, double bias, double spread) {
+  guide_ = std::move(guide);
+  guideBias_ = bias;
+  guideSpread_ = spread;
+}
+
 void ObjectStateSampler::sampleUniform(ob::State* state) {
   MinimalPose m;
+  if (guide_ && random_.uniform01() < guideBias_) {
+    m = guide_->randomPoint(random_);
+    for (int k = 0; k < 6; ++k) {
+      const double h = guideSpread_ * perUnitDistance_[k];
+      m[k] += random_.uniformReal(-h, h);
+    }
+    writeMinimal(state, m);
+    clampAndWrap(state);
+    return;
+  }
   for (int k = 0; k < 6; ++k) m[k] = random_.uniformReal(lower_[k], upper_[k]);
   writeMinimal(state, m);
 }
+
 
 void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
   // Uniform in the box of half-width distance / weight around `near`, cut by the bounds (not

@@ -24,6 +24,9 @@ std::string PlanParams::validate() const {
   if (threads < 0 || threads > 64) return "threads must be in [0, 64]";
   if (!(range >= 0.0) || !std::isfinite(range)) return "range must be ≥ 0";
   if (!(edgeResolution > 0.0) || edgeResolution > 1.0) return "edge_resolution must be in (0, 1]";
+  if (!(guideBias >= 0.0 && guideBias <= 1.0)) return "guide_bias must be in [0, 1]";
+  if (!(guideSpread > 0.0) || !std::isfinite(guideSpread)) return "guide_spread must be > 0";
+  if (!(guideTime >= 0.0) || !std::isfinite(guideTime)) return "guide_time must be ≥ 0 s";
   if (!(closedChainTolerance > 0.0)) return "closed_chain_tolerance must be > 0";
   bool known = false;
   for (const auto& name : availablePlanners()) known = known || name == planner;

@@ -2,6 +2,7 @@
 // failing where SCHF succeeds, thres = 1 failing, bad requests, and what a result carries.
 
 #include <gmock/gmock.h>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "common/test_planning.hpp"
@@ -76,6 +77,39 @@ TEST(Planner, ResultCarriesTrajectoriesMetricsValidationAndTiming) {
   EXPECT_GT(r.timing.asrSamples, 0);
   EXPECT_GT(r.timing.ikCalls, 0);
   EXPECT_GT(r.pathLength, 15.0);  // from x = 3 to x = 22
+}
+
+TEST(Planner, CorridorGuidanceIsReportedAndCanBeSwitchedOff) {
+  const auto& scene = test::shippedPlanningScene("a");
+  PlanParams params;
+  params.threads = 1;
+  const auto guided = planOn(scene, "schf", params);
+  ASSERT_TRUE(guided.solved()) << guided.message;
+  EXPECT_EQ(guided.timing.guidePathsFound, 1);
+  EXPECT_GT(guided.timing.guideSeconds, 0.0);
+  params.guideBias = 0.0;
+  const auto unguided = planOn(scene, "schf", params);
+  ASSERT_TRUE(unguided.solved()) << unguided.message;
+  EXPECT_EQ(unguided.timing.guidePathsFound, 0);
+  EXPECT_EQ(unguided.timing.guideSeconds, 0.0);
+  // The decoupled framework checks no robot: nothing to guide, as in the paper's Table IV.
+  params.guideBias = 0.5;
+  const auto decoupled = planOn(scene, "decoupled", params);
+  EXPECT_EQ(decoupled.timing.guidePathsFound, 0);
+}
+
+TEST(Planner, BadGuideParametersAreInvalid) {
+  PlanParams params;
+  params.guideBias = 1.5;
+  EXPECT_THAT(params.validate(), HasSubstr("guide_bias"));
+  params = {};
+  params.guideSpread = 0.0;
+  EXPECT_THAT(params.validate(), HasSubstr("guide_spread"));
+  params = {};
+  params.guideTime = std::nan("");
+  EXPECT_THAT(params.validate(), HasSubstr("guide_time"));
+  params.guideTime = 0.0;  // no time for a guide: plan unguided
+  EXPECT_EQ(params.validate(), "");
 }
 
 TEST(Planner, SameSeedSameResultOnOneThread) {

@@ -27,6 +27,15 @@ struct PlanParams {
   /// \brief Step along edges for collision checks and path following [m]: no point of the object
   /// and no base (rotations count at the team's radius) moves more per step. Default 0.05.
   double edgeResolution = 0.05;
+  /// \brief Corridor guidance (docs/planning.md): the fraction of the planner's uniform samples
+  /// drawn near a relaxed object path planned first (object free, every base at its formation
+  /// place with its footprint clear); 0 = off. Robot-checking samplers only. Default 0.5.
+  double guideBias = 0.5;
+  /// \brief How far guide samples spread around the relaxed path in each coordinate, in
+  /// state-space distance (m; rotations at the object's half length). Default 0.3.
+  double guideSpread = 0.3;
+  /// \brief Time the relaxed path may take; planning goes on unguided after it [s]. Default 1.
+  double guideTime = 1.0;
   /// \brief Shortcut the object path before the decentralized layer (OMPL's shortcutting and
   /// vertex reduction, every shortcut checked like an edge). Default true.
   bool simplify = true;

@@ -35,6 +35,7 @@ struct RobotTrajectory {
 /// \brief Where the time went and how much work was done.
 struct PlanTiming {
   double totalSeconds = 0.0;
+  double guideSeconds = 0.0;          ///< planning the relaxed guide paths (corridor guidance)
   double centralizedSeconds = 0.0;    ///< OMPL solve (including the validity checks)
   double simplificationSeconds = 0.0;
   double decentralizedSeconds = 0.0;  ///< Eq. (13) along the path
@@ -46,6 +47,7 @@ struct PlanTiming {
   long metricFailures = 0;            ///< metric evaluations that failed (NaN, range, throw)
   long resolverEvaluations = 0;       ///< Nelder–Mead objective evaluations
   int objectPathsFound = 0;           ///< object paths the centralized layer produced
+  int guidePathsFound = 0;            ///< racers that found a relaxed guide path
 };
 
 /// \brief The result of ObjectMotionPlanner::plan.

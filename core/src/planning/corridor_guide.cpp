@@ -1,0 +1,160 @@
+#include "corridor_guide.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "edge_steps.hpp"
+#include "m3plan/collision/collision_world.hpp"
+#include "m3plan/redundancy/nominal_formation.hpp"
+#include "ompl_object_space.hpp"
+#include "seeded_ompl.hpp"
+
+namespace m3plan::planning::detail {
+namespace {
+
+namespace og = ompl::geometric;
+
+double wrapAngle(double a) { return std::remainder(a, 2.0 * 3.141592653589793); }
+
+/// The space's distance between two minimal poses (compound: translation + weighted rotations).
+double distance(const MinimalPose& a, const MinimalPose& b, double rotationWeight) {
+  const double tilt = std::hypot(b[3] - a[3], b[4] - a[4]);
+  return (b.head<3>() - a.head<3>()).norm() + rotationWeight * (tilt + std::abs(wrapAngle(b[5] - a[5])));
+}
+
+class RelaxedValidity : public ob::StateValidityChecker {
+ public:
+  RelaxedValidity(const ob::SpaceInformationPtr& si, const RelaxedTeamCheck& check)
+      : ob::StateValidityChecker(si), check_(check) {}
+  bool isValid(const ob::State* s) const override { return si_->satisfiesBounds(s) && check_.valid(stateToPose(s)); }
+
+ private:
+  const RelaxedTeamCheck& check_;
+};
+
+/// Relaxed edges: every pose at `resolution` (no robot follows anything).
+class RelaxedMotion : public ob::MotionValidator {
+ public:
+  RelaxedMotion(const ob::SpaceInformationPtr& si, const RelaxedTeamCheck& check, double radius, double resolution)
+      : ob::MotionValidator(si), check_(check), radius_(radius), resolution_(resolution) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    std::pair<ob::State*, double> unused{nullptr, 0.0};
+    return checkMotion(s1, s2, unused);
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
+    const auto& space = *si_->getStateSpace();
+    const int steps = edgeSteps(stateToPose(s1), stateToPose(s2), radius_, resolution_);
+    ob::State* tmp = space.allocState();
+    bool ok = si_->satisfiesBounds(s2);
+    int k = 1;
+    for (; ok && k <= steps; ++k) {
+      space.interpolate(s1, s2, static_cast<double>(k) / steps, tmp);
+      ok = check_.valid(stateToPose(tmp));
+    }
+    space.freeState(tmp);
+    ok ? ++valid_ : ++invalid_;
+    if (!ok) {
+      lastValid.second = static_cast<double>(std::max(0, k - 2)) / steps;
+      if (lastValid.first) space.interpolate(s1, s2, lastValid.second, lastValid.first);
+    }
+    return ok;
+  }
+
+ private:
+  const RelaxedTeamCheck& check_;
+  double radius_, resolution_;
+};
+
+}  // namespace
+
+GuidePath::GuidePath(std::vector<MinimalPose> poses, double rotationWeight) : poses_(std::move(poses)) {
+  cumulative_.reserve(poses_.size());
+  double length = 0.0;
+  for (std::size_t k = 0; k < poses_.size(); ++k) {
+    if (k > 0) length += distance(poses_[k - 1], poses_[k], rotationWeight);
+    cumulative_.push_back(length);
+  }
+}
+
+MinimalPose GuidePath::pointAt(double fraction) const {
+  if (poses_.size() < 2 || !(cumulative_.back() > 0.0)) return poses_.front();
+  const double at = std::clamp(fraction, 0.0, 1.0) * cumulative_.back();
+  const auto upper = std::upper_bound(cumulative_.begin(), cumulative_.end(), at);
+  if (upper == cumulative_.end()) return poses_.back();
+  const auto k = static_cast<std::size_t>(upper - cumulative_.begin());  // ≥ 1: cumulative_[0] = 0 ≤ at
+  const double span = cumulative_[k] - cumulative_[k - 1];
+  const double t = span > 0.0 ? (at - cumulative_[k - 1]) / span : 0.0;
+  MinimalPose m = poses_[k - 1] + t * (poses_[k] - poses_[k - 1]);
+  m[5] = wrapAngle(poses_[k - 1][5] + t * wrapAngle(poses_[k][5] - poses_[k - 1][5]));
+  return m;
+}
+
+RelaxedTeamCheck::RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen::Vector3d> nominalOffsets, double baseRadius)
+    : scene_(scene), nominal_(std::move(nominalOffsets)), baseRadius_(baseRadius) {}
+
+bool RelaxedTeamCheck::valid(const Pose& objectPose) const {
+  const auto& checker = *scene_.checker;
+  if (checker.objectCollides(objectPose)) return false;
+  const auto& team = *scene_.problem->team;
+  const auto& ground = checker.world().groundField();
+  for (int i = 0; i < team.size(); ++i) {
+    const Eigen::Vector3d base =
+        redundancy::NominalFormation::absoluteBase(team.graspInWorld(i, objectPose), nominal_[static_cast<std::size_t>(i)]);
+    if (!(ground.bilinear2d(base.x(), base.y()) > baseRadius_)) return false;
+  }
+  return true;
+}
+
+std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
+                                               double teamRadius, const GuideParams& params, std::uint32_t seed,
+                                               const ob::PlannerTerminationCondition& ptc) {
+  const auto& problem = *scene.problem;
+  const RelaxedTeamCheck check(scene, nominalOffsets, params.baseRadius);
+  if (!check.valid(problem.startObjectPose) || !check.valid(problem.goalObjectPose)) return nullptr;
+  const double rotationWeight = 0.5 * problem.object->size.maxCoeff();
+  auto space = makeObjectStateSpace(problem.objectBounds, rotationWeight);
+  std::uint32_t samplers = 0;
+  space->setStateSamplerAllocator([seed, &samplers](const ob::StateSpace* s) {
+    return std::make_shared<ObjectStateSampler>(s, seed * 2654435761U + ++samplers);
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<RelaxedValidity>(si, check));
+  si->setMotionValidator(std::make_shared<RelaxedMotion>(si, check, teamRadius, params.edgeResolution));
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(space), goal(space);
+  poseToState(problem.startObjectPose, start.get());
+  poseToState(problem.goalObjectPose, goal.get());
+  pdef->setStartAndGoalStates(start, goal, 1e-9);
+  auto planner = std::make_shared<Seeded<og::RRTConnect>>(si, seed);
+  planner->setRange(params.range);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  if (planner->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return nullptr;
+  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+  SeededSimplifier simplifier(si, seed);
+  simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+
+  std::vector<MinimalPose> dense;
+  ob::State* tmp = space->allocState();
+  for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
+    const int steps = edgeSteps(stateToPose(path.getState(k)), stateToPose(path.getState(k + 1)), teamRadius,
+                                params.edgeResolution);
+    for (int s = 0; s < steps; ++s) {
+      space->interpolate(path.getState(k), path.getState(k + 1), static_cast<double>(s) / steps, tmp);
+      dense.push_back(stateToMinimal(tmp));
+    }
+  }
+  dense.push_back(stateToMinimal(path.getState(path.getStateCount() - 1)));
+  space->freeState(tmp);
+  return std::make_shared<const GuidePath>(std::move(dense), rotationWeight);
+}
+
+}  // namespace m3plan::planning::detail

@@ -1,0 +1,66 @@
+#pragma once
+// Corridor guidance for the object motion planner: a cheap relaxation of Alg. 1's problem is
+// planned first, and the state sampler then draws part of its samples near that relaxed path.
+// Internal to core/planning (OMPL types).
+
+#include <memory>
+#include <vector>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "m3plan/math/pose.hpp"
+#include "m3plan/planning/planning_scene.hpp"
+
+namespace m3plan::planning::detail {
+
+/// A dense object path with its length measured like the state space's distance (rotations at
+/// `rotationWeight` metres per radian), from which points are drawn uniformly by length.
+class GuidePath {
+ public:
+  GuidePath(std::vector<MinimalPose> poses, double rotationWeight);
+  const std::vector<MinimalPose>& poses() const { return poses_; }
+  /// A point of the path, uniform in length.
+  MinimalPose pointAt(double fraction) const;
+  MinimalPose randomPoint(ompl::RNG& random) const { return pointAt(random.uniform01()); }
+
+ private:
+  std::vector<MinimalPose> poses_;
+  std::vector<double> cumulative_;  // length from the start to each pose
+};
+
+/// The relaxation of validChecking (Alg. 1) the guide is planned with: the object free of the
+/// environment (exact), and every base centre, at its place in the start formation, at least
+/// `baseRadius` from the ground obstacles (no IK, no ASR search, no metric). It is neither
+/// necessary nor sufficient for the real check — a base may move inside its ASR, an arm may fail
+/// — so it only steers sampling; a state check costs a few µs instead of ~100 µs.
+class RelaxedTeamCheck {
+ public:
+  RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen::Vector3d> nominalOffsets, double baseRadius);
+  bool valid(const Pose& objectPose) const;
+
+ private:
+  const PlanningScene& scene_;
+  std::vector<Eigen::Vector3d> nominal_;
+  double baseRadius_;
+};
+
+/// Tunables of corridor guidance.
+struct GuideParams {
+  /// Step along relaxed edges [m] (rotations at the team's radius). Default 0.1.
+  double edgeResolution = 0.1;
+  /// Extension range of the relaxed RRTConnect (state-space distance). Default 2.0.
+  double range = 2.0;
+  /// Clearance each nominal base centre needs from the ground obstacles [m]: about the base's
+  /// half width (a footprint of 0.8 m × 0.6 m), so that the base roughly fits, while the rigid
+  /// footprint test would close gaps that bases moving inside their ASR pass. Default 0.3.
+  double baseRadius = 0.3;
+};
+
+/// Plans the relaxed problem from start to goal with OMPL's RRTConnect (seeded), shortcuts it and
+/// returns it densified; null when `ptc` ends first or start or goal fail the relaxation.
+std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
+                                               double teamRadius, const GuideParams& params, std::uint32_t seed,
+                                               const ompl::base::PlannerTerminationCondition& ptc);
+
+}  // namespace m3plan::planning::detail

@@ -1,0 +1,117 @@
+// Corridor guidance: the guide path's length parameterisation, the relaxed team check, planning a
+// guide through scene (c)'s walls, and the state sampler drawing its share of samples near it.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/test_planning.hpp"
+#include "m3plan/redundancy/nominal_formation.hpp"
+#include "planning/corridor_guide.hpp"
+#include "planning/ompl_object_space.hpp"
+
+namespace m3plan::planning::detail {
+namespace {
+
+MinimalPose minimal(double x, double y, double z, double yaw) {
+  MinimalPose m;
+  m << x, y, z, 0.0, 0.0, yaw;
+  return m;
+}
+
+std::vector<Eigen::Vector3d> startFormation(const PlanningScene& scene) {
+  const auto& p = *scene.problem;
+  return redundancy::NominalFormation::fromConfiguration(*p.team, p.startObjectPose, p.startConfigurations).offsets;
+}
+
+TEST(GuidePath, PointsAreUniformInLengthWithRotationsWeighted) {
+  // 2 m of translation, then a quarter turn counting 1.2 m per radian (1.885 m).
+  const GuidePath path({minimal(0, 0, 1, 0), minimal(2, 0, 1, 0), minimal(2, 0, 1, 0.5 * std::numbers::pi)}, 1.2);
+  const double total = 2.0 + 1.2 * 0.5 * std::numbers::pi;
+  EXPECT_TRUE(path.pointAt(0.0).isApprox(minimal(0, 0, 1, 0)));
+  EXPECT_TRUE(path.pointAt(1.0).isApprox(minimal(2, 0, 1, 0.5 * std::numbers::pi)));
+  EXPECT_NEAR(path.pointAt(1.0 / total)[0], 1.0, 1e-12);  // 1 m along the translation
+  const MinimalPose turning = path.pointAt((2.0 + 0.6) / total);
+  EXPECT_NEAR(turning[0], 2.0, 1e-12);
+  EXPECT_NEAR(turning[5], 0.5, 1e-12);  // 0.6 m of the turn = 0.5 rad
+}
+
+TEST(GuidePath, InterpolatesTheYawAcrossTheWrap) {
+  const GuidePath path({minimal(0, 0, 1, std::numbers::pi - 0.1), minimal(0, 0, 1, -std::numbers::pi + 0.1)}, 1.0);
+  const double yaw = path.pointAt(0.5)[5];
+  EXPECT_NEAR(std::abs(yaw), std::numbers::pi, 1e-9);  // through ±π, not through 0
+}
+
+TEST(RelaxedTeamCheck, RejectsObjectCollisionsAndBasesOnObstaclesAndKeepsTheStart) {
+  const auto& scene = test::shippedPlanningScene("c");
+  const RelaxedTeamCheck check(scene, startFormation(scene), 0.3);
+  EXPECT_TRUE(check.valid(scene.problem->startObjectPose));
+  EXPECT_TRUE(check.valid(scene.problem->goalObjectPose));
+  // The panel inside the first wall (x = 7).
+  EXPECT_FALSE(check.valid(fromMinimalPose(minimal(7.0, 2.0, 1.0, 0.5 * std::numbers::pi))));
+  // The object clears the wall's end (y ≤ 5.5) but robot r1's base, 2.2 m along the panel, is in it.
+  const Pose straddling = fromMinimalPose(minimal(7.0, 7.5, 1.0, 0.5 * std::numbers::pi));
+  EXPECT_FALSE(scene.checker->objectCollides(straddling));
+  EXPECT_FALSE(check.valid(straddling));
+  // The base radius matters: in the open with a huge radius nothing fits.
+  EXPECT_FALSE(RelaxedTeamCheck(scene, startFormation(scene), 5.0).valid(scene.problem->startObjectPose));
+}
+
+TEST(CorridorGuide, PlansThroughSceneCsWallsAndEveryPosePassesTheRelaxation) {
+  const auto& scene = test::shippedPlanningScene("c");
+  const auto formation = startFormation(scene);
+  const GuideParams params;
+  const auto guide =
+      planGuidePath(scene, formation, 2.2, params, 7, ompl::base::timedPlannerTerminationCondition(20.0));
+  ASSERT_TRUE(guide);
+  const auto& poses = guide->poses();
+  ASSERT_GE(poses.size(), 2u);
+  EXPECT_TRUE(fromMinimalPose(poses.front()).isApprox(scene.problem->startObjectPose, 1e-9));
+  EXPECT_TRUE(fromMinimalPose(poses.back()).isApprox(scene.problem->goalObjectPose, 1e-9));
+  const RelaxedTeamCheck check(scene, formation, params.baseRadius);
+  bool pastSecondWall = false;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    EXPECT_TRUE(check.valid(fromMinimalPose(poses[k]))) << "pose " << k;
+    if (k > 0) {
+      EXPECT_LE((poses[k].head<2>() - poses[k - 1].head<2>()).norm(), params.edgeResolution + 1e-9) << "pose " << k;
+    }
+    pastSecondWall = pastSecondWall || poses[k][0] > 14.0;
+  }
+  EXPECT_TRUE(pastSecondWall);
+}
+
+TEST(CorridorGuide, NoGuideWhenTheStartFailsTheRelaxation) {
+  const auto& scene = test::shippedPlanningScene("c");
+  GuideParams params;
+  params.baseRadius = 5.0;
+  EXPECT_FALSE(planGuidePath(scene, startFormation(scene), 2.2, params, 7,
+                             ompl::base::timedPlannerTerminationCondition(1.0)));
+}
+
+TEST(ObjectStateSamplerGuide, DrawsItsShareOfUniformSamplesNearTheGuide) {
+  world::PoseBounds b;
+  b.lower << 0.5, 0.5, 0.7, -0.25, -0.25, -std::numbers::pi;
+  b.upper << 24.5, 14.5, 1.4, 0.25, 0.25, std::numbers::pi;
+  auto space = makeObjectStateSpace(b, 1.2);
+  ObjectStateSampler sampler(space.get(), 3);
+  // A straight guide along y = 7 at x ∈ [5, 15].
+  sampler.setGuide(std::make_shared<const GuidePath>(std::vector<MinimalPose>{minimal(5, 7, 1, 0), minimal(15, 7, 1, 0)}, 1.2),
+                   0.5, 0.3);
+  ob::State* s = space->allocState();
+  int near = 0;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    sampler.sampleUniform(s);
+    const MinimalPose m = stateToMinimal(s);
+    ASSERT_TRUE(b.contains(m));
+    if (m[0] >= 4.7 && m[0] <= 15.3 && std::abs(m[1] - 7.0) <= 0.3 && std::abs(m[5]) <= 0.25 + 1e-12) ++near;
+  }
+  space->freeState(s);
+  // Half the samples from the guide, plus the few uniform ones that land in its box by chance
+  // (box: 10.6 m × 0.6 m × 0.5 rad of 24 m × 14 m × 2π: 0.15 %).
+  EXPECT_NEAR(static_cast<double>(near) / n, 0.5, 0.04);
+}
+
+}  // namespace
+}  // namespace m3plan::planning::detail
