@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   planCommand->add_option("--guide-bias", plan.guideBias, "share of samples near the relaxed guide path, 0 = off");
   planCommand->add_option("--guide-spread", plan.guideSpread, "spread of guide samples (state-space distance)");
   planCommand->add_option("--guide-time", plan.guideTime, "time the guide path may take [s]");
+  planCommand->add_option("--guide-refresh", plan.guideRefresh, "validity checks before a new guide, 0 = never");
   planCommand->add_option("--thres", plan.threshold, "fRC threshold of the ASR (Eq. 15)");
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 

@@ -38,6 +38,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     if (options.guideBias >= 0.0) params.guideBias = options.guideBias;
     if (options.guideSpread > 0.0) params.guideSpread = options.guideSpread;
     if (options.guideTime >= 0.0) params.guideTime = options.guideTime;
+    if (options.guideRefresh >= 0) params.guideRefreshChecks = options.guideRefresh;
     const auto r = planner.plan(params);
     const bool ok = r.solved() && r.validation.valid;
     successes += ok;

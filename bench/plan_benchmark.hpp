@@ -28,6 +28,7 @@ struct PlanBenchmarkOptions {
   double guideBias = -1.0;          ///< corridor guidance bias; < 0 = PlanParams' default
   double guideSpread = 0.0;         ///< guide spread; 0 = PlanParams' default
   double guideTime = -1.0;          ///< guide time [s]; < 0 = PlanParams' default
+  long guideRefresh = -1;           ///< checks before a new guide; < 0 = PlanParams' default
   double threshold = -1.0;          ///< thres of Eq. (15) added to the sampler's parameters; < 0: none
 };
 

@@ -29,6 +29,12 @@ class GuidePath {
   std::vector<double> cumulative_;  // length from the start to each pose
 };
 
+/// The guide one planner instance's samplers draw from; the instance replaces the path when its
+/// search is stuck (PlanParams::guideRefreshChecks). Null path: uniform sampling.
+struct GuideSlot {
+  std::shared_ptr<const GuidePath> path;
+};
+
 /// The relaxation of validChecking (Alg. 1) the guide is planned with: the object free of the
 /// environment (exact), and every base centre, at its place in the start formation, at least
 /// `baseRadius` from the ground obstacles (no IK, no ASR search, no metric). It is neither

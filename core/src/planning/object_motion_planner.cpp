@@ -407,22 +407,28 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
   space->registerDefaultProjection(std::make_shared<detail::GroundProjection>(space.get()));
   auto& c = instance.counters();
-  std::shared_ptr<const detail::GuidePath> guide;
-  if (params.guideBias > 0.0 && sampler.checksRobots()) {
+  // Corridor guidance: a relaxed path planned first steers part of the samples (docs/planning.md).
+  const bool guided = params.guideBias > 0.0 && sampler.checksRobots();
+  auto guide = std::make_shared<detail::GuideSlot>();
+  int guidesPlanned = 0;
+  const auto formation = redundancy::NominalFormation::fromConfiguration(*problem.team, problem.startObjectPose,
+                                                                         problem.startConfigurations);
+  auto planGuide = [&] {
     const auto t0 = Clock::now();
-    const auto guideDeadline = t0 + std::chrono::duration<double>(params.guideTime);
-    const ob::PlannerTerminationCondition guideStop([&] { return stopRequested() || Clock::now() > guideDeadline; });
-    const auto formation = redundancy::NominalFormation::fromConfiguration(*problem.team, problem.startObjectPose,
-                                                                           problem.startConfigurations);
-    guide = detail::planGuidePath(scene, formation.offsets, teamRadius(problem), {},
-                                  static_cast<std::uint32_t>(mix(seed, 0x67756964ULL)), guideStop);
+    const auto deadline = t0 + std::chrono::duration<double>(params.guideTime);
+    const ob::PlannerTerminationCondition guideStop([&] { return stopRequested() || Clock::now() > deadline; });
+    const auto seed32 = static_cast<std::uint32_t>(mix(seed, 0x67756964ULL + static_cast<std::uint64_t>(guidesPlanned++)));
+    if (auto path = detail::planGuidePath(scene, formation.offsets, teamRadius(problem), {}, seed32, guideStop)) {
+      guide->path = std::move(path);
+      ++c.guidesFound;
+    }
     c.guide += seconds(Clock::now() - t0);
-    if (guide) ++c.guidesFound;
-  }
+  };
+  if (guided) planGuide();
   std::uint32_t samplerCount = 0;
-  space->setStateSamplerAllocator([seed, &samplerCount, guide, &params](const ob::StateSpace* s) {
+  space->setStateSamplerAllocator([seed, &samplerCount, guide, guided, &params](const ob::StateSpace* s) {
     auto stateSampler = std::make_shared<detail::ObjectStateSampler>(s, static_cast<std::uint32_t>(mix(seed, ++samplerCount)));
-    if (guide) stateSampler->setGuide(guide, params.guideBias, params.guideSpread);
+    if (guided) stateSampler->setGuide(guide, params.guideBias, params.guideSpread);
     return stateSampler;
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
@@ -447,17 +453,25 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerTerminationCondition ptc(stopRequested);
+  // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
+  const bool refreshing = guided && params.guideRefreshChecks > 0;
+  long refreshAt = c.validityChecks + params.guideRefreshChecks;
+  const ob::PlannerTerminationCondition ptc(
+      [&] { return stopRequested() || (refreshing && c.validityChecks >= refreshAt); });
 
   while (!stopRequested()) {
     auto t0 = Clock::now();
     const ob::PlannerStatus status = planner->solve(ptc);
     c.centralized += seconds(Clock::now() - t0);
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
-      if (!stopRequested()) {
-        planner->clear();
-        pdef->clearSolutionPaths();
+      if (stopRequested()) continue;
+      if (refreshing && c.validityChecks >= refreshAt) {
+        planGuide();  // keeps the trees: the next solve() goes on from them
+        refreshAt = c.validityChecks + params.guideRefreshChecks;
+        continue;
       }
+      planner->clear();
+      pdef->clearSolutionPaths();
       continue;
     }
     ++c.objectPathsFound;

@@ -116,7 +116,7 @@ void ObjectStateSampler::clampAndWrap(ob::State* state) const {
   writeMinimal(state, m);
 }
 
-void ObjectStateSampler::setGuide(std::shared_ptr<const GuidePath> guide, double bias, double spread) {
+void ObjectStateSampler::setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread) {
   guide_ = std::move(guide);
   guideBias_ = bias;
   guideSpread_ = spread;
@@ -124,8 +124,8 @@ void ObjectStateSampler::setGuide(std::shared_ptr<const GuidePath> guide, double
 
 void ObjectStateSampler::sampleUniform(ob::State* state) {
   MinimalPose m;
-  if (guide_ && random_.uniform01() < guideBias_) {
-    m = guide_->randomPoint(random_);
+  if (guide_ && guide_->path && random_.uniform01() < guideBias_) {
+    m = guide_->path->randomPoint(random_);
     for (int k = 0; k < 6; ++k) {
       const double h = guideSpread_ * perUnitDistance_[k];
       m[k] += random_.uniformReal(-h, h);

@@ -16,7 +16,7 @@ namespace m3plan::planning::detail {
 
 namespace ob = ompl::base;
 
-class GuidePath;
+struct GuideSlot;
 
 /// Builds the space; yaw is an SO2 (wrapping) when its bounds span a full turn.
 std::shared_ptr<ob::CompoundStateSpace> makeObjectStateSpace(const world::PoseBounds& bounds, double rotationWeight);
@@ -35,9 +35,9 @@ class ObjectStateSampler : public ob::StateSampler {
   void sampleUniform(ob::State* state) override;
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override;
   void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override;
-  /// Corridor guidance: with probability `bias` a uniform sample is instead a point of `guide`
-  /// moved by up to `spread` (state-space distance) in each coordinate.
-  void setGuide(std::shared_ptr<const GuidePath> guide, double bias, double spread);
+  /// Corridor guidance: with probability `bias` a uniform sample is instead a point of the slot's
+  /// path (when it has one) moved by up to `spread` (state-space distance) in each coordinate.
+  void setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread);
 
  private:
   void clampAndWrap(ob::State* state) const;
@@ -45,7 +45,7 @@ class ObjectStateSampler : public ob::StateSampler {
   MinimalPose lower_, upper_;
   MinimalPose perUnitDistance_;  // coordinate change per unit of state distance
   bool yawWraps_;
-  std::shared_ptr<const GuidePath> guide_;
+  std::shared_ptr<const GuideSlot> guide_;
   double guideBias_ = 0.0, guideSpread_ = 0.0;
 };
 

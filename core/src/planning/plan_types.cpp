@@ -27,6 +27,7 @@ std::string PlanParams::validate() const {
   if (!(guideBias >= 0.0 && guideBias <= 1.0)) return "guide_bias must be in [0, 1]";
   if (!(guideSpread > 0.0) || !std::isfinite(guideSpread)) return "guide_spread must be > 0";
   if (!(guideTime >= 0.0) || !std::isfinite(guideTime)) return "guide_time must be ≥ 0 s";
+  if (guideRefreshChecks < 0) return "guide_refresh_checks must be ≥ 0";
   if (!(closedChainTolerance > 0.0)) return "closed_chain_tolerance must be > 0";
   bool known = false;
   for (const auto& name : availablePlanners()) known = known || name == planner;

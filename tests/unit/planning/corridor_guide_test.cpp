@@ -96,9 +96,14 @@ TEST(ObjectStateSamplerGuide, DrawsItsShareOfUniformSamplesNearTheGuide) {
   auto space = makeObjectStateSpace(b, 1.2);
   ObjectStateSampler sampler(space.get(), 3);
   // A straight guide along y = 7 at x ∈ [5, 15].
-  sampler.setGuide(std::make_shared<const GuidePath>(std::vector<MinimalPose>{minimal(5, 7, 1, 0), minimal(15, 7, 1, 0)}, 1.2),
-                   0.5, 0.3);
+  auto slot = std::make_shared<GuideSlot>();
+  sampler.setGuide(slot, 0.5, 0.3);
   ob::State* s = space->allocState();
+  for (int k = 0; k < 100; ++k) {  // an empty slot: uniform samples
+    sampler.sampleUniform(s);
+    ASSERT_TRUE(b.contains(stateToMinimal(s)));
+  }
+  slot->path = std::make_shared<const GuidePath>(std::vector<MinimalPose>{minimal(5, 7, 1, 0), minimal(15, 7, 1, 0)}, 1.2);
   int near = 0;
   const int n = 4000;
   for (int k = 0; k < n; ++k) {

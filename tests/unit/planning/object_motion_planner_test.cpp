@@ -98,6 +98,22 @@ TEST(Planner, CorridorGuidanceIsReportedAndCanBeSwitchedOff) {
   EXPECT_EQ(decoupled.timing.guidePathsFound, 0);
 }
 
+TEST(Planner, AStuckSearchGetsNewGuidesAndStaysReproducible) {
+  const auto& scene = test::shippedPlanningScene("b");
+  PlanParams params;
+  params.threads = 1;
+  params.guideRefreshChecks = 50;  // (b) needs a few hundred checks
+  const auto a = planOn(scene, "schf", params);
+  ASSERT_TRUE(a.solved()) << a.message;
+  EXPECT_GE(a.timing.guidePathsFound, 2);
+  const auto b = planOn(scene, "schf", params);
+  ASSERT_TRUE(b.solved()) << b.message;
+  EXPECT_EQ(a.timing.guidePathsFound, b.timing.guidePathsFound);
+  EXPECT_EQ(a.timing.validityChecks, b.timing.validityChecks);
+  ASSERT_EQ(a.objectPath.size(), b.objectPath.size());
+  for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0));
+}
+
 TEST(Planner, BadGuideParametersAreInvalid) {
   PlanParams params;
   params.guideBias = 1.5;
@@ -110,6 +126,8 @@ TEST(Planner, BadGuideParametersAreInvalid) {
   EXPECT_THAT(params.validate(), HasSubstr("guide_time"));
   params.guideTime = 0.0;  // no time for a guide: plan unguided
   EXPECT_EQ(params.validate(), "");
+  params.guideRefreshChecks = -1;
+  EXPECT_THAT(params.validate(), HasSubstr("guide_refresh_checks"));
 }
 
 TEST(Planner, SameSeedSameResultOnOneThread) {

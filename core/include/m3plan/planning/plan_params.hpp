@@ -36,6 +36,10 @@ struct PlanParams {
   double guideSpread = 0.3;
   /// \brief Time the relaxed path may take; planning goes on unguided after it [s]. Default 1.
   double guideTime = 1.0;
+  /// \brief After this many validity checks without an object path, a new relaxed path (another
+  /// seed) replaces the guide and the search goes on with its trees; 0 = never. Counted in checks,
+  /// not seconds, so that runs stay reproducible. Default 10000.
+  long guideRefreshChecks = 10000;
   /// \brief Shortcut the object path before the decentralized layer (OMPL's shortcutting and
   /// vertex reduction, every shortcut checked like an edge). Default true.
   bool simplify = true;

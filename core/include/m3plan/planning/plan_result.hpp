@@ -47,7 +47,7 @@ struct PlanTiming {
   long metricFailures = 0;            ///< metric evaluations that failed (NaN, range, throw)
   long resolverEvaluations = 0;       ///< Nelder–Mead objective evaluations
   int objectPathsFound = 0;           ///< object paths the centralized layer produced
-  int guidePathsFound = 0;            ///< racers that found a relaxed guide path
+  int guidePathsFound = 0;            ///< relaxed guide paths found (first ones and refreshes)
 };
 
 /// \brief The result of ObjectMotionPlanner::plan.
