@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "edge_steps.hpp"
@@ -75,6 +76,7 @@ class RelaxedMotion : public ob::MotionValidator {
 }  // namespace
 
 GuidePath::GuidePath(std::vector<MinimalPose> poses, double rotationWeight) : poses_(std::move(poses)) {
+  if (poses_.empty()) throw std::invalid_argument("a guide path needs at least one pose");
   cumulative_.reserve(poses_.size());
   double length = 0.0;
   for (std::size_t k = 0; k < poses_.size(); ++k) {

@@ -18,6 +18,7 @@ namespace m3plan::planning::detail {
 /// `rotationWeight` metres per radian), from which points are drawn uniformly by length.
 class GuidePath {
  public:
+  /// Throws std::invalid_argument without poses.
   GuidePath(std::vector<MinimalPose> poses, double rotationWeight);
   const std::vector<MinimalPose>& poses() const { return poses_; }
   /// A point of the path, uniform in length.

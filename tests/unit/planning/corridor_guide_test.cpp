@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "common/test_planning.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
@@ -35,6 +36,12 @@ TEST(GuidePath, PointsAreUniformInLengthWithRotationsWeighted) {
   const MinimalPose turning = path.pointAt((2.0 + 0.6) / total);
   EXPECT_NEAR(turning[0], 2.0, 1e-12);
   EXPECT_NEAR(turning[5], 0.5, 1e-12);  // 0.6 m of the turn = 0.5 rad
+}
+
+TEST(GuidePath, NeedsAPoseAndASinglePoseIsEveryPoint) {
+  EXPECT_THROW(GuidePath({}, 1.0), std::invalid_argument);
+  const GuidePath one({minimal(1, 2, 1, 0.3)}, 1.0);
+  EXPECT_TRUE(one.pointAt(0.7).isApprox(minimal(1, 2, 1, 0.3)));
 }
 
 TEST(GuidePath, InterpolatesTheYawAcrossTheWrap) {
