@@ -453,6 +453,9 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
+  // The decentralized layer spreads the robots over the plan's threads (same result for any count).
+  redundancy::ResolverParams resolver = params.resolver;
+  resolver.threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
   const bool refreshing = guided && params.guideRefreshChecks > 0;
   long refreshAt = c.validityChecks + params.guideRefreshChecks;
@@ -489,11 +492,11 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     }
     const std::vector<Pose> dense = densify(path, teamRadius(problem), params.edgeResolution);
     t0 = Clock::now();
-    auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, params.resolver, &stop);
+    auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop);
     if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {
       // The optimised configurations can drift where the next waypoint is out of reach; plain
       // tracking is what the edge checks verified, so try it before planning again.
-      redundancy::ResolverParams tracking = params.resolver;
+      redundancy::ResolverParams tracking = resolver;
       tracking.maxEvaluations = 0;
       auto tracked = redundancy::resolvePath(scene, dense, problem.startConfigurations, tracking, &stop);
       if (tracked.ok) resolution = std::move(tracked);

@@ -2,8 +2,12 @@
 
 #include <nlopt.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/base_candidate.hpp"
@@ -16,6 +20,7 @@ std::string ResolverParams::validate() const {
   if (!(timeBudget >= 0.0)) return "resolver.time_budget must be ≥ 0";
   if (!(initialStep > 0.0)) return "resolver.initial_step must be > 0";
   if (!(velocityScale > 0.0)) return "resolver.velocity_scale must be > 0";
+  if (threads < 1 || threads > 64) return "resolver.threads must be in [1, 64]";
   return tracking.validate();
 }
 
@@ -150,6 +155,20 @@ std::vector<double> timeParameterize(const model::Team& team, const std::vector<
   return times;
 }
 
+namespace {
+
+/// One robot's resolved chain along the path, up to where it failed or was told to stop.
+struct RobotChain {
+  std::vector<JointVector> q;         // q[k - 1]: waypoint k
+  std::vector<MetricValue> metrics;   // same indexing
+  std::vector<int> evaluations;       // same indexing
+  std::size_t failedAt = 0;           // waypoint that failed, 0 = none
+  std::string reason;
+  bool cancelled = false;
+};
+
+}  // namespace
+
 PathResolution resolvePath(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
                            const std::vector<JointVector>& start, const ResolverParams& params,
                            const std::atomic<bool>* cancel) {
@@ -171,25 +190,82 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   }
   out.metrics.push_back(startMetrics);
 
-  for (std::size_t k = 1; k < objectPath.size(); ++k) {
-    if (cancel && cancel->load(std::memory_order_relaxed)) {
-      out.failure = "cancelled";
-      return out;
+  // Eq. (13) per robot: each chain needs only its own previous configuration, so the robots run
+  // on `threads` workers; a failure at waypoint k stops the chains that are past it.
+  const std::size_t waypoints = objectPath.size();
+  std::vector<RobotChain> chains(static_cast<std::size_t>(n));
+  std::atomic<std::size_t> firstFailure{waypoints};
+  auto resolveChainsOf = [&](int worker, int workers, collision::TeamWorkspace& workspace) {
+    for (int i = worker; i < n; i += workers) {
+      auto& chain = chains[static_cast<std::size_t>(i)];
+      JointVector previous = start[static_cast<std::size_t>(i)];
+      for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
+        if (cancel && cancel->load(std::memory_order_relaxed)) {
+          chain.cancelled = true;
+          break;
+        }
+        const auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], params, workspace);
+        chain.evaluations.push_back(r.evaluations);
+        if (!r.ok) {
+          chain.failedAt = k;
+          chain.reason = r.reason;
+          std::size_t seen = firstFailure.load();
+          while (k < seen && !firstFailure.compare_exchange_weak(seen, k)) {
+          }
+          break;
+        }
+        chain.q.push_back(r.q);
+        chain.metrics.push_back(r.metric);
+        previous = r.q;
+      }
     }
-    const auto& previous = out.configurations.back();
+  };
+  // An exception (e.g. out of memory) in a worker stops the others and is rethrown after them.
+  std::exception_ptr error;
+  std::mutex errorMutex;
+  auto resolveChains = [&](int worker, int workers, collision::TeamWorkspace& workspace) {
+    try {
+      resolveChainsOf(worker, workers, workspace);
+    } catch (...) {
+      std::lock_guard lock(errorMutex);
+      if (!error) error = std::current_exception();
+      firstFailure = 0;
+    }
+  };
+  const int workers = std::clamp(params.threads, 1, std::max(1, n));
+  {
+    std::vector<std::thread> helpers;
+    std::vector<collision::TeamWorkspace> helperWorkspaces;
+    helperWorkspaces.reserve(static_cast<std::size_t>(workers));
+    for (int w = 1; w < workers; ++w) helperWorkspaces.emplace_back(team);
+    for (int w = 1; w < workers; ++w) {
+      helpers.emplace_back(resolveChains, w, workers, std::ref(helperWorkspaces[static_cast<std::size_t>(w - 1)]));
+    }
+    resolveChains(0, workers, ws);
+    for (auto& h : helpers) h.join();
+  }
+  if (error) std::rethrow_exception(error);
+
+  // Assemble waypoint by waypoint, as if the robots had been resolved in turn at each one: the
+  // first failing robot, or else a robot–robot contact, ends the resolution there.
+  for (std::size_t k = 1; k < waypoints; ++k) {
     std::vector<JointVector> resolved(static_cast<std::size_t>(n));
     std::vector<MetricValue> metrics(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
-      const auto r = resolveRedundancy(scene, i, previous[static_cast<std::size_t>(i)], objectPath[k - 1], objectPath[k],
-                                       params, ws);
-      out.evaluations += r.evaluations;
-      if (!r.ok) {
+      const auto& chain = chains[static_cast<std::size_t>(i)];
+      if (k - 1 < chain.evaluations.size()) out.evaluations += chain.evaluations[k - 1];
+      if (chain.failedAt == k) {
         out.failure = "robot '" + team.members[static_cast<std::size_t>(i)].name + "' cannot follow the object at waypoint " +
-                      std::to_string(k) + " of " + std::to_string(objectPath.size() - 1) + ": " + r.reason;
+                      std::to_string(k) + " of " + std::to_string(waypoints - 1) + ": " + chain.reason;
         return out;
       }
-      resolved[static_cast<std::size_t>(i)] = r.q;
-      metrics[static_cast<std::size_t>(i)] = r.metric;
+      if (k - 1 >= chain.q.size()) {
+        // Stopped before k: cancelled (another robot's earlier failure returned above).
+        out.failure = "cancelled";
+        return out;
+      }
+      resolved[static_cast<std::size_t>(i)] = chain.q[k - 1];
+      metrics[static_cast<std::size_t>(i)] = chain.metrics[k - 1];
     }
     // Robots were optimised independently (Eq. (13) per robot): check them against each other.
     if (const auto pair = collision::firstRobotPairContact(*scene.checker, resolved, ws)) {

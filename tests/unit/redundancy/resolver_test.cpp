@@ -118,6 +118,55 @@ TEST(RedundancyResolution, PathIsResolvedAndTimeParameterised) {
   EXPECT_GE(r.times.back(), 0.8 - 1e-9);
 }
 
+/// Scene (c)'s three robots along a short turning path; `jumpAt` > 0 teleports the object there.
+std::vector<Pose> turningPath(const planning::PlanningScene& s, int jumpAt = 0) {
+  std::vector<Pose> path;
+  for (int k = 0; k <= 30; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += 0.03 * k + (jumpAt > 0 && k >= jumpAt ? 2.0 : 0.0);
+    p.linear() = (Eigen::AngleAxisd(0.004 * k, Eigen::Vector3d::UnitZ()) * p.linear()).eval();
+    path.push_back(p);
+  }
+  return path;
+}
+
+TEST(RedundancyResolution, RobotsOnSeveralThreadsGiveTheSameResolution) {
+  const auto& s = test::shippedPlanningScene("c");
+  const auto path = turningPath(s);
+  ResolverParams params;
+  params.optimizeOnlyWhenDegraded = false;  // Nelder–Mead at every waypoint
+  const auto one = resolvePath(s, path, s.problem->startConfigurations, params);
+  ASSERT_TRUE(one.ok) << one.failure;
+  EXPECT_GT(one.evaluations, 0);
+  for (int threads : {2, 3, 8}) {
+    params.threads = threads;
+    const auto many = resolvePath(s, path, s.problem->startConfigurations, params);
+    ASSERT_TRUE(many.ok) << many.failure;
+    EXPECT_EQ(many.configurations, one.configurations) << threads << " threads";
+    EXPECT_EQ(many.times, one.times);
+    EXPECT_EQ(many.evaluations, one.evaluations);
+    ASSERT_EQ(many.metrics.size(), one.metrics.size());
+    for (std::size_t k = 0; k < one.metrics.size(); ++k) {
+      for (std::size_t i = 0; i < one.metrics[k].size(); ++i) EXPECT_EQ(many.metrics[k][i].value, one.metrics[k][i].value);
+    }
+  }
+}
+
+TEST(RedundancyResolution, AFailureOnSeveralThreadsIsReportedAsOnOne) {
+  const auto& s = test::shippedPlanningScene("c");
+  const auto path = turningPath(s, 12);  // the object jumps 2 m at waypoint 12
+  ResolverParams params;
+  const auto one = resolvePath(s, path, s.problem->startConfigurations, params);
+  ASSERT_FALSE(one.ok);
+  EXPECT_NE(one.failure.find("at waypoint 12 of 30"), std::string::npos) << one.failure;
+  params.threads = 3;
+  const auto many = resolvePath(s, path, s.problem->startConfigurations, params);
+  EXPECT_FALSE(many.ok);
+  EXPECT_EQ(many.failure, one.failure);
+  EXPECT_EQ(many.evaluations, one.evaluations);
+  EXPECT_EQ(many.configurations, one.configurations);
+}
+
 TEST(ResolverParams, ValidationNamesTheField) {
   ResolverParams p;
   p.velocityScale = 0.0;
@@ -125,6 +174,9 @@ TEST(ResolverParams, ValidationNamesTheField) {
   p = ResolverParams{};
   p.tracking.maxJointStep = -1.0;
   EXPECT_EQ(p.validate(), "tracking.max_joint_step must be > 0");
+  p = ResolverParams{};
+  p.threads = 0;
+  EXPECT_EQ(p.validate(), "resolver.threads must be in [1, 64]");
 }
 
 }  // namespace

@@ -31,6 +31,9 @@ struct ResolverParams {
   /// \brief Seconds per waypoint of the time parameterisation are scaled by 1 / velocityScale
   /// (1 = the URDF and description limits). Default 1.
   double velocityScale = 1.0;
+  /// \brief Threads resolvePath spreads the robots over (each robot's chain depends only on its
+  /// own previous configuration, so any count gives the same result). Default 1.
+  int threads = 1;
 
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;
