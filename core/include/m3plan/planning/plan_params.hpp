@@ -28,8 +28,9 @@ struct PlanParams {
   /// and no base (rotations count at the team's radius) moves more per step. Default 0.05.
   double edgeResolution = 0.05;
   /// \brief Corridor guidance (docs/planning.md): the fraction of the planner's uniform samples
-  /// drawn near a relaxed object path planned first (object free, every base at its formation
-  /// place with its footprint clear); 0 = off. Robot-checking samplers only. Default 0.5.
+  /// drawn near a relaxed object path planned first (object free, every base centre at its
+  /// formation place ≥ 0.3 m from ground obstacles); 0 = off. Robot-checking samplers only.
+  /// Default 0.5.
   double guideBias = 0.5;
   /// \brief How far guide samples spread around the relaxed path in each coordinate, in
   /// state-space distance (m; rotations at the object's half length). Default 0.3.
