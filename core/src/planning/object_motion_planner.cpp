@@ -129,6 +129,9 @@ class PlannerInstance {
                      .offsets) {}
 
   Counters& counters() { return counters_; }
+  /// Each robot's base offset in the start formation, and the team's radius (see teamRadius).
+  const std::vector<Eigen::Vector3d>& nominalOffsets() const { return nominal_; }
+  double radius() const { return radius_; }
 
   /// Alg. 1 validChecking: object collision-free and every robot's ASR non-empty (witnesses
   /// cached). Fills `why` on failure when asked. `neighbour`: a valid state whose witnesses each
@@ -411,14 +414,12 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   const bool guided = params.guideBias > 0.0 && sampler.checksRobots();
   auto guide = std::make_shared<detail::GuideSlot>();
   int guidesPlanned = 0;
-  const auto formation = redundancy::NominalFormation::fromConfiguration(*problem.team, problem.startObjectPose,
-                                                                         problem.startConfigurations);
   auto planGuide = [&] {
     const auto t0 = Clock::now();
     const auto deadline = t0 + std::chrono::duration<double>(params.guideTime);
     const ob::PlannerTerminationCondition guideStop([&] { return stopRequested() || Clock::now() > deadline; });
     const auto seed32 = static_cast<std::uint32_t>(mix(seed, 0x67756964ULL + static_cast<std::uint64_t>(guidesPlanned++)));
-    if (auto path = detail::planGuidePath(scene, formation.offsets, teamRadius(problem), {}, seed32, guideStop)) {
+    if (auto path = detail::planGuidePath(scene, instance.nominalOffsets(), instance.radius(), {}, seed32, guideStop)) {
       guide->path = std::move(path);
       ++c.guidesFound;
     }
