@@ -164,7 +164,6 @@ struct RobotChain {
   std::vector<int> evaluations;       // same indexing
   std::size_t failedAt = 0;           // waypoint that failed, 0 = none
   std::string reason;
-  bool cancelled = false;
 };
 
 }  // namespace
@@ -195,37 +194,31 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   const std::size_t waypoints = objectPath.size();
   std::vector<RobotChain> chains(static_cast<std::size_t>(n));
   std::atomic<std::size_t> firstFailure{waypoints};
-  auto resolveChainsOf = [&](int worker, int workers, collision::TeamWorkspace& workspace) {
-    for (int i = worker; i < n; i += workers) {
-      auto& chain = chains[static_cast<std::size_t>(i)];
-      JointVector previous = start[static_cast<std::size_t>(i)];
-      for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
-        if (cancel && cancel->load(std::memory_order_relaxed)) {
-          chain.cancelled = true;
-          break;
-        }
-        const auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], params, workspace);
-        chain.evaluations.push_back(r.evaluations);
-        if (!r.ok) {
-          chain.failedAt = k;
-          chain.reason = r.reason;
-          std::size_t seen = firstFailure.load();
-          while (k < seen && !firstFailure.compare_exchange_weak(seen, k)) {
-          }
-          break;
-        }
-        chain.q.push_back(r.q);
-        chain.metrics.push_back(r.metric);
-        previous = r.q;
-      }
-    }
-  };
   // An exception (e.g. out of memory) in a worker stops the others and is rethrown after them.
   std::exception_ptr error;
   std::mutex errorMutex;
   auto resolveChains = [&](int worker, int workers, collision::TeamWorkspace& workspace) {
     try {
-      resolveChainsOf(worker, workers, workspace);
+      for (int i = worker; i < n; i += workers) {
+        auto& chain = chains[static_cast<std::size_t>(i)];
+        JointVector previous = start[static_cast<std::size_t>(i)];
+        for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
+          if (cancel && cancel->load(std::memory_order_relaxed)) break;  // assembly reports it
+          const auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], params, workspace);
+          chain.evaluations.push_back(r.evaluations);
+          if (!r.ok) {
+            chain.failedAt = k;
+            chain.reason = r.reason;
+            std::size_t seen = firstFailure.load();
+            while (k < seen && !firstFailure.compare_exchange_weak(seen, k)) {
+            }
+            break;
+          }
+          chain.q.push_back(r.q);
+          chain.metrics.push_back(r.metric);
+          previous = r.q;
+        }
+      }
     } catch (...) {
       std::lock_guard lock(errorMutex);
       if (!error) error = std::current_exception();
@@ -236,7 +229,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   {
     std::vector<std::thread> helpers;
     std::vector<collision::TeamWorkspace> helperWorkspaces;
-    helperWorkspaces.reserve(static_cast<std::size_t>(workers));
+    helperWorkspaces.reserve(static_cast<std::size_t>(workers - 1));
     for (int w = 1; w < workers; ++w) helperWorkspaces.emplace_back(team);
     for (int w = 1; w < workers; ++w) {
       helpers.emplace_back(resolveChains, w, workers, std::ref(helperWorkspaces[static_cast<std::size_t>(w - 1)]));
