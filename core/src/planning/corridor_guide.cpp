@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -75,12 +76,22 @@ class RelaxedMotion : public ob::MotionValidator {
 
 }  // namespace
 
-GuidePath::GuidePath(std::vector<MinimalPose> poses, double rotationWeight) : poses_(std::move(poses)) {
+GuidePath::GuidePath(std::vector<MinimalPose> poses, double rotationWeight, std::vector<double> density)
+    : poses_(std::move(poses)) {
   if (poses_.empty()) throw std::invalid_argument("a guide path needs at least one pose");
+  if (!density.empty() && density.size() != poses_.size()) {
+    throw std::invalid_argument("a guide path needs one density per pose");
+  }
+  for (const double d : density) {
+    if (!(d > 0.0) || !std::isfinite(d)) throw std::invalid_argument("a guide path's densities must be finite and > 0");
+  }
   cumulative_.reserve(poses_.size());
   double length = 0.0;
   for (std::size_t k = 0; k < poses_.size(); ++k) {
-    if (k > 0) length += distance(poses_[k - 1], poses_[k], rotationWeight);
+    if (k > 0) {
+      const double weight = density.empty() ? 1.0 : 0.5 * (density[k - 1] + density[k]);
+      length += weight * distance(poses_[k - 1], poses_[k], rotationWeight);
+    }
     cumulative_.push_back(length);
   }
 }
@@ -112,6 +123,64 @@ bool RelaxedTeamCheck::valid(const Pose& objectPose) const {
     if (!(ground.bilinear2d(base.x(), base.y()) > baseRadius_)) return false;
   }
   return true;
+}
+
+double RelaxedTeamCheck::room(const Pose& objectPose) const {
+  const auto& team = *scene_.problem->team;
+  const auto& ground = scene_.checker->world().groundField();
+  double r = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < team.size(); ++i) {
+    const Eigen::Vector3d base =
+        redundancy::NominalFormation::absoluteBase(team.graspInWorld(i, objectPose), nominal_[static_cast<std::size_t>(i)]);
+    r = std::min(r, ground.bilinear2d(base.x(), base.y()));
+  }
+  return r;
+}
+
+void centreGuidePoses(std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check, const world::PoseBounds& bounds,
+                      const GuideParams& params) {
+  if (!(params.centringRoom > 0.0)) return;
+  // Steepest ascent of the tightest base's room over single steps in x, y and yaw: those move the
+  // bases sideways and turn the team in a gap; z, roll and pitch barely change where bases stand.
+  constexpr int kAxes[] = {0, 1, 5};
+  for (std::size_t k = 1; k + 1 < poses.size(); ++k) {  // start and goal stay
+    MinimalPose m = poses[k];
+    double room = check.room(fromMinimalPose(m));
+    bool moved = false;
+    for (int move = 0; move < params.centringMoves && room < params.centringRoom; ++move) {
+      MinimalPose best = m;
+      double bestRoom = room;
+      for (const int axis : kAxes) {
+        for (const double sign : {-1.0, 1.0}) {
+          MinimalPose c = m;
+          c[axis] += sign * params.centringStep;
+          if (axis == 5) {
+            c[5] = wrapAngle(c[5]);
+          } else if (c[axis] < bounds.lower[axis] || c[axis] > bounds.upper[axis]) {
+            continue;
+          }
+          if (const double r = check.room(fromMinimalPose(c)); r > bestRoom) {
+            bestRoom = r;
+            best = c;
+          }
+        }
+      }
+      if (!(bestRoom > room + 1e-3)) break;  // a local maximum (or a plateau)
+      m = best;
+      room = bestRoom;
+      moved = true;
+    }
+    if (moved && check.valid(fromMinimalPose(m))) poses[k] = m;
+  }
+}
+
+std::vector<double> guideDensity(const std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check,
+                                 const GuideParams& params) {
+  if (!(params.densityOffset > 0.0)) return {};
+  std::vector<double> density;
+  density.reserve(poses.size());
+  for (const auto& m : poses) density.push_back(1.0 / (params.densityOffset + std::max(0.0, check.room(fromMinimalPose(m)))));
+  return density;
 }
 
 std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
@@ -156,7 +225,9 @@ std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const
   }
   dense.push_back(stateToMinimal(path.getState(path.getStateCount() - 1)));
   space->freeState(tmp);
-  return std::make_shared<const GuidePath>(std::move(dense), rotationWeight);
+  centreGuidePoses(dense, check, problem.objectBounds, params);
+  auto density = guideDensity(dense, check, params);
+  return std::make_shared<const GuidePath>(std::move(dense), rotationWeight, std::move(density));
 }
 
 }  // namespace m3plan::planning::detail

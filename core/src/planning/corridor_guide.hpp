@@ -11,17 +11,20 @@
 
 #include "m3plan/math/pose.hpp"
 #include "m3plan/planning/planning_scene.hpp"
+#include "m3plan/world/pose_bounds.hpp"
 
 namespace m3plan::planning::detail {
 
 /// A dense object path with its length measured like the state space's distance (rotations at
-/// `rotationWeight` metres per radian), from which points are drawn uniformly by length.
+/// `rotationWeight` metres per radian), from which points are drawn uniformly by length, or by
+/// length times a per-pose density.
 class GuidePath {
  public:
-  /// Throws std::invalid_argument without poses.
-  GuidePath(std::vector<MinimalPose> poses, double rotationWeight);
+  /// Throws std::invalid_argument without poses. `density` (empty, or one finite value > 0 per
+  /// pose) weights the draw: a stretch is drawn in proportion to its length times its density.
+  GuidePath(std::vector<MinimalPose> poses, double rotationWeight, std::vector<double> density = {});
   const std::vector<MinimalPose>& poses() const { return poses_; }
-  /// A point of the path, uniform in length.
+  /// A point of the path at `fraction` of its (weighted) length.
   MinimalPose pointAt(double fraction) const;
   MinimalPose randomPoint(ompl::RNG& random) const { return pointAt(random.uniform01()); }
 
@@ -45,6 +48,8 @@ class RelaxedTeamCheck {
  public:
   RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen::Vector3d> nominalOffsets, double baseRadius);
   bool valid(const Pose& objectPose) const;
+  /// The tightest nominal base centre's distance from the ground obstacles [m].
+  double room(const Pose& objectPose) const;
 
  private:
   const PlanningScene& scene_;
@@ -62,10 +67,34 @@ struct GuideParams {
   /// half width (a footprint of 0.8 m × 0.6 m), so that the base roughly fits, while the rigid
   /// footprint test would close gaps that bases moving inside their ASR pass. Default 0.3.
   double baseRadius = 0.3;
+  /// Room the guide's poses are moved towards [m]: base radius plus the clearance at which B saturates. 0 = off.
+  /// Room the guide's poses are moved towards [m] (centreGuidePoses): the base radius plus the
+  /// clearance at which the default metric's B saturates (0.5 m), i.e. where the real check is
+  /// likeliest to pass. 0 leaves the poses where the relaxed planner put them. Default 0.8.
+  double centringRoom = 0.8;
+  /// Step of a centring move in x, y [m] and yaw [rad]. Default 0.05.
+  double centringStep = 0.05;
+  /// Most centring moves per pose (so a pose moves at most this × step). Default 10.
+  int centringMoves = 10;
+  /// Guide points are drawn with density ∝ 1 / (densityOffset + room) [m]: narrow stretches,
+  /// where uniform samples rarely pass, get more of them. 0 = uniform in length. Default 1.0.
+  double densityOffset = 1.0;
 };
 
-/// Plans the relaxed problem from start to goal with OMPL's RRTConnect (seeded), shortcuts it and
-/// returns it densified; null when `ptc` ends first or start or goal fail the relaxation.
+/// Moves every pose but the first and last, by steps in x, y and yaw, towards `centringRoom` for
+/// its tightest base: the relaxed planner's path may graze a gap's side where the real check fails
+/// (B is low there), while the middle of the gap passes. A moved pose is kept only if it still
+/// passes the relaxation; poses stay within `bounds`.
+void centreGuidePoses(std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check, const world::PoseBounds& bounds,
+                      const GuideParams& params);
+
+/// The per-pose density GuidePath draws with (empty when `densityOffset` is 0).
+std::vector<double> guideDensity(const std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check,
+                                 const GuideParams& params);
+
+/// Plans the relaxed problem from start to goal with OMPL's RRTConnect (seeded), shortcuts it,
+/// densifies it, centres it and weights it by room; null when `ptc` ends first or start or goal
+/// fail the relaxation.
 std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
                                                double teamRadius, const GuideParams& params, std::uint32_t seed,
                                                const ompl::base::PlannerTerminationCondition& ptc);

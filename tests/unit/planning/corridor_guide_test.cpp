@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -36,6 +37,16 @@ TEST(GuidePath, PointsAreUniformInLengthWithRotationsWeighted) {
   const MinimalPose turning = path.pointAt((2.0 + 0.6) / total);
   EXPECT_NEAR(turning[0], 2.0, 1e-12);
   EXPECT_NEAR(turning[5], 0.5, 1e-12);  // 0.6 m of the turn = 0.5 rad
+}
+
+TEST(GuidePath, DrawsInProportionToLengthTimesDensity) {
+  // Two 1 m stretches; the second's ends have densities 1 and 3, so it weighs 2 and the first 1.
+  const GuidePath path({minimal(0, 0, 1, 0), minimal(1, 0, 1, 0), minimal(2, 0, 1, 0)}, 1.0, {1.0, 1.0, 3.0});
+  EXPECT_NEAR(path.pointAt(1.0 / 3.0)[0], 1.0, 1e-12);
+  EXPECT_NEAR(path.pointAt(2.0 / 3.0)[0], 1.5, 1e-12);
+  EXPECT_THROW(GuidePath({minimal(0, 0, 1, 0), minimal(1, 0, 1, 0)}, 1.0, {1.0}), std::invalid_argument);
+  EXPECT_THROW(GuidePath({minimal(0, 0, 1, 0), minimal(1, 0, 1, 0)}, 1.0, {1.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(GuidePath({minimal(0, 0, 1, 0), minimal(1, 0, 1, 0)}, 1.0, {1.0, std::nan("")}), std::invalid_argument);
 }
 
 TEST(GuidePath, NeedsAPoseAndASinglePoseIsEveryPoint) {
@@ -77,15 +88,68 @@ TEST(CorridorGuide, PlansThroughSceneCsWallsAndEveryPosePassesTheRelaxation) {
   EXPECT_TRUE(fromMinimalPose(poses.front()).isApprox(scene.problem->startObjectPose, 1e-9));
   EXPECT_TRUE(fromMinimalPose(poses.back()).isApprox(scene.problem->goalObjectPose, 1e-9));
   const RelaxedTeamCheck check(scene, formation, params.baseRadius);
+  // Densified at edgeResolution, then each pose centred by at most centringMoves steps per axis.
+  const double maxGap = params.edgeResolution + 2.0 * std::sqrt(2.0) * params.centringMoves * params.centringStep;
   bool pastSecondWall = false;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     EXPECT_TRUE(check.valid(fromMinimalPose(poses[k]))) << "pose " << k;
     if (k > 0) {
-      EXPECT_LE((poses[k].head<2>() - poses[k - 1].head<2>()).norm(), params.edgeResolution + 1e-9) << "pose " << k;
+      EXPECT_LE((poses[k].head<2>() - poses[k - 1].head<2>()).norm(), maxGap + 1e-9) << "pose " << k;
     }
     pastSecondWall = pastSecondWall || poses[k][0] > 14.0;
   }
   EXPECT_TRUE(pastSecondWall);
+}
+
+TEST(CorridorGuide, CentringMovesATightPoseTowardsRoomAndKeepsTheEnds) {
+  const auto& scene = test::shippedPlanningScene("c");
+  const auto formation = startFormation(scene);
+  const GuideParams params;
+  const RelaxedTeamCheck check(scene, formation, params.baseRadius);
+  // Find a pose in the second wall's gap (x = 13) that passes the relaxation with little room:
+  // shifted sideways from the gap's middle.
+  std::vector<MinimalPose> poses{minimal(3, 7.5, 1, 0), MinimalPose::Zero(), minimal(20, 7.5, 1, 0)};
+  double tight = std::numeric_limits<double>::infinity();
+  for (double y = 4.0; y <= 7.0; y += 0.02) {
+    const MinimalPose m = minimal(13.0, y, 1.0, 0.0);
+    const Pose p = fromMinimalPose(m);
+    if (check.valid(p) && check.room(p) < tight) {
+      tight = check.room(p);
+      poses[1] = m;
+    }
+  }
+  ASSERT_LT(tight, params.centringRoom) << "no tight pose in the gap";
+  const auto before = poses;
+  centreGuidePoses(poses, check, scene.problem->objectBounds, params);
+  EXPECT_TRUE(poses.front().isApprox(before.front()));
+  EXPECT_TRUE(poses.back().isApprox(before.back()));
+  const Pose centred = fromMinimalPose(poses[1]);
+  EXPECT_TRUE(check.valid(centred));
+  EXPECT_GT(check.room(centred), tight + 0.05);
+  EXPECT_LE((poses[1] - before[1]).cwiseAbs().maxCoeff(), params.centringMoves * params.centringStep + 1e-9);
+  // Off: nothing moves.
+  GuideParams off = params;
+  off.centringRoom = 0.0;
+  auto same = before;
+  centreGuidePoses(same, check, scene.problem->objectBounds, off);
+  EXPECT_TRUE(same[1].isApprox(before[1]));
+}
+
+TEST(CorridorGuide, DensityIsHigherWhereTheTeamHasLessRoom) {
+  const auto& scene = test::shippedPlanningScene("c");
+  const GuideParams params;
+  const RelaxedTeamCheck check(scene, startFormation(scene), params.baseRadius);
+  // The start, in the open, and the middle of the second wall's 3 m gap (y 4–7).
+  const std::vector<MinimalPose> poses{toMinimalPose(scene.problem->startObjectPose), minimal(13.0, 5.5, 1.0, 0.0)};
+  const auto density = guideDensity(poses, check, params);
+  ASSERT_EQ(density.size(), 2u);
+  const double roomStart = check.room(fromMinimalPose(poses[0])), roomGap = check.room(fromMinimalPose(poses[1]));
+  ASSERT_LT(roomGap, roomStart);
+  EXPECT_NEAR(density[0], 1.0 / (params.densityOffset + roomStart), 1e-12);
+  EXPECT_GT(density[1], density[0]);
+  GuideParams uniform = params;
+  uniform.densityOffset = 0.0;
+  EXPECT_TRUE(guideDensity(poses, check, uniform).empty());
 }
 
 TEST(CorridorGuide, NoGuideWhenTheStartFailsTheRelaxation) {
