@@ -29,7 +29,14 @@ std::string AsrParams::validate() const {
   if (!(bearingRange >= 0.0)) return "asr.bearing_range must be ≥ 0";
   if (!(headingRange >= 0.0)) return "asr.heading_range must be ≥ 0";
   if (const auto e = ik.validate(); !e.empty()) return "asr." + e;
+  if (nonRedundantIkAttempts < 1) return "asr.ik_max_attempts_non_redundant must be ≥ 1";
   return {};
+}
+
+kinematics::IkParams AsrParams::ikFor(int armJoints) const {
+  kinematics::IkParams p = ik;
+  if (armJoints <= 6) p.maxAttempts = nonRedundantIkAttempts;
+  return p;
 }
 
 AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery& query, const AsrParams& params,
@@ -41,6 +48,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   const JointVector& startQ = problem.startConfigurations[static_cast<std::size_t>(query.robot)];
   const JointVector startArm = startQ.tail(robot.armDof());
   const JointVector neutralArm = robot.neutralArmConfiguration();
+  const kinematics::IkParams ik = params.ikFor(robot.armDof());
   int noIk = 0, collision = 0, low = 0;
   auto consider = [&](const Eigen::Vector3d& base, const JointVector& armSeed) {
     ++result.samples;
@@ -55,8 +63,8 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
       return true;
     }
     ++result.ikCalls;
-    const BaseCandidate c = evaluateBaseCandidate(scene, query.robot, base, query.grasp, query.objectPose, armSeed,
-                                                  params.ik, bar(result), ws);
+    const BaseCandidate c = evaluateBaseCandidate(scene, query.robot, base, query.grasp, query.objectPose, armSeed, ik,
+                                                  bar(result), ws);
     switch (c.outcome) {
       case CandidateOutcome::NoIk: ++noIk; return true;
       case CandidateOutcome::BelowBar: ++low; return true;
@@ -113,6 +121,7 @@ AsrParams readAsrParams(config::ParameterMap& map) {
   p.nominalFirst = map.flag("nominal_first", p.nominalFirst);
   p.lowDiscrepancy = map.flag("low_discrepancy", p.lowDiscrepancy);
   p.ik.maxAttempts = map.integer("ik_max_attempts", p.ik.maxAttempts);
+  p.nonRedundantIkAttempts = map.integer("ik_max_attempts_non_redundant", p.nonRedundantIkAttempts);
   p.ik.maxIterations = map.integer("ik_max_iterations", p.ik.maxIterations);
   p.ik.tolerance = map.number("ik_tolerance", p.ik.tolerance);
   if (const auto error = p.validate(); !error.empty()) map.fail(error);
@@ -126,7 +135,8 @@ std::string formatAsrParams(const AsrParams& p) {
       << "\nmin_distance: " << p.minDistance << "\nmax_distance: " << p.maxDistance
       << "\nbearing_range: " << p.bearingRange << "\nheading_range: " << p.headingRange
       << "\nnominal_first: " << p.nominalFirst << "\nlow_discrepancy: " << p.lowDiscrepancy
-      << "\nik_max_attempts: " << p.ik.maxAttempts << "\nik_max_iterations: " << p.ik.maxIterations
+      << "\nik_max_attempts: " << p.ik.maxAttempts
+      << "\nik_max_attempts_non_redundant: " << p.nonRedundantIkAttempts << "\nik_max_iterations: " << p.ik.maxIterations
       << "\nik_tolerance: " << p.ik.tolerance << "\n";
   return out.str();
 }

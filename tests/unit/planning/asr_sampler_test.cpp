@@ -176,6 +176,7 @@ TEST(AsrParams, ConfigurationTextRoundTrips) {
   p.maxSamples = 37;
   p.lowDiscrepancy = true;
   p.ik.tolerance = 0.002;
+  p.nonRedundantIkAttempts = 2;
   auto map = config::ParameterMap::parse(formatAsrParams(p), "test");
   const AsrParams q = readAsrParams(map);
   EXPECT_NO_THROW(map.rejectUnused());
@@ -184,6 +185,16 @@ TEST(AsrParams, ConfigurationTextRoundTrips) {
   EXPECT_TRUE(q.lowDiscrepancy);
   EXPECT_DOUBLE_EQ(q.ik.tolerance, 0.002);
   EXPECT_EQ(q.ik.maxAttempts, p.ik.maxAttempts);
+  EXPECT_EQ(q.nonRedundantIkAttempts, 2);
+}
+
+TEST(AsrParams, NonRedundantArmsGetTheirOwnIkAttempts) {
+  AsrParams p;
+  EXPECT_EQ(p.ikFor(6).maxAttempts, 1);
+  EXPECT_EQ(p.ikFor(7).maxAttempts, 3);
+  EXPECT_EQ(p.ikFor(6).maxIterations, p.ik.maxIterations);
+  p.nonRedundantIkAttempts = 0;
+  EXPECT_NE(p.validate().find("ik_max_attempts_non_redundant"), std::string::npos);
 }
 
 }  // namespace

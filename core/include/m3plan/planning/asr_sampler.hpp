@@ -35,13 +35,21 @@ struct AsrParams {
   /// \brief Halton points instead of pseudo-random ones for the base samples. Default false.
   bool lowDiscrepancy = false;
   /// \brief IK for each base sample (computeIK(t_g, q_b)): few attempts, since a failing base is
-  /// cheaper to replace than to insist on.
+  /// cheaper to replace than to insist on (`maxAttempts` applies to arms of 7 or more joints).
   kinematics::IkParams ik = [] {
     kinematics::IkParams p;
     p.maxAttempts = 3;
     p.maxIterations = 60;
     return p;
   }();
+  /// \brief IK attempts (`ik.maxAttempts` otherwise) for arms of at most six joints, which have
+  /// finitely many solutions per pose: there a failed first attempt almost always means the pose
+  /// is out of reach. Scene (f): of 7 902 such poses for the 6-joint arms, 30 attempts of 300
+  /// iterations solved 52 (0.7 %); of 939 for the 7-joint arms, 137 (15 %). Default 1.
+  int nonRedundantIkAttempts = 1;
+
+  /// \brief `ik` with the attempts for an arm of `armJoints` joints.
+  kinematics::IkParams ikFor(int armJoints) const;
 
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;
