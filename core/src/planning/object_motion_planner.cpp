@@ -39,6 +39,7 @@
 #include "m3plan/redundancy/nominal_formation.hpp"
 #include "corridor_guide.hpp"
 #include "edge_steps.hpp"
+#include "finishing_gate.hpp"
 #include "ompl_object_space.hpp"
 #include "seeded_ompl.hpp"
 
@@ -357,6 +358,9 @@ struct RaceOutcome {
   PlanResult result;
   std::string lastFailure;
   Counters total;
+
+  /// Lets the other racers wait while one turns its object path into a plan.
+  detail::FinishingGate finishing;
 };
 
 /// The counters in the result's timing (its wall time is set apart).
@@ -460,13 +464,17 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
   const bool refreshing = guided && params.guideRefreshChecks > 0;
   long refreshAt = c.validityChecks + params.guideRefreshChecks;
-  const ob::PlannerTerminationCondition ptc(
-      [&] { return stopRequested() || (refreshing && c.validityChecks >= refreshAt); });
+  double waited = 0.0;  // in solve(), while another racer finished (not centralized work)
+  const ob::PlannerTerminationCondition ptc([&] {
+    waited += outcome.finishing.waitWhileFinishing(stopRequested);
+    return stopRequested() || (refreshing && c.validityChecks >= refreshAt);
+  });
 
   while (!stopRequested()) {
     auto t0 = Clock::now();
+    waited = 0.0;
     const ob::PlannerStatus status = planner->solve(ptc);
-    c.centralized += seconds(Clock::now() - t0);
+    c.centralized += seconds(Clock::now() - t0) - waited;
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
       if (stopRequested()) continue;
       if (refreshing && c.validityChecks >= refreshAt) {
@@ -479,6 +487,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       continue;
     }
     ++c.objectPathsFound;
+    const detail::FinishingScope finishing(outcome.finishing);  // the other racers wait until this iteration ends
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     planner->clear();
     pdef->clearSolutionPaths();
