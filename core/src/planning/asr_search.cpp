@@ -135,9 +135,8 @@ std::string formatAsrParams(const AsrParams& p) {
       << "\nmin_distance: " << p.minDistance << "\nmax_distance: " << p.maxDistance
       << "\nbearing_range: " << p.bearingRange << "\nheading_range: " << p.headingRange
       << "\nnominal_first: " << p.nominalFirst << "\nlow_discrepancy: " << p.lowDiscrepancy
-      << "\nik_max_attempts: " << p.ik.maxAttempts
-      << "\nik_max_attempts_non_redundant: " << p.nonRedundantIkAttempts << "\nik_max_iterations: " << p.ik.maxIterations
-      << "\nik_tolerance: " << p.ik.tolerance << "\n";
+      << "\nik_max_attempts: " << p.ik.maxAttempts << "\nik_max_attempts_non_redundant: " << p.nonRedundantIkAttempts
+      << "\nik_max_iterations: " << p.ik.maxIterations << "\nik_tolerance: " << p.ik.tolerance << "\n";
   return out.str();
 }
 

@@ -67,7 +67,6 @@ struct GuideParams {
   /// half width (a footprint of 0.8 m × 0.6 m), so that the base roughly fits, while the rigid
   /// footprint test would close gaps that bases moving inside their ASR pass. Default 0.3.
   double baseRadius = 0.3;
-  /// Room the guide's poses are moved towards [m]: base radius plus the clearance at which B saturates. 0 = off.
   /// Room the guide's poses are moved towards [m] (centreGuidePoses): the base radius plus the
   /// clearance at which the default metric's B saturates (0.5 m), i.e. where the real check is
   /// likeliest to pass. 0 leaves the poses where the relaxed planner put them. Default 0.8.

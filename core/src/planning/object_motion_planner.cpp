@@ -487,7 +487,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       continue;
     }
     ++c.objectPathsFound;
-    const detail::FinishingScope finishing(outcome.finishing);  // the other racers wait until this iteration ends
+    const detail::FinishingScope finishing(outcome.finishing);  // the others wait until this iteration ends
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     planner->clear();
     pdef->clearSolutionPaths();

@@ -43,7 +43,8 @@ class RobotCheckingSampler : public AsrSampler {
 
 /// \brief AsrParams from a configuration: threshold, max_samples, min_distance, max_distance,
 /// bearing_range, heading_range, nominal_first, low_discrepancy, ik_max_attempts,
-/// ik_max_attempts_non_redundant, ik_max_iterations, ik_tolerance; absent keys keep AsrParams' defaults. Validates the result.
+/// ik_max_attempts_non_redundant, ik_max_iterations, ik_tolerance; absent keys keep AsrParams'
+/// defaults. Validates the result.
 AsrParams readAsrParams(config::ParameterMap& map);
 
 /// \brief The configuration text (YAML) readAsrParams reads back as `params` (every key).
