@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "common/test_planning.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
@@ -165,6 +168,48 @@ TEST(RedundancyResolution, AFailureOnSeveralThreadsIsReportedAsOnOne) {
   EXPECT_EQ(many.failure, one.failure);
   EXPECT_EQ(many.evaluations, one.evaluations);
   EXPECT_EQ(many.configurations, one.configurations);
+}
+
+TEST(RedundancyResolution, OnlyEvaluationsUpToTheFirstFailureCount) {
+  // The panel rises until one arm runs out of reach while the others could still go on.
+  const auto& s = test::shippedPlanningScene("c");
+  const auto& team = *s.problem->team;
+  std::vector<Pose> path;
+  for (int k = 0; k <= 150; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().z() += 0.01 * k;
+    path.push_back(p);
+  }
+  ResolverParams params;
+  params.optimizeOnlyWhenDegraded = false;  // every robot evaluates at every waypoint
+  const auto one = resolvePath(s, path, s.problem->startConfigurations, params);
+  ASSERT_FALSE(one.ok);
+  int failing = -1;
+  for (int i = 0; i < team.size(); ++i) {
+    if (one.failure.find("robot '" + team.members[static_cast<std::size_t>(i)].name + "'") != std::string::npos) failing = i;
+  }
+  ASSERT_GE(failing, 0) << one.failure;
+  const auto at = one.failure.find("at waypoint ");
+  ASSERT_NE(at, std::string::npos);
+  const auto w = static_cast<std::size_t>(std::stoul(one.failure.substr(at + 12)));
+  ASSERT_GT(w, 1u);
+  // As if resolved in turn: every robot up to waypoint w − 1, then robots up to the failing one at w.
+  const std::vector<Pose> prefix(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(w));
+  const auto before = resolvePath(s, prefix, s.problem->startConfigurations, params);
+  ASSERT_TRUE(before.ok) << before.failure;
+  collision::TeamWorkspace ws(team);
+  int expected = before.evaluations;
+  for (int i = 0; i <= failing; ++i) {
+    const auto& q = before.configurations.back()[static_cast<std::size_t>(i)];
+    const auto r = resolveRedundancy(s, i, q, path[w - 1], path[w], params, ws);
+    EXPECT_EQ(r.ok, i != failing) << "robot " << i;
+    expected += r.evaluations;
+  }
+  EXPECT_EQ(one.evaluations, expected) << one.failure;
+  params.threads = 3;
+  const auto many = resolvePath(s, path, s.problem->startConfigurations, params);
+  EXPECT_EQ(many.failure, one.failure);
+  EXPECT_EQ(many.evaluations, one.evaluations);
 }
 
 TEST(ResolverParams, ValidationNamesTheField) {
