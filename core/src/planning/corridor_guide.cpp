@@ -113,16 +113,7 @@ RelaxedTeamCheck::RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen
     : scene_(scene), nominal_(std::move(nominalOffsets)), baseRadius_(baseRadius) {}
 
 bool RelaxedTeamCheck::valid(const Pose& objectPose) const {
-  const auto& checker = *scene_.checker;
-  if (checker.objectCollides(objectPose)) return false;
-  const auto& team = *scene_.problem->team;
-  const auto& ground = checker.world().groundField();
-  for (int i = 0; i < team.size(); ++i) {
-    const Eigen::Vector3d base =
-        redundancy::NominalFormation::absoluteBase(team.graspInWorld(i, objectPose), nominal_[static_cast<std::size_t>(i)]);
-    if (!(ground.bilinear2d(base.x(), base.y()) > baseRadius_)) return false;
-  }
-  return true;
+  return !scene_.checker->objectCollides(objectPose) && room(objectPose) > baseRadius_;
 }
 
 double RelaxedTeamCheck::room(const Pose& objectPose) const {

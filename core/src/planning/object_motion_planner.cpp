@@ -500,7 +500,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       simplifier.reduceVertices(path, 0, 0, 0.33);
       c.simplification += seconds(Clock::now() - t0);
     }
-    const std::vector<Pose> dense = densify(path, teamRadius(problem), params.edgeResolution);
+    const std::vector<Pose> dense = densify(path, instance.radius(), params.edgeResolution);
     t0 = Clock::now();
     auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop);
     if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {

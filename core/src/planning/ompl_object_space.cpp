@@ -138,7 +138,6 @@ void ObjectStateSampler::sampleUniform(ob::State* state) {
   writeMinimal(state, m);
 }
 
-
 void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
   // Uniform in the box of half-width distance / weight around `near`, cut by the bounds (not
   // clamped to them: clamping would pile samples up on the bounds, e.g. at the largest tilt).
