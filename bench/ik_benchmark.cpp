@@ -1,8 +1,10 @@
 #include "ik_benchmark.hpp"
 
 #include <chrono>
+#include <optional>
 #include <random>
 
+#include "m3plan/kinematics/closed_form_ik.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
 #include "m3plan/model/robot_model.hpp"
@@ -36,7 +38,7 @@ nlohmann::json runIkBenchmark(const IkBenchmarkOptions& options) {
   jacobianTimes.reserve(fkTimes.capacity());
   ikTimes.reserve(fkTimes.capacity());
   int solved = 0;
-  long iterations = 0, attempts = 0;
+  long iterations = 0, attempts = 0, closedFormResults = 0;
   double worstPositionError = 0.0, worstOrientationError = 0.0;
   double sink = 0.0;  // keeps the timed calls observable
   RobotJacobian jacobian;
@@ -70,8 +72,11 @@ nlohmann::json runIkBenchmark(const IkBenchmarkOptions& options) {
 
     const Pose target = kinematics::endEffectorPose(*model, q, ws);
     t0 = Clock::now();
-    const auto result = kinematics::solveIk(*model, target, seed, options.mode, options.ik, ws);
+    std::optional<kinematics::IkResult> closed;
+    if (options.closedForm) closed = kinematics::solveIkClosedForm(*model, target, seed, options.ik, ws);
+    const auto result = closed ? *closed : kinematics::solveIk(*model, target, seed, options.mode, options.ik, ws);
     ikTimes.push_back(microseconds(Clock::now() - t0));
+    closedFormResults += closed ? 1 : 0;
     iterations += result.iterations;
     attempts += result.attempts;
 
@@ -94,6 +99,8 @@ nlohmann::json runIkBenchmark(const IkBenchmarkOptions& options) {
       {"dof", model->dof()},
       {"arm_dof", model->armDof()},
       {"mode", options.mode == kinematics::IkMode::BaseFixed ? "base_fixed" : "whole_body"},
+      {"solver", options.closedForm ? "closed_form" : "iterative"},
+      {"closed_form_share", static_cast<double>(closedFormResults) / n},
       {"samples", options.samples},
       {"seed", options.seed},
       {"tolerance", options.ik.tolerance},

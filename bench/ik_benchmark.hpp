@@ -21,6 +21,9 @@ struct IkBenchmarkOptions {
   std::uint64_t seed = 1;
   /// \brief Base fixed (the paper's computeIK) or whole-body IK.
   kinematics::IkMode mode = kinematics::IkMode::BaseFixed;
+  /// \brief Base fixed only: solveIkClosedForm first, solveIk where it returns nothing (as the ASR
+  /// samplers do).
+  bool closedForm = false;
   /// \brief Solver parameters (defaults: the library's).
   kinematics::IkParams ik;
 };

@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   ikCommand->add_option("--mode", mode, "base_fixed (the paper's computeIK) or whole_body")
       ->check(CLI::IsMember({"base_fixed", "whole_body"}));
   ikCommand->add_option("--tolerance", ik.ik.tolerance, "IK tolerance [m, rad]")->check(CLI::PositiveNumber);
+  ikCommand->add_flag("--closed-form", ik.closedForm,
+                      "base fixed: the closed form where the arm has one (UR type), the iterative solver elsewhere");
   ikCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
   m3plan::bench::CollisionBenchmarkOptions collision;
@@ -70,6 +72,10 @@ int main(int argc, char** argv) {
     nlohmann::json report;
     if (*ikCommand) {
       ik.mode = mode == "whole_body" ? m3plan::kinematics::IkMode::WholeBody : m3plan::kinematics::IkMode::BaseFixed;
+      if (ik.closedForm && ik.mode != m3plan::kinematics::IkMode::BaseFixed) {
+        std::cerr << "m3plan-bench ik: --closed-form solves base-fixed IK only\n";
+        return 2;
+      }
       report = m3plan::bench::runIkBenchmark(ik);
     } else if (*collisionCommand) {
       report = m3plan::bench::runCollisionBenchmark(collision);

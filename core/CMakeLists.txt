@@ -12,6 +12,7 @@ add_library(m3plan_core SHARED
   src/kinematics/jacobian.cpp
   src/kinematics/inverse_kinematics.cpp
   src/kinematics/arm_reach.cpp
+  src/kinematics/closed_form_ik.cpp
   src/world/obstacle_primitive.cpp
   src/world/octree_file_check.cpp
   src/world/environment.cpp

@@ -20,6 +20,7 @@ m3plan_unit_test(m3plan_kinematics_tests
   kinematics/jacobian_test.cpp
   kinematics/inverse_kinematics_test.cpp
   kinematics/arm_reach_test.cpp
+  kinematics/closed_form_ik_test.cpp
   kinematics/concurrency_test.cpp
 )
 # Replaces the global operator new to count allocations: its own executable so no other test

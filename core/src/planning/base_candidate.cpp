@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "m3plan/kinematics/arm_reach.hpp"
+#include "m3plan/kinematics/closed_form_ik.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 
 namespace m3plan::planning {
@@ -36,7 +37,7 @@ BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const
     c.outcome = CandidateOutcome::NoIk;
     return c;
   }
-  const auto r = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, ik, kws);
+  const auto r = kinematics::solveBaseFixedIk(model, grasp, seed, ik, kws);
   c.q = r.q;
   if (r.status != kinematics::IkStatus::Solved) {
     c.outcome = CandidateOutcome::NoIk;

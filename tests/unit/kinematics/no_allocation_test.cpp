@@ -10,6 +10,7 @@
 #include <random>
 
 #include "common/test_robots.hpp"
+#include "m3plan/kinematics/closed_form_ik.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/kinematics/inverse_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
@@ -56,6 +57,10 @@ TEST(NoAllocation, KinematicsHotPathDoesNotAllocate) {
       sink += solveIk(*m, reachable, m->neutralConfiguration(), IkMode::BaseFixed, IkParams{}, ws).positionError;
       sink += solveIk(*m, reachable, m->neutralConfiguration(), IkMode::WholeBody, IkParams{}, ws).positionError;
       sink += solveIk(*m, unreachable, q, IkMode::BaseFixed, few, ws).positionError;
+      if (const auto r = solveIkClosedForm(*m, reachable, m->neutralConfiguration(), IkParams{}, ws)) {
+        sink += r->positionError;
+      }
+      if (const auto r = solveIkClosedForm(*m, unreachable, q, IkParams{}, ws)) sink += r->positionError;
     }
     const long after = g_allocations.load();
     EXPECT_EQ(after - before, 0) << name;
