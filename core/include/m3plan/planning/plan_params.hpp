@@ -22,8 +22,8 @@ struct PlanParams {
   /// per hardware thread. Default 0.
   int threads = 0;
   /// \brief Planner extension range in state-space distance (m, with rotations weighted by the
-  /// object's half length); 0 leaves the planner's default. Default 2.0.
-  double range = 2.0;
+  /// object's half length); 0 leaves the planner's default. Default 2.5.
+  double range = 2.5;
   /// \brief Step along edges for collision checks and path following [m]: no point of the object
   /// and no base (rotations count at the team's radius) moves more per step. Default 0.05.
   double edgeResolution = 0.05;
