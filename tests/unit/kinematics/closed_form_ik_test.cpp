@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <random>
 
 #include "common/test_robots.hpp"
@@ -23,9 +22,8 @@ class ClosedFormIkTest : public ::testing::Test {
 
 TEST_F(ClosedFormIkTest, RecognisesTheUrTypeArmOnly) {
   EXPECT_TRUE(hasClosedFormIk(*model));
-  EXPECT_FALSE(hasClosedFormIk(*test::loadShippedRobot("iiwa14_omni")));
-  KinematicsWorkspace ws(*model);
   const auto iiwa = test::loadShippedRobot("iiwa14_omni");
+  EXPECT_FALSE(hasClosedFormIk(*iiwa));
   KinematicsWorkspace iiwaWs(*iiwa);
   EXPECT_FALSE(solveIkClosedForm(*iiwa, makePose(1, 0, 1, 0, 0, 0), iiwa->neutralConfiguration(), {}, iiwaWs));
 }
@@ -37,7 +35,8 @@ TEST_F(ClosedFormIkTest, SolvesReachedPosesExactlyAndKeepsTheSeedsBranch) {
   const IkParams params;
   int undetermined = 0;
   for (int i = 0; i < 2000; ++i) {
-    const JointVector reached = test::randomConfiguration(*model, rng, coordinate(rng), coordinate(rng), coordinate(rng));
+    const double x = coordinate(rng), y = coordinate(rng), yaw = coordinate(rng);
+    const JointVector reached = test::randomConfiguration(*model, rng, x, y, yaw);
     const Pose target = endEffectorPose(*model, reached, ws);
     // From the configuration itself: that very solution (no other is nearer).
     const auto own = solveIkClosedForm(*model, target, reached, params, ws);
@@ -49,7 +48,8 @@ TEST_F(ClosedFormIkTest, SolvesReachedPosesExactlyAndKeepsTheSeedsBranch) {
     EXPECT_EQ(own->iterations, 0);
     EXPECT_LT((own->q - reached).cwiseAbs().maxCoeff(), 1e-6) << "sample " << i;
     // From the neutral arm: a solution, exact to rounding, within the limits.
-    const auto fromNeutral = solveIkClosedForm(*model, target, model->neutralConfiguration(reached[0], reached[1], reached[2]), params, ws);
+    const JointVector neutral = model->neutralConfiguration(reached[0], reached[1], reached[2]);
+    const auto fromNeutral = solveIkClosedForm(*model, target, neutral, params, ws);
     ASSERT_TRUE(fromNeutral);
     ASSERT_EQ(fromNeutral->status, IkStatus::Solved) << "sample " << i;
     const Vector6 e = poseError(target, endEffectorPose(*model, fromNeutral->q, ws));
@@ -89,7 +89,8 @@ TEST_F(ClosedFormIkTest, LosesNoGraspTheIterativeSolverReaches) {
       EXPECT_LE(e.tail<3>().norm(), thorough.tolerance);
       EXPECT_EQ(closed->q.head<3>(), seed.head<3>());
     }
-    const bool iterativeSolved = solveIk(*model, target, seed, IkMode::BaseFixed, thorough, ws).status == IkStatus::Solved;
+    const bool iterativeSolved =
+        solveIk(*model, target, seed, IkMode::BaseFixed, thorough, ws).status == IkStatus::Solved;
     iterativeOnly += iterativeSolved && !closedSolved;
     closedOnly += closedSolved && !iterativeSolved;
     both += closedSolved && iterativeSolved;

@@ -26,10 +26,11 @@ bool hasClosedFormIk(const model::RobotModel& model);
 
 /// \brief BaseFixed IK in closed form: the base is seed's, the arm joints are solved.
 ///
-/// Returns nothing when the arm is not of the UR type, or the target lies at a singularity the
-/// closed form leaves undetermined (the wrist axes 4 and 6 aligned, or the wrist point on axis 1):
-/// the caller then uses solveIk. Otherwise Solved with the in-limit solution nearest the seed
-/// (checked by forward kinematics against `params.tolerance`), or NotConverged when none exists.
+/// Returns nothing when the arm is not of the UR type, or the target lies at or near a
+/// singularity the closed form leaves undetermined (axis 6 within 4 · tolerance rad of the
+/// parallel axes 2–4, or the wrist point on axis 1): the caller then uses solveIk. Otherwise
+/// Solved with the in-limit solution nearest the seed (checked by forward kinematics against
+/// `params.tolerance`), or NotConverged when none exists.
 /// A target within a few tolerances of the workspace's boundary takes the boundary solution and
 /// one attempt of solveIk from it, so a pose the tolerance admits is not lost.
 std::optional<IkResult> solveIkClosedForm(const model::RobotModel& model, const Pose& target, const JointVector& seed,
