@@ -1,6 +1,7 @@
 #include "m3plan/kinematics/inverse_kinematics.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -111,12 +112,28 @@ IkResult solveIk(const model::RobotModel& model, const Pose& target, const Joint
         windowStart = error;
       }
       geometricJacobianFromFrames(model, ws, jacobian);
-      const auto j = jacobian.middleCols(firstFree, freeCount);
+      auto j = jacobian.middleCols(firstFree, freeCount);
       // Sugihara's LM in its 6×6 dual form: Δq = Jᵀ (J Jᵀ + λ I)⁻¹ e, λ = E + λ̄.
-      Eigen::Matrix<double, 6, 6> a = j * j.transpose();
-      a.diagonal().array() += error + params.dampingBias;
-      const Vector6 y = a.llt().solve(e);
-      q.segment(firstFree, freeCount).noalias() += j.transpose() * y;
+      const auto step = [&] {
+        Eigen::Matrix<double, 6, 6> a = j * j.transpose();
+        a.diagonal().array() += error + params.dampingBias;
+        return JointVector(j.transpose() * a.llt().solve(e));
+      };
+      JointVector dq = step();
+      // A joint held at a limit that the step pushes further out would be clamped back, and the
+      // other joints would not make up for it: the error then shrinks over tens of iterations
+      // (the iiwa in scene (f)). Solve again without such joints (an active set of one round).
+      bool blocked = false;
+      for (int k = std::max(0, kBaseDof - firstFree); k < freeCount; ++k) {
+        const auto& joint = joints[static_cast<std::size_t>(firstFree + k - kBaseDof)];
+        const double v = q[firstFree + k];
+        if (!joint.continuous && ((v <= joint.lower && dq[k] < 0.0) || (v >= joint.upper && dq[k] > 0.0))) {
+          j.col(k).setZero();
+          blocked = true;
+        }
+      }
+      if (blocked) dq = step();
+      q.segment(firstFree, freeCount) += dq;
       model.enforceLimits(q);
     }
   }

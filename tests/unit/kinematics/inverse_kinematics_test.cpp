@@ -74,6 +74,38 @@ TEST_P(IkTest, WarmStartConvergesInFewIterations) {
   }
 }
 
+// As along an edge where a joint of the 7-joint arm runs into its limit: the target is where the
+// arm would be with that joint 0.1 rad beyond the limit, the seed holds it at the limit. Steps
+// that push it further out are clamped back, and the other joints, which can reach the target
+// through the redundancy, must not wait for that joint.
+TEST(IkLimits, WarmStartAgainstAJointLimitUsesTheOtherJoints) {
+  const auto model = test::loadShippedRobot("iiwa14_omni");
+  KinematicsWorkspace ws(*model);
+  std::mt19937_64 rng(29);
+  IkParams tracking;  // the grasp tracking's budget
+  tracking.maxAttempts = 1;
+  tracking.maxIterations = 40;
+  long iterations = 0;
+  int solved = 0;
+  constexpr int samples = 300;
+  for (int i = 0; i < samples; ++i) {
+    JointVector beyond = test::randomConfiguration(*model, rng);
+    const int k = static_cast<int>(rng() % static_cast<unsigned>(model->armDof()));
+    const auto& joint = model->armJoints()[static_cast<std::size_t>(k)];
+    const bool upper = rng() % 2;
+    beyond[kBaseDof + k] = upper ? joint.upper + 0.1 : joint.lower - 0.1;
+    const Pose target = endEffectorPose(*model, beyond, ws);
+    JointVector seed = beyond;
+    model->enforceLimits(seed);
+    const IkResult r = solveIk(*model, target, seed, IkMode::BaseFixed, tracking, ws);
+    solved += r.status == IkStatus::Solved;
+    iterations += r.iterations;
+  }
+  // Measured 213 of 300 solved, 9.5 iterations on average; clamping alone: 120, 17.1.
+  EXPECT_GE(solved, 180);
+  EXPECT_LE(static_cast<double>(iterations) / samples, 12.0);
+}
+
 TEST_P(IkTest, TighterToleranceIsHonoured) {
   KinematicsWorkspace ws(*model);
   std::mt19937_64 rng(24);

@@ -4,8 +4,10 @@
 ///
 /// Levenberg–Marquardt with error-dependent damping (Sugihara, "Solvability-unconcerned inverse
 /// kinematics by the Levenberg–Marquardt method", IEEE T-RO 2011): each step solves
-/// (J Jᵀ + λ I) y = e, Δq = Jᵀ y with λ = ½‖e‖² + λ̄, then clamps to the joint limits. An attempt
-/// that stalls restarts from a random in-limit arm configuration (TRAC-IK style).
+/// (J Jᵀ + λ I) y = e, Δq = Jᵀ y with λ = ½‖e‖² + λ̄, then clamps to the joint limits; a joint at
+/// a limit that Δq pushes outwards is left out and Δq solved again, so the other joints make up
+/// for it. An attempt that stalls restarts from a random in-limit arm configuration (TRAC-IK
+/// style).
 
 #include <cstdint>
 #include <string>
