@@ -87,8 +87,8 @@ TEST(IkLimits, WarmStartAgainstAJointLimitUsesTheOtherJoints) {
   tracking.maxIterations = 40;
   long iterations = 0;
   int solved = 0;
-  constexpr int samples = 300;
-  for (int i = 0; i < samples; ++i) {
+  constexpr int kSamples = 300;
+  for (int i = 0; i < kSamples; ++i) {
     JointVector beyond = test::randomConfiguration(*model, rng);
     const int k = static_cast<int>(rng() % static_cast<unsigned>(model->armDof()));
     const auto& joint = model->armJoints()[static_cast<std::size_t>(k)];
@@ -103,7 +103,7 @@ TEST(IkLimits, WarmStartAgainstAJointLimitUsesTheOtherJoints) {
   }
   // Measured 213 of 300 solved, 9.5 iterations on average; clamping alone: 120, 17.1.
   EXPECT_GE(solved, 180);
-  EXPECT_LE(static_cast<double>(iterations) / samples, 12.0);
+  EXPECT_LE(static_cast<double>(iterations) / kSamples, 12.0);
 }
 
 TEST_P(IkTest, TighterToleranceIsHonoured) {
