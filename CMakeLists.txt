@@ -4,7 +4,8 @@ project(m3plan VERSION 0.1.0 LANGUAGES CXX
 
 option(M3PLAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(M3PLAN_BUILD_BENCH "Build the m3plan-bench harness" ON)
-option(M3PLAN_BUILD_TOOLS "Build the command-line tools (m3plan-mkenv, m3plan-scene)" ON)
+option(M3PLAN_BUILD_TOOLS "Build the command-line tools (m3plan, m3plan-mkenv)" ON)
+option(M3PLAN_BUILD_SERVER "Build the gRPC planning server and its clients" ON)
 option(M3PLAN_SANITIZE "Build m3plan's own targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(M3PLAN_WARNINGS_AS_ERRORS "Treat warnings in m3plan's own code as errors" OFF)
 
@@ -54,6 +55,15 @@ install(FILES ${PROJECT_BINARY_DIR}/m3planConfig.cmake ${PROJECT_BINARY_DIR}/m3p
 
 if(M3PLAN_BUILD_BENCH OR M3PLAN_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
+endif()
+if(M3PLAN_BUILD_SERVER)
+  # Debian's protobuf has no CMake config: CMake's FindProtobuf; gRPC has one.
+  find_package(Protobuf REQUIRED)
+  find_package(gRPC CONFIG REQUIRED)
+  find_package(OpenSSL REQUIRED)
+  find_package(spdlog REQUIRED)
+  add_subdirectory(proto)
+  add_subdirectory(server)
 endif()
 if(M3PLAN_BUILD_TOOLS)
   add_subdirectory(clients)

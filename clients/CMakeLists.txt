@@ -1,4 +1,5 @@
-# Command-line programs. mkenv and scene work in process on core; the gRPC client comes with the
-# server.
+# Command-line programs: `m3plan` (offline tools and the server's client, in cli/) and m3plan-mkenv.
 add_subdirectory(mkenv)
-add_subdirectory(scene)
+if(M3PLAN_BUILD_SERVER)
+  add_subdirectory(cli)
+endif()

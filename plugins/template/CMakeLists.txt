@@ -1,6 +1,6 @@
 # A minimal m3plan metric plugin, built out of tree against an installed m3plan:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<m3plan prefix> && cmake --build build
-#   M3PLAN_PLUGIN_PATH=$PWD/build m3plan-scene plugins
+#   M3PLAN_PLUGIN_PATH=$PWD/build m3plan plugins
 cmake_minimum_required(VERSION 3.25)
 project(m3plan_joint_limit_margin_plugin VERSION 0.1.0 LANGUAGES CXX)
 

@@ -25,7 +25,7 @@ add_dependencies(m3plan_plugin_tests m3plan_plugins m3plan_test_plugins m3plan_m
 gtest_discover_tests(m3plan_plugin_tests DISCOVERY_TIMEOUT 60)
 
 # cmake --install, then the template configured and built on its own with find_package(m3plan),
-# then loaded by the installed m3plan-scene.
+# then loaded by the installed m3plan.
 if(M3PLAN_BUILD_TOOLS)
   add_test(NAME PluginTemplate.BuildsOutOfTreeAgainstTheInstall
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/template_out_of_tree.sh ${PROJECT_BINARY_DIR}

@@ -115,6 +115,7 @@ double teamRadius(const world::Problem& problem);
 /// Counters of one instance.
 struct Counters {
   long validityChecks = 0, motionChecks = 0, asrSamples = 0, ikCalls = 0, metricFailures = 0, resolverEvaluations = 0;
+  long validMotions = 0, validStates = 0;
   int objectPathsFound = 0, guidesFound = 0;
   double guide = 0, centralized = 0, simplification = 0, decentralized = 0, validation = 0;
 };
@@ -181,6 +182,7 @@ class PlannerInstance {
       }
     }
     cache_.emplace(key, std::move(witnesses));
+    ++counters_.validStates;
     return true;
   }
 
@@ -231,7 +233,10 @@ class PlannerInstance {
       if (lastValid) *lastValid = static_cast<double>(lastFree) / steps;
       return false;
     }
-    if (!sampler_.checksRobots()) return true;
+    if (!sampler_.checksRobots()) {
+      ++counters_.validMotions;
+      return true;
+    }
 
     // Both ends must pass Alg. 1's validChecking before anything is followed: a far end whose ASR
     // is empty costs one ASR search, where following first would spend the whole edge's IK and
@@ -278,6 +283,7 @@ class PlannerInstance {
     // The far end's witness becomes the configuration followed into it, so that along a tree the
     // witnesses form one continuous motion from its root.
     setWitness(to, std::move(q));
+    ++counters_.validMotions;
     return true;
   }
 
@@ -405,12 +411,43 @@ double teamRadius(const world::Problem& problem) {
   return radius;
 }
 
+/// Adds what one racer did since its last report to the shared progress (if any).
+class ProgressReporter {
+ public:
+  ProgressReporter(PlanProgress* progress, const Counters& counters) : progress_(progress), counters_(counters) {}
+  void enter(PlanPhase phase) {
+    if (!progress_) return;
+    publish();
+    progress_->phase.store(phase, std::memory_order_relaxed);
+  }
+  void publish() {
+    if (!progress_) return;
+    const auto add = [](auto& to, auto now, auto& before) {
+      if (now != before) to.fetch_add(now - before, std::memory_order_relaxed);
+      before = now;
+    };
+    add(progress_->validityChecks, counters_.validityChecks, sent_.validityChecks);
+    add(progress_->motionChecks, counters_.motionChecks, sent_.motionChecks);
+    add(progress_->validMotions, counters_.validMotions, sent_.validMotions);
+    add(progress_->validStates, counters_.validStates, sent_.validStates);
+    add(progress_->objectPathsFound, counters_.objectPathsFound, sent_.objectPathsFound);
+    add(progress_->guidePathsFound, counters_.guidesFound, sent_.guidesFound);
+  }
+
+ private:
+  PlanProgress* progress_;
+  const Counters& counters_;
+  Counters sent_;
+};
+
 /// One racer: plan, simplify, resolve, validate; again with fresh trees until done or stopped.
 void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, int index,
-          const std::function<bool()>& stopRequested, std::atomic<bool>& stop, RaceOutcome& outcome) {
+          const std::function<bool()>& stopRequested, std::atomic<bool>& stop, RaceOutcome& outcome,
+          PlanProgress* progress) {
   const std::uint64_t seed = mix(params.seed, static_cast<std::uint64_t>(index) + 1);
   PlannerInstance instance(scene, sampler, params, seed);
   const auto& problem = *scene.problem;
+  ProgressReporter reporter(progress, instance.counters());
   auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
   space->registerDefaultProjection(std::make_shared<detail::GroundProjection>(space.get()));
   auto& c = instance.counters();
@@ -419,6 +456,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   auto guide = std::make_shared<detail::GuideSlot>();
   int guidesPlanned = 0;
   auto planGuide = [&] {
+    reporter.enter(PlanPhase::Guide);
     const auto t0 = Clock::now();
     const auto deadline = t0 + std::chrono::duration<double>(params.guideTime);
     const ob::PlannerTerminationCondition guideStop([&] { return stopRequested() || Clock::now() > deadline; });
@@ -466,6 +504,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   long refreshAt = c.validityChecks + params.guideRefreshChecks;
   double waited = 0.0;  // in solve(), while another racer finished (not centralized work)
   const ob::PlannerTerminationCondition ptc([&] {
+    reporter.publish();
     waited += outcome.finishing.waitWhileFinishing(stopRequested);
     return stopRequested() || (refreshing && c.validityChecks >= refreshAt);
   });
@@ -473,6 +512,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   while (!stopRequested()) {
     auto t0 = Clock::now();
     waited = 0.0;
+    reporter.enter(PlanPhase::Centralized);
     const ob::PlannerStatus status = planner->solve(ptc);
     c.centralized += seconds(Clock::now() - t0) - waited;
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
@@ -492,6 +532,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     planner->clear();
     pdef->clearSolutionPaths();
     if (params.simplify) {
+      reporter.enter(PlanPhase::Simplifying);
       // Shortcuts are validated by checkEdge (the robots must follow them); step counts, not a
       // clock, bound the work so that results stay reproducible.
       t0 = Clock::now();
@@ -501,6 +542,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       c.simplification += seconds(Clock::now() - t0);
     }
     const std::vector<Pose> dense = densify(path, instance.radius(), params.edgeResolution);
+    reporter.enter(PlanPhase::Decentralized);
     t0 = Clock::now();
     auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop);
     if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {
@@ -514,10 +556,13 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     c.decentralized += seconds(Clock::now() - t0);
     c.resolverEvaluations += resolution.evaluations;
     if (!resolution.ok) {
+      // A resolution the stop cut short says nothing about the path: keep the last real failure.
+      if (stopRequested()) continue;
       std::lock_guard lock(outcome.mutex);
       outcome.lastFailure = resolution.failure;
       continue;
     }
+    reporter.enter(PlanPhase::Validating);
     t0 = Clock::now();
     PathValidation validation = validateCompositePath(scene, dense, resolution.configurations,
                                                       params.closedChainTolerance, params.resolver.tracking);
@@ -547,6 +592,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     }
     break;
   }
+  reporter.publish();
   std::lock_guard lock(outcome.mutex);
   addCounters(outcome.total, c);
 }
@@ -566,7 +612,21 @@ ObjectMotionPlanner::ObjectMotionPlanner(PlanningScene scene, std::shared_ptr<co
   }
 }
 
-PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic<bool>* cancel) const {
+const char* toString(PlanPhase phase) {
+  switch (phase) {
+    case PlanPhase::Checking: return "checking";
+    case PlanPhase::Guide: return "guide";
+    case PlanPhase::Centralized: return "centralized";
+    case PlanPhase::Simplifying: return "simplifying";
+    case PlanPhase::Decentralized: return "decentralized";
+    case PlanPhase::Validating: return "validating";
+    case PlanPhase::Done: return "done";
+  }
+  return "unknown";
+}
+
+PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic<bool>* cancel,
+                                     PlanProgress* progress) const {
   const auto startTime = Clock::now();
   PlanResult result;
   result.planner = params.planner;
@@ -574,7 +634,9 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   result.seed = params.seed;
   const int threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   result.threads = threads;
+  if (progress) progress->phase = PlanPhase::Checking;
   auto finish = [&](PlanStatus status, std::string message) {
+    if (progress) progress->phase = PlanPhase::Done;
     result.status = status;
     result.message = std::move(message);
     result.timing.totalSeconds = seconds(Clock::now() - startTime);
@@ -611,12 +673,26 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
            Clock::now() > deadline;
   };
   RaceOutcome outcome;
+  // Loops that read only `stop` (the decentralized layer) end within milliseconds of a
+  // cancellation or the time limit: this watcher turns either into `stop`.
+  std::atomic<bool> racing{true};
+  std::thread watcher([&] {
+    while (racing.load(std::memory_order_relaxed) && !stop.load(std::memory_order_relaxed)) {
+      if (stopRequested()) {
+        stop = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  });
   std::vector<std::thread> racers;
   for (int t = 1; t < threads; ++t) {
-    racers.emplace_back([&, t] { race(scene_, *sampler_, params, t, stopRequested, stop, outcome); });
+    racers.emplace_back([&, t] { race(scene_, *sampler_, params, t, stopRequested, stop, outcome, progress); });
   }
-  race(scene_, *sampler_, params, 0, stopRequested, stop, outcome);
+  race(scene_, *sampler_, params, 0, stopRequested, stop, outcome, progress);
   for (auto& r : racers) r.join();
+  racing = false;
+  watcher.join();
 
   const Counters& c = outcome.total;
   if (outcome.solved) result = std::move(outcome.result);

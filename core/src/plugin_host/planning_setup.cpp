@@ -24,4 +24,13 @@ planning::PlanningScene createPlanningScene(const PluginRegistry& registry,
       collisionParams);
 }
 
+planning::PlanningScene createPlanningScene(const PluginRegistry& registry,
+                                            std::shared_ptr<const world::Problem> problem,
+                                            std::shared_ptr<const collision::CollisionWorld> world,
+                                            const PluginChoice& metric) {
+  return planning::PlanningScene::create(
+      std::move(problem), std::move(world),
+      [&](const redundancy::MetricContext& context) { return registry.createMetric(metric.name, context, metric.config); });
+}
+
 }  // namespace m3plan::plugin_host

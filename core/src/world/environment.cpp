@@ -52,7 +52,16 @@ std::shared_ptr<const Environment> loadEnvironmentFile(const std::filesystem::pa
   std::string content(static_cast<std::size_t>(bytes), '\0');
   in.read(content.data(), static_cast<std::streamsize>(bytes));
   if (in.gcount() != static_cast<std::streamsize>(bytes)) throw WorldError(name + ": short read of octree file");
+  return loadEnvironmentBytes(content, name, workspace, limits);
+}
 
+std::shared_ptr<const Environment> loadEnvironmentBytes(const std::string& content, const std::string& name,
+                                                        const Eigen::AlignedBox3d& workspace,
+                                                        const EnvironmentLimits& limits) {
+  if (content.size() > limits.maxFileBytes) {
+    throw WorldError(name + ": octree is too large (" + std::to_string(content.size()) + " bytes, limit " +
+                     std::to_string(limits.maxFileBytes) + ")");
+  }
   detail::OctreeFileInfo info;
   if (const auto error = detail::checkOctreeFile(content, limits.maxNodes, info); !error.empty()) {
     throw WorldError(name + ": invalid octree file: " + error);

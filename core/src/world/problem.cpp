@@ -63,19 +63,21 @@ ObstaclePrimitive readObstacle(const Reader& r, const YAML::Node& node, const st
 }
 
 std::shared_ptr<const Environment> readEnvironment(const Reader& r, const YAML::Node& env,
-                                                   const std::filesystem::path& baseDirectory) {
+                                                   const ProblemReferences& references) {
   if (!env.IsMap()) r.fail("'environment' must be a mapping");
   r.rejectUnknownKeys(env, "'environment'", {"file", "resolution", "obstacles", "workspace"});
   const Eigen::AlignedBox3d workspace = readWorkspace(r, env);
   if (env["file"]) {
     if (env["obstacles"] || env["resolution"]) r.fail("'environment' has both 'file' and 'obstacles'/'resolution'");
-    std::filesystem::path file = r.asString(env["file"], "environment.file");
-    if (file.is_relative()) file = baseDirectory / file;
+    const std::string file = r.asString(env["file"], "environment.file");
+    std::shared_ptr<const Environment> environment;
     try {
-      return loadEnvironmentFile(file, workspace);
+      environment = references.environment(file, workspace);
     } catch (const WorldError& e) {
       r.fail(std::string("environment.file: ") + e.what());
     }
+    if (!environment) r.fail("'environment.file': unknown environment '" + file + "'");
+    return environment;
   }
   const double resolution = r.positive(env, "resolution", "environment.");
   if (resolution < 0.005 || resolution > 5.0) r.fail("'environment.resolution' must be within [0.005, 5] m");
@@ -106,22 +108,46 @@ PoseBounds readBounds(const Reader& r, const YAML::Node& root) {
 
 }  // namespace
 
+ProblemReferences fileReferences(const std::filesystem::path& baseDirectory) {
+  ProblemReferences references;
+  // One model per file, shared by the team members that name it.
+  auto models = std::make_shared<std::map<std::filesystem::path, std::shared_ptr<const model::RobotModel>>>();
+  references.robot = [baseDirectory, models](const std::string& reference) {
+    std::filesystem::path file = reference;
+    if (file.is_relative()) file = baseDirectory / file;
+    auto& cached = (*models)[file.lexically_normal()];
+    if (!cached) cached = model::loadRobotModel(file.lexically_normal());
+    return cached;
+  };
+  references.environment = [baseDirectory](const std::string& reference, const Eigen::AlignedBox3d& workspace) {
+    std::filesystem::path file = reference;
+    if (file.is_relative()) file = baseDirectory / file;
+    return loadEnvironmentFile(file, workspace);
+  };
+  return references;
+}
+
 Problem loadProblem(const std::filesystem::path& path) {
-  const std::string source = path.string();
   const auto text = io::readTextFile(path);
-  if (!text) throw WorldError(source + ": cannot open problem file");
+  if (!text) throw WorldError(path.string() + ": cannot open problem file");
+  Problem p = parseProblem(*text, path.string(), fileReferences(path.parent_path()));
+  p.sourcePath = path;
+  return p;
+}
+
+Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemReferences& references) {
+  const std::string& source = sourceName;
   const Reader r(source);
-  const YAML::Node root = r.parse(*text);
+  const YAML::Node root = r.parse(yamlText);
   if (!root.IsMap()) r.fail("a problem file must be a YAML mapping");
 
   Problem p;
-  p.sourcePath = path;
   try {
     r.rejectUnknownKeys(root, "the problem",
                         {"name", "description", "environment", "object", "team", "start", "goal", "bounds"});
     p.name = r.requireString(root, "name", "");
     if (root["description"]) p.description = r.asString(root["description"], "description");
-    p.environment = readEnvironment(r, r.requireNode(root, "environment", ""), path.parent_path());
+    p.environment = readEnvironment(r, r.requireNode(root, "environment", ""), references);
 
     const YAML::Node object = r.requireMap(root, "object", "");
     r.rejectUnknownKeys(object, "'object'", {"name", "size"});
@@ -137,7 +163,6 @@ Problem loadProblem(const std::filesystem::path& path) {
     const YAML::Node team = r.requireNode(root, "team", "");
     if (!team.IsSequence() || team.size() == 0) r.fail("'team' must be a non-empty list of robots");
     auto t = std::make_shared<model::Team>();
-    std::map<std::filesystem::path, std::shared_ptr<const model::RobotModel>> models;  // one model per file
     for (std::size_t i = 0; i < team.size(); ++i) {
       const std::string where = "team[" + std::to_string(i) + "]";
       const YAML::Node member = team[i];
@@ -148,18 +173,15 @@ Problem loadProblem(const std::filesystem::path& path) {
       for (const auto& other : t->members) {
         if (other.name == m.name) r.fail("'" + where + ".name' repeats the robot name '" + m.name + "'");
       }
-      std::filesystem::path robotPath = r.requireString(member, "robot", where + ".");
-      if (robotPath.is_relative()) robotPath = path.parent_path() / robotPath;
-      robotPath = robotPath.lexically_normal();
-      auto& cached = models[robotPath];
-      if (!cached) {
-        try {
-          cached = model::loadRobotModel(robotPath);
-        } catch (const model::ModelError& e) {
-          r.fail("'" + where + ".robot': " + e.what());
-        }
+      const std::string robot = r.requireString(member, "robot", where + ".");
+      try {
+        m.robot = references.robot(robot);
+      } catch (const model::ModelError& e) {
+        r.fail("'" + where + ".robot': " + e.what());
+      } catch (const WorldError& e) {
+        r.fail("'" + where + ".robot': " + e.what());
       }
-      m.robot = cached;
+      if (!m.robot) r.fail("'" + where + ".robot': unknown robot '" + robot + "'");
       m.grasp = readPose(r, member, "grasp", where + ".");
       const auto q = r.numbers(r.requireNode(member, "start", where + "."), where + ".start",
                                static_cast<std::size_t>(m.robot->dof()));
@@ -187,7 +209,7 @@ std::shared_ptr<const Environment> loadEnvironmentSpec(const std::filesystem::pa
   const YAML::Node root = r.parse(*text);
   if (!root.IsMap()) r.fail("an environment file must be a YAML mapping");
   try {
-    return readEnvironment(r, root["environment"] ? root["environment"] : root, path.parent_path());
+    return readEnvironment(r, root["environment"] ? root["environment"] : root, fileReferences(path.parent_path()));
   } catch (const YAML::Exception& e) {
     r.fail("malformed value at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -11,6 +11,7 @@
 
 #include "m3plan/planning/asr_sampler.hpp"
 #include "m3plan/planning/plan_params.hpp"
+#include "m3plan/planning/plan_progress.hpp"
 #include "m3plan/planning/plan_result.hpp"
 
 namespace m3plan::planning {
@@ -27,8 +28,10 @@ class ObjectMotionPlanner {
   /// ASR non-empty. Edges: object collision at `edgeResolution`, and every robot follows its
   /// witness along the edge by warm-started IK (no jumps, no collision, closed chain). Several
   /// instances race when `threads` > 1; the first validated path wins. `cancel` (may be null) is
-  /// polled by every long loop.
-  PlanResult plan(const PlanParams& params, const std::atomic<bool>* cancel = nullptr) const;
+  /// polled by every long loop; once it is set, or the time limit has passed, the call returns
+  /// within a few milliseconds. `progress` (may be null) receives the running counters.
+  PlanResult plan(const PlanParams& params, const std::atomic<bool>* cancel = nullptr,
+                  PlanProgress* progress = nullptr) const;
 
   /// \brief The scene.
   const PlanningScene& scene() const { return scene_; }

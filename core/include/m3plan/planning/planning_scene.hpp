@@ -29,6 +29,12 @@ struct PlanningScene {
   /// propagate. Plugin users call plugin_host::createPlanningScene instead.
   static PlanningScene create(std::shared_ptr<const world::Problem> problem, const MetricFactory& makeMetric,
                               const collision::CollisionParams& collisionParams = {});
+
+  /// \brief As create(), on a collision world already built for the problem's environment (a
+  /// server shares one per environment between the requests that use it). Throws
+  /// std::invalid_argument when `world` is null or was built for another environment.
+  static PlanningScene create(std::shared_ptr<const world::Problem> problem,
+                              std::shared_ptr<const collision::CollisionWorld> world, const MetricFactory& makeMetric);
 };
 
 }  // namespace m3plan::planning

@@ -38,4 +38,10 @@ planning::PlanningScene createPlanningScene(const PluginRegistry& registry,
                                             const PluginChoice& metric = {kDefaultMetric, ""},
                                             const collision::CollisionParams& collisionParams = {});
 
+/// \brief As above, on a collision world built for the problem's environment (shared).
+planning::PlanningScene createPlanningScene(const PluginRegistry& registry,
+                                            std::shared_ptr<const world::Problem> problem,
+                                            std::shared_ptr<const collision::CollisionWorld> world,
+                                            const PluginChoice& metric = {kDefaultMetric, ""});
+
 }  // namespace m3plan::plugin_host

@@ -65,6 +65,12 @@ std::shared_ptr<const Environment> loadEnvironmentFile(const std::filesystem::pa
                                                        const Eigen::AlignedBox3d& workspace = {},
                                                        const EnvironmentLimits& limits = {});
 
+/// \brief Reads the content of an OctoMap `.bt` or `.ot` file held in memory (e.g. received by
+/// a server), with the same checks as loadEnvironmentFile. `name` labels it in messages.
+std::shared_ptr<const Environment> loadEnvironmentBytes(const std::string& content, const std::string& name,
+                                                        const Eigen::AlignedBox3d& workspace = {},
+                                                        const EnvironmentLimits& limits = {});
+
 /// \brief Rasterises primitives into an octree at `resolution` [m]: every voxel whose centre lies
 /// inside an obstacle is occupied.
 std::shared_ptr<const Environment> buildEnvironment(const std::vector<ObstaclePrimitive>& obstacles,

@@ -4,6 +4,7 @@
 /// goal, and the object's pose bounds; loaded from a problem file (docs/problem-files.md).
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,25 @@ struct Problem {
   /// \brief The problem file.
   std::filesystem::path sourcePath;
 };
+
+/// \brief How a problem's references are resolved: a team member's `robot:` value and an
+/// `environment.file:` value. A function returns null for an unknown reference, or throws
+/// WorldError / model::ModelError with the reason it cannot load.
+struct ProblemReferences {
+  /// \brief The robot model a `robot:` value names.
+  std::function<std::shared_ptr<const model::RobotModel>(const std::string& reference)> robot;
+  /// \brief The environment an `environment.file:` value names, with the problem's workspace.
+  std::function<std::shared_ptr<const Environment>(const std::string& reference, const Eigen::AlignedBox3d& workspace)>
+      environment;
+};
+
+/// \brief References as files relative to `baseDirectory` (a problem file's folder): robot
+/// descriptions and octree files, each robot file loaded once per resolver.
+ProblemReferences fileReferences(const std::filesystem::path& baseDirectory);
+
+/// \brief Parses problem YAML text (the format of a problem file) with `references` resolving
+/// its robots and environment file; `sourceName` prefixes every message. Checks as loadProblem.
+Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemReferences& references);
 
 /// \brief Reads a problem file: loads its environment (a `.bt`/`.ot` file or inline primitives)
 /// and its robots, and checks its structure (sizes, ranges, start and goal within bounds).

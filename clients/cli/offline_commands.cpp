@@ -1,0 +1,164 @@
+#include "offline_commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "m3plan/collision/scene_collision_checker.hpp"
+#include "m3plan/collision/state_check.hpp"
+#include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/kinematics/inverse_kinematics.hpp"
+#include "m3plan/kinematics/jacobian.hpp"
+#include "m3plan/planning/object_motion_planner.hpp"
+#include "m3plan/planning/path_validation.hpp"
+#include "m3plan/plugin_host/planning_setup.hpp"
+#include "m3plan/render/top_view.hpp"
+#include "m3plan/world/problem.hpp"
+#include "message_conversion.hpp"
+#include "plan_report.hpp"
+
+namespace m3plan::cli {
+namespace {
+
+std::shared_ptr<collision::SceneCollisionChecker> makeChecker(const world::Problem& p) {
+  auto world = std::make_shared<const collision::CollisionWorld>(p.environment);
+  return std::make_shared<collision::SceneCollisionChecker>(world, p.team, p.object);
+}
+
+}  // namespace
+
+int checkScene(const std::string& path, const std::vector<std::string>& pluginDirectories) {
+  auto problem = std::make_shared<const world::Problem>(world::loadProblem(path));
+  const auto registry = plugin_host::loadPlugins({pluginDirectories.begin(), pluginDirectories.end()}, std::cerr);
+  const auto scene = plugin_host::createPlanningScene(registry, problem);
+  collision::validateProblem(*problem, *scene.checker);
+  std::cout << problem->name << ": " << problem->team->size() << " robots, " << problem->environment->occupiedLeafCount()
+            << " occupied voxels at " << problem->environment->resolution() << " m; start and goal valid\n";
+  // Alg. 2 at the goal with SCHF's fCC, and the best f_RC the centralized fCC finds.
+  const auto schf = registry.createSampler(plugin_host::kDefaultSampler);
+  const auto best = registry.createSampler("centralized");
+  const auto& team = *problem->team;
+  collision::TeamWorkspace ws(team);
+  bool plannable = true;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto& member = team.members[static_cast<std::size_t>(i)];
+    const auto query = [&](const Pose& object) {
+      return planning::AsrQuery{i, team.graspInWorld(i, object), object, 7, {}};
+    };
+    const auto atGoal = schf->sample(scene, query(problem->goalObjectPose), ws);
+    const auto bestStart = best->sample(scene, query(problem->startObjectPose), ws);
+    const auto bestGoal = best->sample(scene, query(problem->goalObjectPose), ws);
+    plannable = plannable && atGoal.nonEmpty;
+    std::printf("  %-6s (%s): goal ASR at threshold %.2f %s; best f_RC start %.3f, goal %.3f\n", member.name.c_str(),
+                member.robot->name().c_str(), schf->threshold(),
+                atGoal.nonEmpty ? "non-empty" : ("EMPTY (" + atGoal.reason + ")").c_str(),
+                bestStart.nonEmpty ? bestStart.metric.value : 0.0, bestGoal.nonEmpty ? bestGoal.metric.value : 0.0);
+  }
+  if (!plannable) std::cout << "the goal cannot be planned to at this threshold\n";
+  return plannable ? 0 : 3;
+}
+
+int renderScene(const std::string& path, const std::string& out) {
+  const auto problem = world::loadProblem(path);
+  render::renderTopView(problem).writePng(out);
+  std::cout << "wrote " << out << '\n';
+  return 0;
+}
+
+// Places each base behind its grasp along the approach direction (the tip's z axis projected on
+// the ground), facing it, at the shoulder-to-grasp distance in [0.35, 1.0] m whose IK solution is
+// collision-free and has the highest arm manipulability.
+int solveStart(const std::string& path) {
+  const auto problem = world::loadProblem(path);
+  const auto checker = makeChecker(problem);
+  const auto& team = *problem.team;
+  std::vector<JointVector> solved;
+  kinematics::IkParams ik;
+  ik.tolerance = 1e-9;
+  ik.maxAttempts = 200;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto& robot = *team.members[static_cast<std::size_t>(i)].robot;
+    const Pose grasp = team.graspInWorld(i, problem.startObjectPose);
+    Eigen::Vector2d approach = grasp.linear().col(2).head<2>();
+    if (approach.norm() < 1e-6) approach = Eigen::Vector2d::UnitX();
+    approach.normalize();
+    const double yaw = std::atan2(approach.y(), approach.x());
+    const double mount = robot.armJoints().front().origin.translation().x();
+    kinematics::KinematicsWorkspace ws(robot);
+    double bestScore = -1.0;
+    JointVector best;
+    for (double standoff = 0.35; standoff <= 1.0 + 1e-9; standoff += 0.05) {
+      const Eigen::Vector2d base = grasp.translation().head<2>() - approach * (standoff + mount);
+      const auto r = kinematics::solveIk(robot, grasp, robot.neutralConfiguration(base.x(), base.y(), yaw),
+                                         kinematics::IkMode::BaseFixed, ik, ws);
+      if (r.status != kinematics::IkStatus::Solved) continue;
+      kinematics::computeLinkPoses(robot, r.q, ws);
+      if (checker->robotEnvironmentContact(i, ws.linkPoses) || checker->selfContact(i, ws.linkPoses) ||
+          checker->robotObjectContact(i, ws.linkPoses, problem.startObjectPose)) {
+        continue;
+      }
+      const double score = kinematics::manipulability(robot, r.q, ws);
+      if (score > bestScore) {
+        bestScore = score;
+        best = r.q;
+      }
+    }
+    if (bestScore < 0) {
+      std::cerr << "robot '" << team.members[static_cast<std::size_t>(i)].name
+                << "': no collision-free IK solution behind its grasp\n";
+      return 1;
+    }
+    solved.push_back(best);
+  }
+  collision::TeamWorkspace tws(team);
+  const auto report = collision::checkCompositeState(*checker, problem.startObjectPose, solved, 1e-6,
+                                                     &problem.objectBounds, tws);
+  for (int i = 0; i < team.size(); ++i) {
+    std::cout << "    start: [";
+    const auto& q = solved[static_cast<std::size_t>(i)];
+    for (int k = 0; k < q.size(); ++k) std::printf("%s%.6f", k ? ", " : "", q[k]);
+    std::cout << "]   # " << team.members[static_cast<std::size_t>(i)].name << '\n';
+  }
+  std::cout << (report.valid() ? "# valid start\n" : "# INVALID: " + report.summary() + "\n");
+  return report.valid() ? 0 : 1;
+}
+
+int listPlugins(const std::vector<std::string>& extra) {
+  const auto registry = plugin_host::loadPlugins({extra.begin(), extra.end()}, std::cerr);
+  std::printf("%-8s %-30s %-8s %s\n", "kind", "name", "version", "file (build id)");
+  for (const auto& p : registry.plugins()) {
+    std::printf("%-8s %-30s %-8s %s (%s)\n", plugin_host::toString(p.kind), p.name.c_str(), p.version.c_str(),
+                p.file.c_str(), p.buildId.c_str());
+  }
+  for (const auto& r : registry.rejections()) std::printf("rejected %s: %s\n", r.file.c_str(), r.reason.c_str());
+  return registry.rejections().empty() ? 0 : 4;
+}
+
+int listPlanners() {
+  for (const auto& name : planning::availablePlanners()) std::cout << name << (name == "RRTConnect" ? " (default)" : "") << '\n';
+  return 0;
+}
+
+int validatePlan(const std::string& planJson, const std::string& scenePath) {
+  v1::PlanObjectPathResponse response;
+  readJson(planJson, response);
+  if (response.status() != v1::PLAN_STATUS_SOLVED) {
+    std::cerr << planJson << ": the plan's status is " << v1::PlanStatus_Name(response.status()) << ", nothing to validate\n";
+    return 3;
+  }
+  auto problem = std::make_shared<const world::Problem>(world::loadProblem(scenePath));
+  const auto registry = plugin_host::loadPlugins({}, std::cerr);
+  const auto scene = plugin_host::createPlanningScene(registry, problem);
+  const auto path = server::readCompositePath(response, *problem);
+  planning::PlanParams params;
+  const auto v = planning::validateCompositePath(scene, path.objectPath, path.configurations, params.closedChainTolerance,
+                                                 params.resolver.tracking);
+  for (const auto& c : v.checks) {
+    std::printf("  %-14s %s  worst %.3g %s%s%s\n", c.name.c_str(), c.passed ? "passed" : "FAILED", c.worst, c.unit.c_str(),
+                c.detail.empty() ? "" : ": ", c.detail.c_str());
+  }
+  std::printf("%s: %d waypoints, %s\n", planJson.c_str(), v.waypoints, v.valid ? "valid" : ("INVALID: " + v.firstFailure).c_str());
+  return v.valid ? 0 : 3;
+}
+
+}  // namespace m3plan::cli

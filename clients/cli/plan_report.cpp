@@ -1,0 +1,93 @@
+#include "plan_report.hpp"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "m3plan/render/top_view.hpp"
+#include "message_conversion.hpp"
+#include "scene_upload.hpp"
+
+namespace m3plan::cli {
+namespace {
+
+std::string format(const char* fmt, auto... args) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, fmt, args...);
+  return buffer;
+}
+
+std::string shortStatus(v1::PlanStatus status) {
+  std::string name = v1::PlanStatus_Name(status);
+  return name.starts_with("PLAN_STATUS_") ? name.substr(12) : name;
+}
+
+}  // namespace
+
+void printPlanSummary(const v1::PlanObjectPathResponse& r, std::ostream& out) {
+  const auto& t = r.timing();
+  out << format("status %s: %s\n", shortStatus(r.status()).c_str(), r.message().c_str());
+  out << format("planner %s, sampler %s %s, metric %s %s, threshold %.2f, %d threads, seed %llu\n", r.planner().c_str(),
+                r.sampler().name().c_str(), r.sampler().version().c_str(), r.metric().name().c_str(),
+                r.metric().version().c_str(), r.threshold(), r.threads(), static_cast<unsigned long long>(r.seed()));
+  out << format("time %.3f s (guide %.3f, centralized %.3f, simplification %.3f, decentralized %.3f, validation %.3f "
+                "CPU-s)\n",
+                t.total_s(), t.guide_s(), t.centralized_s(), t.simplification_s(), t.decentralized_s(), t.validation_s());
+  out << format("work: %lld validity checks, %lld edges, %lld ASR samples, %lld IK calls, %d object paths\n",
+                static_cast<long long>(t.validity_checks()), static_cast<long long>(t.motion_checks()),
+                static_cast<long long>(t.asr_samples()), static_cast<long long>(t.ik_calls()), t.object_paths_found());
+  if (r.status() != v1::PLAN_STATUS_SOLVED) return;
+  const int n = r.object_path_size();
+  out << format("path: %d waypoints, %.2f m and %.2f rad of object motion, %.1f s to execute\n", n, r.path_length_m(),
+                r.path_rotation_rad(), n > 0 ? r.object_path(n - 1).time_from_start_s() : 0.0);
+  for (const auto& m : r.metrics()) {
+    out << format("  %-6s f_RC min %.3f, 5th percentile %.3f, median %.3f\n", m.robot().c_str(), m.min(), m.p5(),
+                  m.median());
+  }
+  const auto& v = r.validation();
+  out << format("validation: %s; closed-chain residual %.2e m / %.2e rad, min base clearance %.3f m, max joint step "
+                "%.3f rad, max base step %.3f m, %d limit violations, %d collisions\n",
+                v.valid() ? "passed" : v.first_failure().c_str(), v.max_position_residual_m(),
+                v.max_orientation_residual_rad(), v.min_base_clearance_m(), v.max_joint_step_rad(), v.max_base_step_m(),
+                v.limit_violations(), v.collisions());
+}
+
+std::string progressLine(const v1::PlanProgress& p) {
+  std::string phase = v1::PlanPhase_Name(p.phase());
+  if (phase.starts_with("PLAN_PHASE_")) phase = phase.substr(11);
+  return format("%-14s %5.1f / %.0f s  %8lld checks  %7lld edges  %6lld valid states  %d paths", phase.c_str(),
+                p.elapsed_s(), p.time_limit_s(), static_cast<long long>(p.validity_checks()),
+                static_cast<long long>(p.motion_checks()), static_cast<long long>(p.valid_states()),
+                p.object_paths_found());
+}
+
+void writeJson(const google::protobuf::Message& message, const std::filesystem::path& path) {
+  std::string json;
+  google::protobuf::util::JsonPrintOptions options;
+  options.add_whitespace = true;
+  options.always_print_primitive_fields = true;
+  const auto status = google::protobuf::util::MessageToJsonString(message, &json, options);
+  if (!status.ok()) throw std::runtime_error("cannot convert to JSON: " + std::string(status.message()));
+  std::ofstream out(path);
+  if (!(out << json)) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+void readJson(const std::filesystem::path& path, google::protobuf::Message& message) {
+  const auto status = google::protobuf::util::JsonStringToMessage(readFile(path), &message);
+  if (!status.ok()) throw std::runtime_error(path.string() + ": " + std::string(status.message()));
+}
+
+void renderPlan(const world::Problem& problem, const v1::PlanObjectPathResponse& response,
+                const std::filesystem::path& png) {
+  std::vector<render::TeamSnapshot> snapshots;
+  if (response.status() == v1::PLAN_STATUS_SOLVED) {
+    const auto path = server::readCompositePath(response, problem);
+    for (std::size_t k = 0; k < path.objectPath.size(); ++k) snapshots.push_back({path.objectPath[k], path.configurations[k]});
+  }
+  render::renderTopView(problem, snapshots).writePng(png);
+}
+
+}  // namespace m3plan::cli

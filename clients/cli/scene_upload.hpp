@@ -1,0 +1,19 @@
+#pragma once
+/// \file
+/// \brief Sending a problem file to a planner: its robot descriptions (with their URDFs) and its
+/// octree file are loaded by content (a no-op when the planner has them), and the problem's YAML
+/// goes with references to their IDs.
+
+#include <filesystem>
+
+#include "planner_client.hpp"
+
+namespace m3plan::cli {
+
+/// \brief Loads what `scene` refers to into `client` and returns the problem to send.
+v1::InlineProblem uploadScene(PlannerClient& client, const std::filesystem::path& scene);
+
+/// \brief A file's content; throws std::runtime_error naming it when it cannot be read.
+std::string readFile(const std::filesystem::path& path);
+
+}  // namespace m3plan::cli

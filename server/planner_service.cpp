@@ -1,0 +1,580 @@
+#include "planner_service.hpp"
+
+#include <ompl/config.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <thread>
+
+#include "m3plan/collision/state_check.hpp"
+#include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/planning/object_motion_planner.hpp"
+#include "m3plan/plugin_host/planning_setup.hpp"
+#include "m3plan/redundancy/redundancy_resolver.hpp"
+#include "m3plan/version.hpp"
+#include "message_conversion.hpp"
+#include "service_error.hpp"
+
+#ifndef M3PLAN_GIT_COMMIT
+#define M3PLAN_GIT_COMMIT "unknown"
+#endif
+
+namespace m3plan::server {
+
+using Clock = std::chrono::steady_clock;
+
+const char* toString(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::InvalidArgument: return "INVALID_ARGUMENT";
+    case ErrorCode::NotFound: return "NOT_FOUND";
+    case ErrorCode::FailedPrecondition: return "FAILED_PRECONDITION";
+    case ErrorCode::ResourceExhausted: return "RESOURCE_EXHAUSTED";
+    case ErrorCode::Unavailable: return "UNAVAILABLE";
+    case ErrorCode::Cancelled: return "CANCELLED";
+    case ErrorCode::DeadlineExceeded: return "DEADLINE_EXCEEDED";
+    case ErrorCode::Internal: return "INTERNAL";
+  }
+  return "UNKNOWN";
+}
+
+std::string serverVersion() { return M3PLAN_VERSION_STRING; }
+std::string serverBuildId() { return std::string(M3PLAN_GIT_COMMIT) + ", gcc " + __VERSION__; }
+
+namespace {
+
+[[noreturn]] void fail(ErrorCode code, const std::string& message) { throw ServiceError(code, message); }
+
+/// Holds one unit of a bounded counter for as long as it lives.
+class CounterSlot {
+ public:
+  CounterSlot(std::atomic<int>& counter, int limit, const std::string& what) : counter_(counter) {
+    if (counter_.fetch_add(1) >= limit) {
+      counter_.fetch_sub(1);
+      fail(ErrorCode::ResourceExhausted, what);
+    }
+  }
+  ~CounterSlot() { counter_.fetch_sub(1); }
+  CounterSlot(const CounterSlot&) = delete;
+  CounterSlot& operator=(const CounterSlot&) = delete;
+
+ private:
+  std::atomic<int>& counter_;
+};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+/// The sampler's configuration with the request's threshold added.
+std::string samplerConfig(const std::string& config, const std::optional<double>& threshold) {
+  if (!threshold) return config;
+  YAML::Node node;
+  try {
+    node = config.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(config);
+  } catch (const YAML::Exception& e) {
+    fail(ErrorCode::InvalidArgument, "sampler.config: malformed YAML/JSON: " + e.msg);
+  }
+  if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap()) fail(ErrorCode::InvalidArgument, "sampler.config: must be a mapping");
+  if (node["threshold"]) fail(ErrorCode::InvalidArgument, "threshold: set both in the request and in sampler.config");
+  node["threshold"] = *threshold;
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+v1::ComponentVersion pluginVersion(const plugin_host::PluginRegistry& registry, plugin_host::PluginKind kind,
+                                   const std::string& name) {
+  v1::ComponentVersion v;
+  v.set_name(name);
+  if (const auto* info = registry.find(kind, name)) {
+    v.set_version(info->version);
+    v.set_build_id(info->buildId);
+  }
+  return v;
+}
+
+v1::ComponentVersion serverComponent() {
+  v1::ComponentVersion v;
+  v.set_name("m3plan-server");
+  v.set_version(serverVersion());
+  v.set_build_id(serverBuildId());
+  return v;
+}
+
+v1::ComponentVersion omplComponent() {
+  v1::ComponentVersion v;
+  v.set_name("ompl");
+  v.set_version(OMPL_VERSION);
+  return v;
+}
+
+/// A plugin error as the service's error: an unknown name is NOT_FOUND (the registry's message
+/// lists the loaded ones), refused parameters are INVALID_ARGUMENT.
+[[noreturn]] void pluginFailure(const plugin_host::PluginError& e, const std::string& field) {
+  fail(e.code() == plugin_host::PluginError::Code::UnknownPlugin ? ErrorCode::NotFound : ErrorCode::InvalidArgument,
+       field + ": " + e.what());
+}
+
+}  // namespace
+
+struct PlannerService::SceneEntry {
+  planning::PlanningScene scene;
+  std::string metricName;
+};
+
+PlannerService::PlannerService(ServerConfig config, plugin_host::PluginRegistry registry)
+    : config_(std::move(config)), registry_(std::move(registry)),
+      store_(StoreLimits{config_.limits.maxLoadedModels, config_.limits.maxRobots}), started_(Clock::now()) {}
+
+PlannerService::~PlannerService() = default;
+
+std::vector<std::string> PlannerService::preload() {
+  std::vector<std::string> lines;
+  for (const auto& file : config_.preloadRobots) {
+    const auto loaded = store_.loadRobotFile(file, true);
+    lines.push_back("robot " + loaded.entry->model->name() + " (" + loaded.entry->id + ") from " + file.string());
+  }
+  for (const auto& file : config_.preloadProblems) {
+    const auto loaded = store_.loadProblemFile(file, true);
+    lines.push_back("problem " + loaded.entry->problem()->name + " (" + loaded.entry->id() + ") from " + file.string());
+  }
+  return lines;
+}
+
+void PlannerService::admit() const {
+  if (draining_) fail(ErrorCode::Unavailable, "the server is shutting down");
+}
+
+void PlannerService::beginDrain() { draining_ = true; }
+void PlannerService::cancelAll() { cancelAll_ = true; }
+
+int PlannerService::planThreads(int requested) const {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int limit = config_.limits.maxThreadsPerPlan > 0 ? config_.limits.maxThreadsPerPlan : cores;
+  if (requested < 0) fail(ErrorCode::InvalidArgument, "threads: must be ≥ 0");
+  if (requested > limit) {
+    fail(ErrorCode::ResourceExhausted, "threads: " + std::to_string(requested) + ", the server allows " +
+                                           std::to_string(limit) + " per plan (limits.max_threads_per_plan)");
+  }
+  if (requested > 0) return requested;
+  return std::min(limit, config_.defaultPlanThreads > 0 ? config_.defaultPlanThreads : cores);
+}
+
+std::shared_ptr<const StoredProblem> PlannerService::problemOf(const std::string& reference) const {
+  if (reference.empty()) fail(ErrorCode::InvalidArgument, "problem_id: required");
+  auto problem = store_.findProblem(reference);
+  if (!problem) fail(ErrorCode::NotFound, "problem_id: unknown problem '" + reference + "' (" + store_.knownProblems() + ")");
+  return problem;
+}
+
+std::shared_ptr<const StoredProblem> PlannerService::loadInline(const v1::InlineProblem& problem, const std::string& field) {
+  if (problem.problem_yaml().empty()) fail(ErrorCode::InvalidArgument, field + ".problem_yaml: required");
+  ProblemSource source;
+  source.yaml = problem.problem_yaml();
+  source.sourceName = field;
+  for (const auto& [ref, id] : problem.references()) source.references[ref] = id;
+  for (const auto& [ref, robot] : problem.robots()) {
+    const std::string where = field + ".robots[\"" + ref + "\"]";
+    if (robot.description_yaml().empty()) fail(ErrorCode::InvalidArgument, where + ".description_yaml: required");
+    if (robot.urdf_xml().empty()) fail(ErrorCode::InvalidArgument, where + ".urdf_xml: required");
+    source.references[ref] = store_.loadRobot(robot.description_yaml(), robot.urdf_xml(), where).entry->id;
+  }
+  for (const auto& [ref, environment] : problem.environments()) {
+    const std::string where = field + ".environments[\"" + ref + "\"]";
+    const auto build = readEnvironmentSource(environment, where, config_.limits.maxOctreeBytes);
+    source.references[ref] =
+        store_.loadEnvironment(build.contentKey, environment.name().empty() ? ref : environment.name(), build.build, where)
+            .entry->id;
+  }
+  return store_.loadProblem(source).entry;
+}
+
+std::shared_ptr<const PlannerService::SceneEntry> PlannerService::cachedScene(
+    const std::shared_ptr<const StoredProblem>& problem, const v1::PluginChoice& metric) {
+  const std::string name = metric.name().empty() ? plugin_host::kDefaultMetric : metric.name();
+  const std::string key = problem->id() + '\n' + name + '\n' + metric.config();
+  {
+    std::lock_guard lock(sceneMutex_);
+    if (auto it = scenes_.find(key); it != scenes_.end()) {
+      it->second.first = ++sceneClock_;
+      return it->second.second;
+    }
+  }
+  auto entry = std::make_shared<SceneEntry>();
+  entry->metricName = name;
+  try {
+    entry->scene = plugin_host::createPlanningScene(registry_, problem->problem(), problem->collisionWorld(),
+                                                    {name, metric.config()});
+  } catch (const plugin_host::PluginError& e) {
+    pluginFailure(e, "metric");
+  }
+  std::lock_guard lock(sceneMutex_);
+  while (static_cast<int>(scenes_.size()) >= config_.limits.sceneCacheSize) {
+    auto oldest = scenes_.begin();
+    for (auto it = scenes_.begin(); it != scenes_.end(); ++it) {
+      if (it->second.first < oldest->second.first) oldest = it;
+    }
+    scenes_.erase(oldest);
+  }
+  scenes_[key] = {++sceneClock_, entry};
+  return entry;
+}
+
+v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPathRequest& request,
+                                                          const CallContext& context) {
+  const auto received = Clock::now();
+  admit();
+  const auto& limits = config_.limits;
+  // Parameters first: a bad request costs nothing.
+  planning::PlanParams params;
+  params.planner = request.planner().empty() ? "RRTConnect" : request.planner();
+  {
+    const auto planners = planning::availablePlanners();
+    if (std::find(planners.begin(), planners.end(), params.planner) == planners.end()) {
+      fail(ErrorCode::NotFound, "planner: unknown planner '" + params.planner + "' (known: " + joined(planners) + ")");
+    }
+  }
+  const double requested = request.time_limit_s();
+  if (!std::isfinite(requested) || requested < 0) fail(ErrorCode::InvalidArgument, "time_limit_s: must be ≥ 0");
+  params.timeLimit = requested > 0 ? requested : 10.0;
+  if (params.timeLimit > limits.maxPlanningTime) {
+    fail(ErrorCode::ResourceExhausted, "time_limit_s: " + std::to_string(params.timeLimit) + " s, the server allows " +
+                                           std::to_string(limits.maxPlanningTime) + " s (limits.max_planning_time_s)");
+  }
+  params.seed = request.seed() == 0 ? 1 : request.seed();
+  params.threads = planThreads(request.threads());
+  if (request.has_threshold() && !(request.threshold() >= 0.0 && request.threshold() <= 1.0)) {
+    fail(ErrorCode::InvalidArgument, "threshold: must be within [0, 1]");
+  }
+  const auto& tuning = request.tuning();
+  if (tuning.range() != 0.0) params.range = tuning.range();
+  if (tuning.edge_resolution_m() != 0.0) params.edgeResolution = tuning.edge_resolution_m();
+  if (tuning.has_guide_bias()) params.guideBias = tuning.guide_bias();
+  if (tuning.has_simplify()) params.simplify = tuning.simplify();
+  if (tuning.closed_chain_tolerance() != 0.0) params.closedChainTolerance = tuning.closed_chain_tolerance();
+  if (tuning.resolver_max_evaluations() != 0) params.resolver.maxEvaluations = tuning.resolver_max_evaluations();
+  if (const auto error = params.validate(); !error.empty()) fail(ErrorCode::InvalidArgument, "tuning: " + error);
+  const std::string samplerName = !request.sampler().name().empty()
+                                      ? request.sampler().name()
+                                      : plugin_host::frameworkSampler(request.framework().empty() ? "schf" : request.framework());
+  if (!registry_.find(plugin_host::PluginKind::Sampler, samplerName)) {
+    fail(ErrorCode::NotFound, std::string(request.sampler().name().empty() ? "framework" : "sampler.name") +
+                                  ": unknown sampler '" + samplerName + "' (known: schf, " +
+                                  joined(registry_.names(plugin_host::PluginKind::Sampler)) + ")");
+  }
+  const std::string metricName = request.metric().name().empty() ? plugin_host::kDefaultMetric : request.metric().name();
+  if (!registry_.find(plugin_host::PluginKind::Metric, metricName)) {
+    fail(ErrorCode::NotFound, "metric.name: unknown metric '" + metricName + "' (known: " +
+                                  joined(registry_.names(plugin_host::PluginKind::Metric)) + ")");
+  }
+  std::optional<double> threshold;
+  if (request.has_threshold()) threshold = request.threshold();
+  std::shared_ptr<const planning::AsrSampler> sampler;
+  try {
+    sampler = registry_.createSampler(samplerName, samplerConfig(request.sampler().config(), threshold));
+  } catch (const plugin_host::PluginError& e) {
+    pluginFailure(e, "sampler");
+  }
+
+  const CounterSlot slot(activePlans_, limits.maxConcurrentPlans,
+                         "the server is running " + std::to_string(limits.maxConcurrentPlans) +
+                             " plans, its limit (limits.max_concurrent_plans); retry later");
+  std::shared_ptr<const StoredProblem> stored;
+  if (request.has_inline_problem()) {
+    stored = loadInline(request.inline_problem(), "inline_problem");
+  } else {
+    stored = problemOf(request.problem_id());
+  }
+  // Overrides of the start, goal and bounds make a problem of their own on the same world.
+  const auto& base = *stored->problem();
+  const bool overridden = request.has_start_object_pose() || request.start_configurations_size() > 0 ||
+                          request.has_goal_object_pose() || request.has_bounds();
+  std::shared_ptr<const world::Problem> problem = stored->problem();
+  if (overridden) {
+    auto copy = std::make_shared<world::Problem>(base);
+    if (request.has_start_object_pose() != (request.start_configurations_size() > 0)) {
+      fail(ErrorCode::InvalidArgument, "start_object_pose and start_configurations: give both or neither");
+    }
+    if (request.has_start_object_pose()) {
+      copy->startObjectPose = readPose(request.start_object_pose(), "start_object_pose");
+      if (request.start_configurations_size() != base.team->size()) {
+        fail(ErrorCode::InvalidArgument, "start_configurations: " + std::to_string(request.start_configurations_size()) +
+                                             " configurations, the team has " + std::to_string(base.team->size()) + " robots");
+      }
+      for (int i = 0; i < base.team->size(); ++i) {
+        const auto& m = base.team->members[static_cast<std::size_t>(i)];
+        copy->startConfigurations[static_cast<std::size_t>(i)] = readConfiguration(
+            request.start_configurations(i), *m.robot, m.name, "start_configurations[" + std::to_string(i) + "]");
+      }
+    }
+    if (request.has_goal_object_pose()) copy->goalObjectPose = readPose(request.goal_object_pose(), "goal_object_pose");
+    if (request.has_bounds()) copy->objectBounds = readBounds(request.bounds(), "bounds");
+    if (!copy->objectBounds.contains(toMinimalPose(copy->startObjectPose))) {
+      fail(ErrorCode::InvalidArgument, "start_object_pose: outside the bounds");
+    }
+    problem = std::move(copy);
+  }
+  planning::PlanningScene scene;
+  if (overridden) {
+    try {
+      scene = plugin_host::createPlanningScene(registry_, problem, stored->collisionWorld(),
+                                               {metricName, request.metric().config()});
+    } catch (const plugin_host::PluginError& e) {
+      pluginFailure(e, "metric");
+    }
+  } else {
+    v1::PluginChoice metric = request.metric();
+    metric.set_name(metricName);
+    scene = cachedScene(stored, metric)->scene;
+  }
+
+  // The client's deadline bounds the planning time: the answer must reach it before it expires.
+  const auto now = Clock::now();
+  if (context.deadline) {
+    const double left = std::chrono::duration<double>(*context.deadline - now).count() - 0.02;
+    if (left <= 0.0) fail(ErrorCode::DeadlineExceeded, "the call's deadline leaves no time to plan");
+    params.timeLimit = std::min(params.timeLimit, left);
+  }
+  const planning::ObjectMotionPlanner planner(scene, sampler);
+  std::atomic<bool> cancel{false};
+  planning::PlanProgress progress;
+  planning::PlanResult result;
+  std::atomic<bool> done{false};
+  std::thread worker([&] {
+    result = planner.plan(params, &cancel, &progress);
+    done = true;
+  });
+  auto nextReport = now;
+  while (!done.load()) {
+    if (!cancel && ((context.cancelled && context.cancelled()) || cancelAll_)) cancel = true;
+    if (context.progress && Clock::now() >= nextReport) {
+      v1::PlanProgress event;
+      event.set_phase(toMessage(progress.phase.load()));
+      event.set_elapsed_s(std::chrono::duration<double>(Clock::now() - now).count());
+      event.set_time_limit_s(params.timeLimit);
+      event.set_validity_checks(progress.validityChecks.load());
+      event.set_motion_checks(progress.motionChecks.load());
+      event.set_valid_motions(progress.validMotions.load());
+      event.set_valid_states(progress.validStates.load());
+      event.set_object_paths_found(progress.objectPathsFound.load());
+      event.set_guide_paths_found(progress.guidePathsFound.load());
+      event.set_request_id(request.request_id());
+      context.progress(event);
+      nextReport += std::chrono::milliseconds(200);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  worker.join();
+  ++plansServed_;
+
+  if (static_cast<std::int64_t>(result.objectPath.size()) > limits.maxWaypoints) {
+    fail(ErrorCode::ResourceExhausted, "the plan has " + std::to_string(result.objectPath.size()) +
+                                           " waypoints, the server returns at most " + std::to_string(limits.maxWaypoints) +
+                                           " (limits.max_waypoints; a coarser tuning.edge_resolution_m helps)");
+  }
+  if (result.status == planning::PlanStatus::InvalidParameters) fail(ErrorCode::InvalidArgument, result.message);
+  v1::PlanObjectPathResponse response;
+  writePlanResult(result, &response);
+  response.set_request_id(request.request_id());
+  response.set_problem_id(stored->id());
+  response.set_threshold(sampler->threshold());
+  response.mutable_timing()->set_queue_s(std::chrono::duration<double>(now - received).count());
+  *response.mutable_server() = serverComponent();
+  *response.mutable_planner_library() = omplComponent();
+  *response.mutable_sampler() = pluginVersion(registry_, plugin_host::PluginKind::Sampler, samplerName);
+  *response.mutable_metric() = pluginVersion(registry_, plugin_host::PluginKind::Metric, metricName);
+  return response;
+}
+
+v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::ResolveRedundancyRequest& request,
+                                                                ResolveSession* session) {
+  admit();
+  const CounterSlot slot(activeResolves_, config_.limits.maxConcurrentResolves,
+                         "the server is running " + std::to_string(config_.limits.maxConcurrentResolves) +
+                             " resolves, its limit (limits.max_concurrent_resolves)");
+  if (request.queries_size() == 0) fail(ErrorCode::InvalidArgument, "queries: at least one robot");
+  const auto stored = problemOf(request.problem_id());
+  if (session && session->problemId != stored->id()) {
+    session->problemId = stored->id();
+    session->lastConfiguration.clear();
+  }
+  redundancy::ResolverParams params;
+  if (request.max_evaluations() < 0 || request.max_evaluations() > 100000) {
+    fail(ErrorCode::InvalidArgument, "max_evaluations: must be within [0, 100000]");
+  }
+  if (request.max_evaluations() > 0) params.maxEvaluations = request.max_evaluations();
+  if (!(request.time_budget_s() >= 0.0 && request.time_budget_s() <= 10.0)) {
+    fail(ErrorCode::InvalidArgument, "time_budget_s: must be within [0, 10] s");
+  }
+  params.timeBudget = request.time_budget_s();
+  // Real time: every evaluation counts, improve even when tracking keeps the metric.
+  const auto entry = cachedScene(stored, request.metric());
+  const auto& scene = entry->scene;
+  const auto& team = *scene.problem->team;
+  collision::TeamWorkspace ws(team);
+  v1::ResolveRedundancyResponse response;
+  response.set_request_id(request.request_id());
+  for (int k = 0; k < request.queries_size(); ++k) {
+    const auto& query = request.queries(k);
+    const std::string field = "queries[" + std::to_string(k) + "]";
+    int robot = -1;
+    std::vector<std::string> members;
+    for (int i = 0; i < team.size(); ++i) {
+      members.push_back(team.members[static_cast<std::size_t>(i)].name);
+      if (members.back() == query.robot()) robot = i;
+    }
+    if (robot < 0) {
+      fail(ErrorCode::NotFound, field + ".robot: problem '" + scene.problem->name + "' has no robot '" + query.robot() +
+                                    "' (team: " + joined(members) + ")");
+    }
+    const auto& member = team.members[static_cast<std::size_t>(robot)];
+    Pose objectPose;
+    if (query.has_object_pose()) {
+      objectPose = readPose(query.object_pose(), field + ".object_pose");
+    } else if (query.has_grasp_pose()) {
+      objectPose = readPose(query.grasp_pose(), field + ".grasp_pose") * member.grasp.inverse();
+    } else {
+      fail(ErrorCode::InvalidArgument, field + ": needs object_pose or grasp_pose");
+    }
+    JointVector current;
+    if (query.has_current()) {
+      current = readConfiguration(query.current(), *member.robot, member.name, field + ".current");
+    } else if (session && session->lastConfiguration.count(member.name)) {
+      current = session->lastConfiguration.at(member.name);
+    } else {
+      fail(ErrorCode::InvalidArgument, field + ".current: required (no earlier answer for '" + member.name + "' on this call)");
+    }
+    const auto t0 = Clock::now();
+    auto& kws = ws.robots[static_cast<std::size_t>(robot)];
+    // Where the robot holds the object now: the start of the tracking step.
+    const Pose previousObjectPose = kinematics::endEffectorPose(*member.robot, current, kws) * member.grasp.inverse();
+    const auto resolved = redundancy::resolveRedundancy(scene, robot, current, previousObjectPose, objectPose, params, ws);
+    auto* out = response.add_results();
+    out->set_robot(member.name);
+    out->set_evaluations(resolved.evaluations);
+    const JointVector& q = resolved.ok ? resolved.q : current;
+    writeConfiguration(q, out->mutable_configuration());
+    if (resolved.ok) {
+      out->set_status(v1::RESOLVE_STATUS_OK);
+      writeMetric(resolved.metric, out->mutable_metric());
+      if (session) session->lastConfiguration[member.name] = resolved.q;
+    } else {
+      out->set_status(resolved.reason == "the metric failed" ? v1::RESOLVE_STATUS_METRIC_FAILED
+                                                               : v1::RESOLVE_STATUS_TRACKING_FAILED);
+      out->set_message("robot '" + member.name + "': " + resolved.reason);
+    }
+    const Vector6 residual = poseError(team.graspInWorld(robot, objectPose), kinematics::endEffectorPose(*member.robot, q, kws));
+    out->set_position_residual_m(residual.head<3>().norm());
+    out->set_orientation_residual_rad(residual.tail<3>().norm());
+    out->set_time_s(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  return response;
+}
+
+v1::LoadRobotModelResponse PlannerService::loadRobotModel(const v1::LoadRobotModelRequest& request) {
+  admit();
+  const auto& source = request.source();
+  if (source.description_yaml().empty()) fail(ErrorCode::InvalidArgument, "source.description_yaml: required");
+  if (source.urdf_xml().empty()) fail(ErrorCode::InvalidArgument, "source.urdf_xml: required");
+  const auto loaded = store_.loadRobot(source.description_yaml(), source.urdf_xml(), "request");
+  v1::LoadRobotModelResponse response;
+  response.set_robot_id(loaded.entry->id);
+  response.set_already_loaded(loaded.alreadyLoaded);
+  writeRobotInfo(*loaded.entry, response.mutable_robot());
+  return response;
+}
+
+v1::LoadEnvironmentResponse PlannerService::loadEnvironment(const v1::LoadEnvironmentRequest& request) {
+  admit();
+  if (!request.has_source()) fail(ErrorCode::InvalidArgument, "source: required");
+  const auto build = readEnvironmentSource(request.source(), "source", config_.limits.maxOctreeBytes);
+  const auto loaded = store_.loadEnvironment(build.contentKey, request.source().name(), build.build, "request");
+  v1::LoadEnvironmentResponse response;
+  response.set_environment_id(loaded.entry->id);
+  response.set_already_loaded(loaded.alreadyLoaded);
+  writeEnvironmentInfo(*loaded.entry, response.mutable_environment());
+  return response;
+}
+
+v1::LoadProblemResponse PlannerService::loadProblem(const v1::LoadProblemRequest& request) {
+  admit();
+  const int before = store_.size();
+  const auto problem = loadInline(request.problem(), "problem");
+  v1::LoadProblemResponse response;
+  response.set_problem_id(problem->id());
+  response.set_already_loaded(store_.size() == before);
+  writeProblemInfo(*problem, response.mutable_problem());
+  return response;
+}
+
+v1::ListRobotsResponse PlannerService::listRobots() const {
+  v1::ListRobotsResponse response;
+  for (const auto& r : store_.robots()) writeRobotInfo(*r, response.add_robots());
+  return response;
+}
+
+v1::ListEnvironmentsResponse PlannerService::listEnvironments() const {
+  v1::ListEnvironmentsResponse response;
+  for (const auto& e : store_.environments()) writeEnvironmentInfo(*e, response.add_environments());
+  return response;
+}
+
+v1::ListProblemsResponse PlannerService::listProblems() const {
+  v1::ListProblemsResponse response;
+  for (const auto& p : store_.problems()) writeProblemInfo(*p, response.add_problems());
+  return response;
+}
+
+v1::ListPluginsResponse PlannerService::listPlugins() const {
+  v1::ListPluginsResponse response;
+  for (const auto& p : registry_.plugins()) {
+    auto* out = response.add_plugins();
+    out->set_kind(p.kind == plugin_host::PluginKind::Sampler ? v1::PLUGIN_KIND_SAMPLER : v1::PLUGIN_KIND_METRIC);
+    out->set_name(p.name);
+    out->set_version(p.version);
+    out->set_build_id(p.buildId);
+    out->set_file(p.file.string());
+  }
+  for (const auto& r : registry_.rejections()) {
+    auto* out = response.add_refused();
+    out->set_file(r.file.string());
+    out->set_reason(r.reason);
+  }
+  return response;
+}
+
+v1::ListPlannersResponse PlannerService::listPlanners() const {
+  v1::ListPlannersResponse response;
+  for (const auto& name : planning::availablePlanners()) response.add_planners(name);
+  response.set_default_planner("RRTConnect");
+  response.add_frameworks("schf");
+  for (const auto& name : registry_.names(plugin_host::PluginKind::Sampler)) response.add_frameworks(name);
+  return response;
+}
+
+v1::GetServerInfoResponse PlannerService::serverInfo() const {
+  v1::GetServerInfoResponse response;
+  *response.mutable_server() = serverComponent();
+  *response.mutable_planner_library() = omplComponent();
+  const auto& l = config_.limits;
+  auto* limits = response.mutable_limits();
+  limits->set_max_planning_time_s(l.maxPlanningTime);
+  limits->set_max_concurrent_plans(l.maxConcurrentPlans);
+  limits->set_max_message_bytes(l.maxMessageBytes);
+  limits->set_max_robots(l.maxRobots);
+  limits->set_max_waypoints(l.maxWaypoints);
+  limits->set_max_octree_bytes(l.maxOctreeBytes);
+  limits->set_max_threads_per_plan(l.maxThreadsPerPlan > 0 ? l.maxThreadsPerPlan
+                                                            : static_cast<int>(std::thread::hardware_concurrency()));
+  limits->set_max_loaded_models(l.maxLoadedModels);
+  response.set_uptime_s(std::chrono::duration<double>(Clock::now() - started_).count());
+  response.set_active_plans(activePlans_.load());
+  response.set_plans_served(plansServed_.load());
+  response.set_listen_address(config_.listen);
+  return response;
+}
+
+}  // namespace m3plan::server
