@@ -30,7 +30,9 @@ find_package(console_bridge REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
-find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Pictures (render/): Cairo, found through pkg-config (Debian ships no CMake config for it).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(ompl REQUIRED)
 find_package(NLopt REQUIRED)
 # OMPL's CMake config sets variables but no imported target: wrap them once here.

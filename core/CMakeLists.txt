@@ -18,11 +18,13 @@ add_library(m3plan_core SHARED
   src/world/environment.cpp
   src/world/problem.cpp
   src/collision/distance_grid.cpp
+  src/collision/dynamic_obstacle.cpp
   src/collision/fcl_geometry.cpp
   src/collision/collision_world.cpp
   src/collision/scene_collision_checker.cpp
   src/collision/state_check.cpp
-  src/render/image.cpp
+  src/render/canvas.cpp
+  src/render/metric_plot.cpp
   src/render/top_view.cpp
   src/redundancy/redundancy_metric.cpp
   src/redundancy/metric_factors.cpp
@@ -50,7 +52,7 @@ target_include_directories(m3plan_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(m3plan_core
   PUBLIC Eigen3::Eigen
-  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap ZLIB::ZLIB
+  PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap PkgConfig::CAIRO
           m3plan::ompl NLopt::nlopt ${CMAKE_DL_LIBS})
 # -fno-semantic-interposition: calls inside the library may be inlined as in a static build.
 target_compile_options(m3plan_core PRIVATE -fno-semantic-interposition)

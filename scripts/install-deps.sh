@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git
   # wire contract and transport
-  libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
+  libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler libssl-dev
   # maths and planning
   libeigen3-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
@@ -15,12 +15,13 @@ packages=(
   libnlopt-dev libnlopt-cxx-dev
   # world, collision, robot models
   libfcl-dev liboctomap-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
-  # configuration, logging, command line
-  zlib1g-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  # configuration, logging, command line, pictures
+  libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  libcairo2-dev fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # python client (Debian's interpreter, not a pyenv build)
-  python3 python3-grpcio python3-grpc-tools python3-protobuf
+  python3 python3-grpcio python3-grpc-tools python3-protobuf python3-yaml
 )
 
 missing=()

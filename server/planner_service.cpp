@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "m3plan/collision/dynamic_obstacle.hpp"
 #include "m3plan/collision/state_check.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
@@ -410,7 +411,24 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
     fail(ErrorCode::InvalidArgument, "time_budget_s: must be within [0, 10] s");
   }
   params.timeBudget = request.time_budget_s();
-  // Real time: every evaluation counts, improve even when tracking keeps the metric.
+  if (request.dynamic_safe_distance_m() != 0.0) params.dynamicSafeDistance = request.dynamic_safe_distance_m();
+  if (!(params.dynamicSafeDistance > 0.0) || !std::isfinite(params.dynamicSafeDistance)) {
+    fail(ErrorCode::InvalidArgument, "dynamic_safe_distance_m: must be > 0");
+  }
+  constexpr int kMaxDynamicObstacles = 1000;
+  if (request.obstacles_size() > kMaxDynamicObstacles) {
+    fail(ErrorCode::ResourceExhausted, "obstacles: " + std::to_string(request.obstacles_size()) + ", at most " +
+                                           std::to_string(kMaxDynamicObstacles) + " per call");
+  }
+  std::vector<collision::DynamicObstacle> obstacles;
+  for (int k = 0; k < request.obstacles_size(); ++k) {
+    const auto& o = request.obstacles(k);
+    const std::string field = "obstacles[" + std::to_string(k) + "]";
+    const Eigen::Vector3d centre(o.position().x(), o.position().y(), o.position().z());
+    if (!centre.allFinite()) fail(ErrorCode::InvalidArgument, field + ".position: must be finite");
+    if (!(o.radius_m() >= 0.0) || !std::isfinite(o.radius_m())) fail(ErrorCode::InvalidArgument, field + ".radius_m: must be ≥ 0");
+    obstacles.push_back({centre, o.radius_m()});
+  }
   const auto entry = cachedScene(stored, request.metric());
   const auto& scene = entry->scene;
   const auto& team = *scene.problem->team;
@@ -451,7 +469,8 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
     auto& kws = ws.robots[static_cast<std::size_t>(robot)];
     // Where the robot holds the object now: the start of the tracking step.
     const Pose previousObjectPose = kinematics::endEffectorPose(*member.robot, current, kws) * member.grasp.inverse();
-    const auto resolved = redundancy::resolveRedundancy(scene, robot, current, previousObjectPose, objectPose, params, ws);
+    const auto resolved =
+        redundancy::resolveRedundancy(scene, robot, current, previousObjectPose, objectPose, params, ws, obstacles);
     auto* out = response.add_results();
     out->set_robot(member.name);
     out->set_evaluations(resolved.evaluations);
@@ -469,6 +488,9 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
     const Vector6 residual = poseError(team.graspInWorld(robot, objectPose), kinematics::endEffectorPose(*member.robot, q, kws));
     out->set_position_residual_m(residual.head<3>().norm());
     out->set_orientation_residual_rad(residual.tail<3>().norm());
+    if (!obstacles.empty()) {
+      out->set_dynamic_clearance_m(collision::footprintDistance(*member.robot, q.head<3>(), obstacles));
+    }
     out->set_time_s(std::chrono::duration<double>(Clock::now() - t0).count());
   }
   return response;

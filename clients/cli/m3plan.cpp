@@ -25,7 +25,7 @@ using namespace m3plan::cli;
 
 struct PlanOptions {
   std::string scene, problem, planner, framework, sampler, samplerConfig, metric, metricConfig, requestId;
-  std::string out, png;
+  std::string out, png, plot;
   std::vector<std::string> pluginDirs;
   std::optional<double> threshold;
   double time = 30.0;
@@ -84,6 +84,10 @@ int plan(PlannerClient& client, const PlanOptions& o) {
     renderPlan(world::loadProblem(o.scene), response, o.png);
     std::cout << "picture: " << o.png << '\n';
   }
+  if (!o.plot.empty() && response.status() == v1::PLAN_STATUS_SOLVED) {
+    plotPlanMetrics(response, o.plot);
+    std::cout << "metrics: " << o.plot << '\n';
+  }
   return response.status() == v1::PLAN_STATUS_SOLVED ? 0 : 3;
 }
 
@@ -109,7 +113,7 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "load and validate a problem file; is the goal plannable?");
   check->add_option("scene", scene, "problem YAML")->required();
   check->add_option("--plugin-path", pluginDirs, "extra plugin directory (repeatable)");
-  auto* render = app.add_subcommand("render", "write a problem's top view as a PNG");
+  auto* render = app.add_subcommand("render", "write a problem's top view (PNG, or SVG for .svg)");
   render->add_option("scene", scene, "problem YAML")->required();
   render->add_option("out", out, "PNG file")->required();
   auto* solve = app.add_subcommand("solve-start", "print start configurations that close the chain");
@@ -140,7 +144,8 @@ int main(int argc, char** argv) {
   planCmd->add_option("--threads", o.threads, "racing planner instances (0 = the server's default)");
   planCmd->add_option("--request-id", o.requestId, "request ID for the server's log");
   planCmd->add_option("--out", o.out, "write the response as canonical JSON");
-  planCmd->add_option("--png", o.png, "write the top view with the plan (needs --scene)");
+  planCmd->add_option("--png", o.png, "write the top view with the plan, PNG or .svg (needs --scene)");
+  planCmd->add_option("--plot", o.plot, "plot mu, F, B and f_RC per robot against time, PNG or .svg");
   planCmd->add_option("--plugin-path", o.pluginDirs, "with --local: extra plugin directory (repeatable)");
   planCmd->add_flag("--progress", o.progressLines, "print a progress line every second (also off a terminal)");
 
@@ -172,6 +177,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return 2;
+  }
+  if (*planCmd && !o.png.empty() && o.scene.empty()) {
+    std::cerr << "m3plan plan: --png needs --scene (the picture draws the problem file's world)\n";
     return 2;
   }
   try {

@@ -60,7 +60,7 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
 
 int renderScene(const std::string& path, const std::string& out) {
   const auto problem = world::loadProblem(path);
-  render::renderTopView(problem).writePng(out);
+  render::drawTopView(problem, {}, out);
   std::cout << "wrote " << out << '\n';
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "m3plan/render/metric_plot.hpp"
 #include "m3plan/render/top_view.hpp"
 #include "message_conversion.hpp"
 #include "scene_upload.hpp"
@@ -81,13 +82,34 @@ void readJson(const std::filesystem::path& path, google::protobuf::Message& mess
 }
 
 void renderPlan(const world::Problem& problem, const v1::PlanObjectPathResponse& response,
-                const std::filesystem::path& png) {
+                const std::filesystem::path& picture) {
   std::vector<render::TeamSnapshot> snapshots;
   if (response.status() == v1::PLAN_STATUS_SOLVED) {
     const auto path = server::readCompositePath(response, problem);
     for (std::size_t k = 0; k < path.objectPath.size(); ++k) snapshots.push_back({path.objectPath[k], path.configurations[k]});
   }
-  render::renderTopView(problem, snapshots).writePng(png);
+  render::TopViewOptions options;
+  options.subtitle = shortStatus(response.status()) + ", " + response.planner() + " with " + response.sampler().name() +
+                     format(": %.1f m and %.1f rad of object motion, %d waypoints, min f_RC %.3f, planned in %.2f s",
+                            response.path_length_m(), response.path_rotation_rad(), response.object_path_size(),
+                            response.min_metric(), response.timing().total_s());
+  render::drawTopView(problem, snapshots, picture, options);
+}
+
+void plotPlanMetrics(const v1::PlanObjectPathResponse& response, const std::filesystem::path& picture) {
+  if (response.status() != v1::PLAN_STATUS_SOLVED) throw std::runtime_error("no plan to plot: " + shortStatus(response.status()));
+  std::vector<double> times;
+  for (const auto& w : response.object_path()) times.push_back(w.time_from_start_s());
+  std::vector<render::MetricSeries> series;
+  for (const auto& m : response.metrics()) {
+    render::MetricSeries s;
+    s.robot = m.robot();
+    for (const auto& v : m.waypoints()) s.values.push_back({v.value(), v.dexterity(), v.formation(), v.clearance(), v.ok()});
+    series.push_back(std::move(s));
+  }
+  render::plotMetrics(times, series, response.threshold(), picture,
+                      "f_RC and its factors per robot (" + response.sampler().name() + ", metric " + response.metric().name() +
+                          ")");
 }
 
 }  // namespace m3plan::cli

@@ -21,8 +21,11 @@ std::string progressLine(const v1::PlanProgress& progress);
 void writeJson(const google::protobuf::Message& message, const std::filesystem::path& path);
 void readJson(const std::filesystem::path& path, google::protobuf::Message& message);
 
-/// \brief The problem's top view with the planned path and team snapshots, as a PNG.
+/// \brief The problem's top view with the planned path and team snapshots (.svg: SVG, else PNG).
 void renderPlan(const world::Problem& problem, const v1::PlanObjectPathResponse& response,
-                const std::filesystem::path& png);
+                const std::filesystem::path& picture);
+
+/// \brief μ, F, B and f_RC per robot against time, with the threshold (.svg: SVG, else PNG).
+void plotPlanMetrics(const v1::PlanObjectPathResponse& response, const std::filesystem::path& picture);
 
 }  // namespace m3plan::cli

@@ -294,6 +294,20 @@ std::optional<Contact> SceneCollisionChecker::robotObjectContact(int robot, cons
   return std::nullopt;
 }
 
+std::optional<Contact> SceneCollisionChecker::robotSphereContact(int robot, const std::vector<Pose>& linkPoses,
+                                                                 const Eigen::Vector3d& centre, double radius) const {
+  // FCL wants a positive radius: a point is a sphere far below any shape's tolerance.
+  const fcl::Sphere<double> sphere(std::max(radius, 1e-6));
+  Pose at = Pose::Identity();
+  at.translation() = centre;
+  for (const auto& s : robots_[static_cast<std::size_t>(robot)]->shapes) {
+    const double reach = s.radius + radius;
+    if ((sphereCentre(s, linkPoses) - centre).squaredNorm() > reach * reach) continue;
+    if (fclIntersect(*s.geometry, shapePose(s, linkPoses), sphere, at)) return Contact{s.link, -1};
+  }
+  return std::nullopt;
+}
+
 double SceneCollisionChecker::baseClearance(int robot, double x, double y, double yaw) const {
   const auto& g = *robots_[static_cast<std::size_t>(robot)];
   const auto& field = world_->groundField();

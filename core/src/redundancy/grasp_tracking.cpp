@@ -23,11 +23,14 @@ bool withinStepLimits(const JointVector& previous, const JointVector& next, cons
 }
 
 bool robotFree(const planning::PlanningScene& scene, int robot, const JointVector& q, const Pose& objectPose,
-               collision::TeamWorkspace& ws) {
+               collision::TeamWorkspace& ws, std::span<const collision::DynamicObstacle> dynamic) {
   const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
   auto& kws = ws.robots[static_cast<std::size_t>(robot)];
   kinematics::computeLinkPoses(model, q, kws);
   const auto& checker = *scene.checker;
+  for (const auto& o : dynamic) {
+    if (checker.robotSphereContact(robot, kws.linkPoses, o.centre, o.radius)) return false;
+  }
   return !checker.robotEnvironmentContact(robot, kws.linkPoses) && !checker.selfContact(robot, kws.linkPoses) &&
          !checker.robotObjectContact(robot, kws.linkPoses, objectPose);
 }
@@ -35,7 +38,7 @@ bool robotFree(const planning::PlanningScene& scene, int robot, const JointVecto
 TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                        const Pose& previousGrasp, const Pose& grasp, const Pose& objectPose,
                        const Eigen::Vector3d& nominalOffset, const TrackingParams& params,
-                       collision::TeamWorkspace& ws) {
+                       collision::TeamWorkspace& ws, std::span<const collision::DynamicObstacle> dynamic) {
   TrackResult result;
   const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
   auto& kws = ws.robots[static_cast<std::size_t>(robot)];
@@ -51,7 +54,7 @@ TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const Jo
       reason = "step too large";
       return false;
     }
-    if (!robotFree(scene, robot, ik.q, objectPose, ws)) {
+    if (!robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) {
       reason = "collision";
       return false;
     }

@@ -21,6 +21,7 @@ std::string ResolverParams::validate() const {
   if (!(initialStep > 0.0)) return "resolver.initial_step must be > 0";
   if (!(velocityScale > 0.0)) return "resolver.velocity_scale must be > 0";
   if (threads < 1 || threads > 64) return "resolver.threads must be in [1, 64]";
+  if (!(dynamicSafeDistance > 0.0) || !std::isfinite(dynamicSafeDistance)) return "resolver.dynamic_safe_distance must be > 0";
   return tracking.validate();
 }
 
@@ -32,6 +33,20 @@ Eigen::Vector3d nominalOffset(const planning::PlanningScene& scene, int robot) {
   return NominalFormation::offsetOf(*p.team, robot, p.startObjectPose, p.startConfigurations[static_cast<std::size_t>(robot)]);
 }
 
+/// f_RC,i of q (frames computed) with the dynamic obstacles' factor of B.
+MetricValue scoreWithDynamic(const planning::PlanningScene& scene, int robot, const JointVector& q, const Pose& objectPose,
+                             const kinematics::KinematicsWorkspace& frames, const ResolverParams& params,
+                             std::span<const collision::DynamicObstacle> dynamic) {
+  MetricValue m = planning::safeMetric(scene, robot, q, objectPose, frames);
+  if (dynamic.empty() || !m.ok) return m;
+  const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
+  const double d = collision::footprintDistance(model, Eigen::Vector3d(q[0], q[1], q[2]), dynamic);
+  const double factor = std::clamp(d / params.dynamicSafeDistance, 0.0, 1.0);
+  m.value *= factor;
+  m.clearance *= factor;
+  return m;
+}
+
 struct Objective {
   const planning::PlanningScene& scene;
   int robot;
@@ -40,6 +55,7 @@ struct Objective {
   const Pose& objectPose;
   const ResolverParams& params;
   collision::TeamWorkspace& ws;
+  std::span<const collision::DynamicObstacle> dynamic;
   double bestValue;
   JointVector best;
   MetricValue bestMetric;
@@ -56,10 +72,10 @@ struct Objective {
     if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(previous, ik.q, params.tracking)) return -1.0;
     // The metric first (cheap): collision matters only for a configuration that would win.
     kinematics::computeFrames(model, ik.q, kws);
-    const MetricValue m = planning::safeMetric(scene, robot, ik.q, objectPose, kws);
+    const MetricValue m = scoreWithDynamic(scene, robot, ik.q, objectPose, kws, params, dynamic);
     if (!m.ok) return -1.0;
     if (m.value > bestValue) {
-      if (!robotFree(scene, robot, ik.q, objectPose, ws)) return -1.0;
+      if (!robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) return -1.0;
       bestValue = m.value;
       best = ik.q;
       bestMetric = m;
@@ -78,12 +94,13 @@ double callObjective(unsigned n, const double* x, double* grad, void* data) {
 
 ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                                         const Pose& previousObjectPose, const Pose& objectPose,
-                                        const ResolverParams& params, collision::TeamWorkspace& ws) {
+                                        const ResolverParams& params, collision::TeamWorkspace& ws,
+                                        std::span<const collision::DynamicObstacle> dynamic) {
   ResolvedConfiguration out;
   const auto& team = *scene.problem->team;
   const Pose grasp = team.graspInWorld(robot, objectPose);
   const TrackResult tracked = trackGrasp(scene, robot, previous, team.graspInWorld(robot, previousObjectPose), grasp,
-                                         objectPose, nominalOffset(scene, robot), params.tracking, ws);
+                                         objectPose, nominalOffset(scene, robot), params.tracking, ws, dynamic);
   if (!tracked.ok) {
     out.reason = tracked.reason;
     return out;
@@ -91,8 +108,8 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
   const auto& model = *team.members[static_cast<std::size_t>(robot)].robot;
   auto& kws = ws.robots[static_cast<std::size_t>(robot)];
   kinematics::computeFrames(model, tracked.q, kws);
-  Objective objective{scene, robot, previous, grasp, objectPose, params, ws, -1.0, tracked.q, {}, 0};
-  objective.bestMetric = planning::safeMetric(scene, robot, tracked.q, objectPose, kws);
+  Objective objective{scene, robot, previous, grasp, objectPose, params, ws, dynamic, -1.0, tracked.q, {}, 0};
+  objective.bestMetric = scoreWithDynamic(scene, robot, tracked.q, objectPose, kws, params, dynamic);
   objective.bestValue = objective.bestMetric.ok ? objective.bestMetric.value : -1.0;
 
   // Optimise only when tracking lost ground: if the tracked configuration scores at least what
@@ -101,7 +118,7 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
   bool degraded = true;
   if (params.optimizeOnlyWhenDegraded && objective.bestMetric.ok) {
     kinematics::computeFrames(model, previous, kws);
-    const MetricValue before = planning::safeMetric(scene, robot, previous, previousObjectPose, kws);
+    const MetricValue before = scoreWithDynamic(scene, robot, previous, previousObjectPose, kws, params, dynamic);
     degraded = !before.ok || objective.bestValue < before.value;
   }
   if (params.maxEvaluations > 0 && degraded) {

@@ -54,6 +54,10 @@ class SceneCollisionChecker {
   /// \brief First pair (link of i, link of j) that intersects.
   std::optional<Contact> robotRobotContact(int robotI, const std::vector<Pose>& posesI, int robotJ,
                                            const std::vector<Pose>& posesJ) const;
+  /// \brief First link of robot i (links at `linkPoses`) that intersects the sphere (a point
+  /// when `radius` is 0): a dynamic obstacle.
+  std::optional<Contact> robotSphereContact(int robot, const std::vector<Pose>& linkPoses, const Eigen::Vector3d& centre,
+                                            double radius) const;
   /// \brief First link of robot i, other than its grasp links, that intersects the object.
   std::optional<Contact> robotObjectContact(int robot, const std::vector<Pose>& linkPoses,
                                             const Pose& objectPose) const;

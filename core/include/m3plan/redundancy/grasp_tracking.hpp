@@ -6,6 +6,7 @@
 #include <string>
 
 #include "m3plan/planning/planning_scene.hpp"
+#include "m3plan/collision/dynamic_obstacle.hpp"
 #include "m3plan/collision/state_check.hpp"
 #include "m3plan/kinematics/inverse_kinematics.hpp"
 
@@ -45,17 +46,19 @@ struct TrackResult {
 /// object at `objectPose`: the base is carried with the grasp (keeping its place in the
 /// formation, drifting back towards `nominalOffset`), the arm follows by warm-started IK; if that
 /// is blocked, whole-body IK from `previous`, then a few small base moves around the carried base. The result respects joint limits, the step limits,
-/// and is free of environment, self and object collisions (robot–robot is the caller's check).
+/// and is free of environment, self, object and `dynamic` obstacle collisions (robot–robot is the
+/// caller's check).
 TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                        const Pose& previousGrasp, const Pose& grasp, const Pose& objectPose,
                        const Eigen::Vector3d& nominalOffset, const TrackingParams& params,
-                       collision::TeamWorkspace& ws);
+                       collision::TeamWorkspace& ws, std::span<const collision::DynamicObstacle> dynamic = {});
 
 /// \brief True when `next` is within the step limits of `previous` (same robot).
 bool withinStepLimits(const JointVector& previous, const JointVector& next, const TrackingParams& params);
 
-/// \brief Environment, self and object collision of robot i at q (link poses left in ws).
+/// \brief Environment, self, object and `dynamic` obstacle collision of robot i at q (link poses
+/// left in ws).
 bool robotFree(const planning::PlanningScene& scene, int robot, const JointVector& q, const Pose& objectPose,
-               collision::TeamWorkspace& ws);
+               collision::TeamWorkspace& ws, std::span<const collision::DynamicObstacle> dynamic = {});
 
 }  // namespace m3plan::redundancy

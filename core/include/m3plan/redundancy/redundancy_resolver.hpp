@@ -31,6 +31,9 @@ struct ResolverParams {
   /// \brief Seconds per waypoint of the time parameterisation are scaled by 1 / velocityScale
   /// (1 = the URDF and description limits). Default 1.
   double velocityScale = 1.0;
+  /// \brief Dynamic obstacles: the clearance from the base footprint to the nearest one at which
+  /// their factor of B saturates at 1 [m]. Default 1.0.
+  double dynamicSafeDistance = 1.0;
   /// \brief Threads resolvePath spreads the robots over (each robot's chain depends only on its
   /// own previous configuration, so any count gives the same result). Default 1.
   int threads = 1;
@@ -50,9 +53,12 @@ struct ResolvedConfiguration {
 
 /// \brief Eq. (13) for robot i at one waypoint, warm-started from `previous` (the configuration
 /// at the previous waypoint). Never returns a configuration worse than plain tracking.
+/// `dynamic` obstacles (e.g. a pedestrian) must not touch any link, and multiply B (and f_RC)
+/// by clamp(d / dynamicSafeDistance, 0, 1), d the base footprint's distance to the nearest one.
 ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                                         const Pose& previousObjectPose, const Pose& objectPose,
-                                        const ResolverParams& params, collision::TeamWorkspace& ws);
+                                        const ResolverParams& params, collision::TeamWorkspace& ws,
+                                        std::span<const collision::DynamicObstacle> dynamic = {});
 
 /// \brief Every robot's joint trajectory along an object path.
 struct PathResolution {

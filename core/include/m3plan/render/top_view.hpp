@@ -1,11 +1,12 @@
 #pragma once
 /// \file
 /// \brief Top-view pictures of a problem: obstacles shaded by height, start and goal marked,
-/// optionally a planned path.
+/// optionally a planned path; with labels, a legend and a scale bar. PNG or SVG (Cairo).
 
+#include <filesystem>
+#include <string>
 #include <vector>
 
-#include "m3plan/render/image.hpp"
 #include "m3plan/world/problem.hpp"
 
 namespace m3plan::render {
@@ -18,6 +19,8 @@ struct TopViewOptions {
   /// (the object may pass over them). Default (−1): the highest allowed object centre minus half
   /// the object's thickness.
   double crossableBelow = -1.0;
+  /// \brief A line under the title (e.g. the plan's status and length); empty for none.
+  std::string subtitle;
 };
 
 /// \brief A snapshot of the team to draw: object pose and every robot's configuration.
@@ -26,10 +29,11 @@ struct TeamSnapshot {
   std::vector<JointVector> configurations;
 };
 
-/// \brief Renders the workspace seen from above: obstacle tops shaded dark (tall) to light
-/// (low), crossable ones orange; the start snapshot in blue and the goal object in green; every
-/// snapshot of `path` in a lighter tone, the object's centre line in red.
-Image renderTopView(const world::Problem& problem, const std::vector<TeamSnapshot>& path = {},
-                    const TopViewOptions& options = {});
+/// \brief Draws the workspace seen from above to `file` (.svg: SVG, else PNG): obstacle tops
+/// shaded dark (tall) to light (low), crossable ones orange, overhangs violet; the start team in
+/// blue with the robots' names, the goal object in green; every snapshot of `path` faintly and
+/// the object's centre line in red. Throws std::runtime_error when the file cannot be written.
+void drawTopView(const world::Problem& problem, const std::vector<TeamSnapshot>& path, const std::filesystem::path& file,
+                 const TopViewOptions& options = {});
 
 }  // namespace m3plan::render

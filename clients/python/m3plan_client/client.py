@@ -1,0 +1,395 @@
+"""A typed client of the m3plan planning service (m3plan.v1.Planner and grpc.health.v1.Health).
+
+Calls return the response messages of proto/m3plan/v1/planner.proto. A call the server refuses
+raises ``grpc.RpcError``: ``error.code()`` is the status (INVALID_ARGUMENT, NOT_FOUND, …) and
+``error.details()`` the server's message naming the field or the unknown thing.
+"""
+
+from __future__ import annotations
+
+import os
+import queue
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import grpc
+import yaml
+from google.protobuf import json_format
+from google.protobuf.message import Message
+
+from ._stubs import health_pb2, health_pb2_grpc, planner_pb2, planner_pb2_grpc, types_pb2
+from .poses import PoseLike, as_pose
+
+# A query: a ResolveQuery, or its fields as keywords, e.g. {"robot": "r1", "object_pose": (x, y, z, r, p, y)}.
+QueryLike = planner_pb2.ResolveQuery | Mapping[str, Any]
+ObstacleLike = types_pb2.DynamicObstacle | Mapping[str, Any]
+ProgressCallback = Callable[[planner_pb2.PlanProgress], None]
+
+# Plans and octrees can be large: no client-side message limit (the server has its own).
+_CHANNEL_OPTIONS = [("grpc.max_receive_message_length", -1), ("grpc.max_send_message_length", -1)]
+
+
+def resolve_query(
+    robot: str,
+    object_pose: PoseLike | None = None,
+    *,
+    grasp_pose: PoseLike | None = None,
+    current: Sequence[float] | None = None,
+) -> planner_pb2.ResolveQuery:
+    """One robot to resolve: where it holds the object (the object's pose, or its grasp pose) and,
+    optionally, its configuration now (the warm start; on a stream, needed only the first time)."""
+    if (object_pose is None) == (grasp_pose is None):
+        raise ValueError("resolve_query: give exactly one of object_pose and grasp_pose")
+    query = planner_pb2.ResolveQuery(robot=robot)
+    if object_pose is not None:
+        query.object_pose.CopyFrom(as_pose(object_pose))
+    else:
+        query.grasp_pose.CopyFrom(as_pose(grasp_pose))
+    if current is not None:
+        query.current.values.extend(current)
+    return query
+
+
+def dynamic_obstacle(position: Sequence[float], radius_m: float, obstacle_id: str = "") -> types_pb2.DynamicObstacle:
+    """A moving obstacle where it is now: a sphere at `position` (x, y, z) [m] of `radius_m` [m]."""
+    x, y, z = (float(v) for v in position)
+    return types_pb2.DynamicObstacle(id=obstacle_id, position=types_pb2.Vector3(x=x, y=y, z=z), radius_m=radius_m)
+
+
+class PlannerClient:
+    """A connection to an m3plan-server.
+
+    ``timeout`` is the deadline of each call in seconds (None: no deadline); a plan needs one
+    longer than its ``time_limit_s``. Usable as a context manager, which closes the channel.
+    """
+
+    def __init__(self, address: str, timeout: float | None = None) -> None:
+        self.address = address
+        self.timeout = timeout
+        self._channel = grpc.insecure_channel(address, options=_CHANNEL_OPTIONS)
+        self._planner = planner_pb2_grpc.PlannerStub(self._channel)
+        self._health = health_pb2_grpc.HealthStub(self._channel)
+
+    def close(self) -> None:
+        """Closes the channel; open streams end."""
+        self._channel.close()
+
+    def __enter__(self) -> PlannerClient:
+        return self
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.close()
+
+    def wait_until_ready(self, timeout: float = 10.0) -> None:
+        """Blocks until the channel is connected; raises grpc.FutureTimeoutError after `timeout` s."""
+        grpc.channel_ready_future(self._channel).result(timeout=timeout)
+
+    # -- service state ---------------------------------------------------------------------------
+
+    def health(self, service: str = "") -> str:
+        """The grpc.health.v1 serving status of `service` (empty: the server) by name, e.g. "SERVING"."""
+        response = self._health.Check(health_pb2.HealthCheckRequest(service=service), timeout=self.timeout)
+        return health_pb2.HealthCheckResponse.ServingStatus.Name(response.status)
+
+    def server_info(self) -> planner_pb2.GetServerInfoResponse:
+        """The server's version, limits and load."""
+        return self._planner.GetServerInfo(planner_pb2.GetServerInfoRequest(), timeout=self.timeout)
+
+    def list_problems(self) -> list[planner_pb2.ProblemInfo]:
+        """The loaded problems."""
+        return list(self._planner.ListProblems(planner_pb2.ListProblemsRequest(), timeout=self.timeout).problems)
+
+    def list_robots(self) -> list[planner_pb2.RobotInfo]:
+        """The loaded robot models."""
+        return list(self._planner.ListRobots(planner_pb2.ListRobotsRequest(), timeout=self.timeout).robots)
+
+    def list_environments(self) -> list[planner_pb2.EnvironmentInfo]:
+        """The loaded environments."""
+        request = planner_pb2.ListEnvironmentsRequest()
+        return list(self._planner.ListEnvironments(request, timeout=self.timeout).environments)
+
+    def list_plugins(self) -> planner_pb2.ListPluginsResponse:
+        """The sampler and metric plugins that loaded, and the libraries that were refused."""
+        return self._planner.ListPlugins(planner_pb2.ListPluginsRequest(), timeout=self.timeout)
+
+    def list_planners(self) -> planner_pb2.ListPlannersResponse:
+        """The OMPL planners and the frameworks PlanObjectPath accepts."""
+        return self._planner.ListPlanners(planner_pb2.ListPlannersRequest(), timeout=self.timeout)
+
+    # -- models ----------------------------------------------------------------------------------
+
+    def load_robot(self, description: str | os.PathLike[str]) -> planner_pb2.LoadRobotModelResponse:
+        """Uploads a robot description YAML and the URDF its `urdf:` key names (relative to it)."""
+        source = read_robot_model(description)
+        return self._planner.LoadRobotModel(planner_pb2.LoadRobotModelRequest(source=source), timeout=self.timeout)
+
+    def load_environment(
+        self, octree: str | os.PathLike[str], name: str | None = None
+    ) -> planner_pb2.LoadEnvironmentResponse:
+        """Uploads an OctoMap .bt/.ot file; its name defaults to the file's stem."""
+        path = Path(octree)
+        source = types_pb2.EnvironmentSource(octree=path.read_bytes(), name=name if name is not None else path.stem)
+        return self._planner.LoadEnvironment(planner_pb2.LoadEnvironmentRequest(source=source), timeout=self.timeout)
+
+    def upload_scene(self, path: str | os.PathLike[str]) -> planner_pb2.InlineProblem:
+        """Uploads what a problem file refers to and returns the problem to send with a request.
+
+        Every distinct `team[].robot` (a robot description, relative to the problem file) is
+        loaded with its URDF, and `environment.file` (an octree) when set; each is loaded by
+        content, so a model the server has already costs nothing. The returned InlineProblem has
+        the file's YAML and `references` from each reference as written to the loaded ID.
+        """
+        scene = Path(path)
+        problem = planner_pb2.InlineProblem(problem_yaml=scene.read_text(encoding="utf-8"))
+        root = yaml.safe_load(problem.problem_yaml)
+        if not isinstance(root, Mapping):
+            return problem  # the server names what is wrong with it
+        for ref in _robot_references(root):
+            problem.references[ref] = self.load_robot(_relative_to(scene, ref)).robot_id
+        environment = root.get("environment")
+        if isinstance(environment, Mapping) and environment.get("file") is not None:
+            ref = str(environment["file"])
+            problem.references[ref] = self.load_environment(_relative_to(scene, ref)).environment_id
+        return problem
+
+    def load_problem(self, scene: str | os.PathLike[str] | planner_pb2.InlineProblem) -> planner_pb2.LoadProblemResponse:
+        """Loads a problem (a problem file, uploaded with upload_scene, or an InlineProblem)."""
+        request = planner_pb2.LoadProblemRequest(problem=self._inline(scene))
+        return self._planner.LoadProblem(request, timeout=self.timeout)
+
+    # -- planning --------------------------------------------------------------------------------
+
+    def plan(
+        self,
+        problem_id: str | None = None,
+        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None = None,
+        **options: Any,
+    ) -> planner_pb2.PlanObjectPathResponse:
+        """Plans a loaded problem (`problem_id`: ID or name) or a `scene` (a problem file, uploaded
+        first, or an InlineProblem). `options` are PlanObjectPathRequest fields, e.g.
+        ``time_limit_s=30, seed=2, planner="RRTstar", metric="manipulability",
+        goal_object_pose=(x, y, z, roll, pitch, yaw), start_configurations=[q1, q2]``.
+
+        A plan that ran returns its status (PLAN_STATUS_SOLVED, …); one that could not run raises
+        grpc.RpcError."""
+        request = self._plan_request(problem_id, scene, options)
+        return self._planner.PlanObjectPath(request, timeout=self.timeout)
+
+    def plan_with_progress(
+        self,
+        problem_id: str | None = None,
+        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None = None,
+        on_progress: ProgressCallback | None = None,
+        **options: Any,
+    ) -> planner_pb2.PlanObjectPathResponse:
+        """plan() over PlanObjectPathStream: `on_progress` gets each PlanProgress (5 Hz) while the
+        plan runs; the result is returned."""
+        request = self._plan_request(problem_id, scene, options)
+        result: planner_pb2.PlanObjectPathResponse | None = None
+        for event in self._planner.PlanObjectPathStream(request, timeout=self.timeout):
+            if event.HasField("progress"):
+                if on_progress is not None:
+                    on_progress(event.progress)
+            elif event.HasField("result"):
+                result = event.result
+        if result is None:
+            raise RuntimeError("PlanObjectPathStream ended without a result")
+        return result
+
+    # -- redundancy resolution -------------------------------------------------------------------
+
+    def resolve(
+        self,
+        problem_id: str,
+        queries: Iterable[QueryLike],
+        obstacles: Iterable[ObstacleLike] = (),
+        **options: Any,
+    ) -> planner_pb2.ResolveRedundancyResponse:
+        """Eq. (13) for one or more robots of a loaded problem: the configuration holding each
+        query's grasp with the best f_RC, clear of `obstacles` (moving obstacles, now). Every query
+        needs `current`. `options` are ResolveRedundancyRequest fields: metric, time_budget_s,
+        max_evaluations, request_id, dynamic_safe_distance_m."""
+        request = resolve_request(problem_id, queries, obstacles, options)
+        return self._planner.ResolveRedundancy(request, timeout=self.timeout)
+
+    def resolve_stream(self, problem_id: str, timeout: float | None = None, **options: Any) -> ResolveStream:
+        """Opens a ResolveRedundancyStream for a control loop on one problem (see ResolveStream).
+
+        `options` are defaults of every request (ResolveRedundancyRequest fields); `timeout` is
+        the deadline of the whole stream (None: none, the stream lasts as long as the loop)."""
+        return ResolveStream(self._planner, problem_id, timeout, options)
+
+    # -- helpers ---------------------------------------------------------------------------------
+
+    def _inline(self, scene: str | os.PathLike[str] | planner_pb2.InlineProblem) -> planner_pb2.InlineProblem:
+        return scene if isinstance(scene, planner_pb2.InlineProblem) else self.upload_scene(scene)
+
+    def _plan_request(
+        self,
+        problem_id: str | None,
+        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None,
+        options: Mapping[str, Any],
+    ) -> planner_pb2.PlanObjectPathRequest:
+        if (problem_id is None) == (scene is None):
+            raise ValueError("plan: give exactly one of problem_id and scene")
+        request = planner_pb2.PlanObjectPathRequest()
+        if problem_id is not None:
+            request.problem_id = problem_id
+        else:
+            request.inline_problem.CopyFrom(self._inline(scene))
+        set_fields(request, options, exclude=("problem_id", "inline_problem"))
+        return request
+
+
+class ResolveStream:
+    """A ResolveRedundancyStream in lockstep: each resolve() sends one request and returns its
+    response, on one open call.
+
+    The server keeps each robot's last answer for the stream: after a robot's first query, its
+    `current` may be left out and the warm start is the configuration it returned last. Close it
+    (or use it as a context manager) to end the call.
+    """
+
+    _END = object()  # tells the request iterator that the stream is over
+
+    def __init__(
+        self,
+        planner: planner_pb2_grpc.PlannerStub,
+        problem_id: str,
+        timeout: float | None,
+        defaults: Mapping[str, Any],
+    ) -> None:
+        self.problem_id = problem_id
+        self._defaults = dict(defaults)
+        self._requests: queue.Queue[Any] = queue.Queue()
+        # gRPC pulls requests from this iterator on its own thread, as they are queued.
+        self._call = planner.ResolveRedundancyStream(iter(self._requests.get, self._END), timeout=timeout)
+        self._responses: Iterator[planner_pb2.ResolveRedundancyResponse] = self._call
+        self._closed = False
+
+    def resolve(
+        self, queries: Iterable[QueryLike], obstacles: Iterable[ObstacleLike] = (), **options: Any
+    ) -> planner_pb2.ResolveRedundancyResponse:
+        """Resolves the queries now (with the obstacles where they are now) and waits for the answer.
+
+        Raises grpc.RpcError when the server ends the stream with an error (the stream is then over)."""
+        if self._closed:
+            raise RuntimeError("the resolve stream is closed")
+        request = resolve_request(self.problem_id, queries, obstacles, {**self._defaults, **options})
+        self._requests.put(request)
+        try:
+            return next(self._responses)
+        except StopIteration:
+            raise RuntimeError("the server ended the resolve stream without an answer") from None
+
+    def close(self) -> None:
+        """Ends the stream (half-close) and waits for the server to finish it."""
+        if self._closed:
+            return
+        self._closed = True
+        self._requests.put(self._END)
+        for _ in self._responses:  # none is expected: every request had its answer
+            pass
+
+    def __enter__(self) -> ResolveStream:
+        return self
+
+    def __exit__(self, *exc_info: object) -> None:
+        if exc_info[0] is None:
+            self.close()
+        else:  # do not wait on a stream that may be broken
+            self._closed = True
+            self._call.cancel()
+            self._requests.put(self._END)  # lets gRPC's request thread finish
+
+
+def resolve_request(
+    problem_id: str,
+    queries: Iterable[QueryLike],
+    obstacles: Iterable[ObstacleLike],
+    options: Mapping[str, Any],
+) -> planner_pb2.ResolveRedundancyRequest:
+    """A ResolveRedundancyRequest from queries, obstacles and other fields by name."""
+    request = planner_pb2.ResolveRedundancyRequest(problem_id=problem_id)
+    for query in queries:
+        _assign(request.queries.add(), query, "queries")
+    for obstacle in obstacles:
+        _assign(request.obstacles.add(), obstacle, "obstacles")
+    set_fields(request, options, exclude=("problem_id", "queries", "obstacles"))
+    return request
+
+
+def set_fields(message: Message, fields: Mapping[str, Any], exclude: Sequence[str] = ()) -> None:
+    """Sets a message's fields by name. Sub-messages take a message or a dict of its fields (JSON
+    or proto names); besides, a Pose takes (x, y, z, roll, pitch, yaw), JointPositions a sequence
+    of values and PluginChoice a plugin name. Raises TypeError for a name the message lacks."""
+    descriptor = message.DESCRIPTOR
+    for name, value in fields.items():
+        field = descriptor.fields_by_name.get(name)
+        if field is None or name in exclude:
+            known = ", ".join(sorted(f for f in descriptor.fields_by_name if f not in exclude))
+            raise TypeError(f"{descriptor.name} has no option {name!r} (options: {known})")
+        if field.label == field.LABEL_REPEATED:
+            container = getattr(message, name)
+            if field.message_type is None:
+                container.extend(value)
+            else:
+                for item in value:
+                    _assign(container.add(), item, name)
+        elif field.message_type is not None:
+            _assign(getattr(message, name), value, name)
+        else:
+            setattr(message, name, value)
+
+
+def _assign(target: Message, value: Any, field: str) -> None:
+    """Copies `value` into the sub-message `target` (see set_fields for what it may be)."""
+    kind = target.DESCRIPTOR.full_name
+    if isinstance(value, Message):
+        target.CopyFrom(value)
+    elif isinstance(value, Mapping):
+        if kind == "m3plan.v1.ResolveQuery":
+            target.CopyFrom(resolve_query(**value))
+        elif kind == "m3plan.v1.DynamicObstacle" and not isinstance(value.get("position"), Mapping):
+            target.CopyFrom(dynamic_obstacle(value["position"], value.get("radius_m", 0.0), value.get("id", "")))
+        else:
+            json_format.ParseDict(value, target)
+    elif kind == "m3plan.v1.Pose":
+        target.CopyFrom(as_pose(value))
+    elif kind == "m3plan.v1.JointPositions":
+        target.values.extend(value)
+    elif kind == "m3plan.v1.PluginChoice" and isinstance(value, str):
+        target.name = value
+    else:
+        raise TypeError(f"{field}: cannot make a {kind} from {type(value).__name__}")
+
+
+def read_robot_model(description: str | os.PathLike[str]) -> types_pb2.RobotModelSource:
+    """A robot description YAML and the URDF its `urdf:` key names (relative to the description)."""
+    path = Path(description)
+    text = path.read_text(encoding="utf-8")
+    root = yaml.safe_load(text)
+    urdf = root.get("urdf") if isinstance(root, Mapping) else None
+    if not urdf:
+        raise ValueError(f"{path}: missing required key 'urdf'")
+    return types_pb2.RobotModelSource(
+        description_yaml=text, urdf_xml=_relative_to(path, str(urdf)).read_text(encoding="utf-8")
+    )
+
+
+def _robot_references(problem: Mapping[str, Any]) -> list[str]:
+    """The distinct `team[].robot` values of a problem file, in order."""
+    team = problem.get("team")
+    refs: list[str] = []
+    if isinstance(team, list):
+        for member in team:
+            if isinstance(member, Mapping) and member.get("robot") is not None and str(member["robot"]) not in refs:
+                refs.append(str(member["robot"]))
+    return refs
+
+
+def _relative_to(file: Path, reference: str) -> Path:
+    """`reference` as a path: absolute, or relative to the directory of `file`."""
+    path = Path(reference)
+    return path if path.is_absolute() else file.parent / path
