@@ -108,7 +108,9 @@ v1::ComponentVersion serverComponent() {
 v1::ComponentVersion omplComponent() {
   v1::ComponentVersion v;
   v.set_name("ompl");
-  v.set_version(OMPL_VERSION);
+  // Debian's OMPL leaves OMPL_VERSION empty; the numeric parts are set.
+  v.set_version(std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                std::to_string(OMPL_PATCH_VERSION));
   return v;
 }
 

@@ -1,2 +1,5 @@
 add_subdirectory(unit)
 add_subdirectory(plugins)
+if(M3PLAN_BUILD_SERVER)
+  add_subdirectory(integration)
+endif()

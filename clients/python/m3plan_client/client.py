@@ -185,9 +185,8 @@ class PlannerClient:
     ) -> planner_pb2.PlanObjectPathResponse:
         """plan() over PlanObjectPathStream: `on_progress` gets each PlanProgress (5 Hz) while the
         plan runs; the result is returned."""
-        request = self._plan_request(problem_id, scene, options)
         result: planner_pb2.PlanObjectPathResponse | None = None
-        for event in self._planner.PlanObjectPathStream(request, timeout=self.timeout):
+        for event in self.plan_events(problem_id, scene, **options):
             if event.HasField("progress"):
                 if on_progress is not None:
                     on_progress(event.progress)
@@ -196,6 +195,21 @@ class PlannerClient:
         if result is None:
             raise RuntimeError("PlanObjectPathStream ended without a result")
         return result
+
+    def plan_events(
+        self,
+        problem_id: str | None = None,
+        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None = None,
+        **options: Any,
+    ) -> Iterator[planner_pb2.PlanObjectPathEvent]:
+        """The PlanObjectPathStream events as they come: progress, then the result. Stopping the
+        iteration early (closing the generator) cancels the plan."""
+        request = self._plan_request(problem_id, scene, options)
+        call = self._planner.PlanObjectPathStream(request, timeout=self.timeout)
+        try:
+            yield from call
+        finally:
+            call.cancel()  # a no-op once the call has finished
 
     # -- redundancy resolution -------------------------------------------------------------------
 

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The m3plan CLI against a real server: exit codes (0 solved, 3 ran but not solved, 1 error,
+# 2 usage), a scene file uploaded and planned, and the plan it writes read back and validated.
+#   cli_test.sh <m3plan-server> <m3plan> <source dir> <scratch dir>
+set -uo pipefail
+server_bin="$1" cli="$2" src="$3" scratch="$4"
+rm -rf "$scratch" && mkdir -p "$scratch"
+"$server_bin" --config "$src/tests/data/server-test.yaml" --port-file "$scratch/port" 2> "$scratch/server.log" &
+pid=$!
+trap 'kill -9 $pid 2>/dev/null' EXIT
+for _ in $(seq 600); do [ -s "$scratch/port" ] && break; sleep 0.1; done
+export M3PLAN_SERVER="127.0.0.1:$(cat "$scratch/port")"
+failures=0
+expect() {  # expect <code> <description> <command...>
+  local want="$1" what="$2"
+  shift 2
+  "$@" > "$scratch/out.txt" 2>&1
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: $what: exit $got, expected $want"; cat "$scratch/out.txt"; failures=$((failures + 1))
+  else
+    echo "ok: $what (exit $got)"
+  fi
+}
+expect 0 "health" "$cli" health
+expect 0 "plan a preloaded problem" "$cli" plan --problem b --time 30
+expect 3 "a goal no robot can hold (threshold 1)" "$cli" plan --problem a --threshold 1.0 --time 5
+expect 1 "an unknown problem" "$cli" plan --problem nowhere
+grep -q "NOT_FOUND: problem_id: unknown problem 'nowhere'" "$scratch/out.txt" || { echo "FAIL: message"; failures=$((failures + 1)); }
+expect 2 "usage: no problem" "$cli" plan
+expect 2 "usage: unknown flag" "$cli" plan --problem b --wings 2
+expect 1 "no server there" "$cli" --server 127.0.0.1:1 --deadline 2 info
+expect 0 "upload a scene file and plan it, writing JSON and pictures" \
+  "$cli" plan --scene "$src/configs/scenes/b.yaml" --time 30 --out "$scratch/plan-b.json" --png "$scratch/plan-b.png" \
+  --plot "$scratch/metrics-b.svg"
+expect 0 "the plan read back passes the validation again" "$cli" validate "$scratch/plan-b.json" --scene "$src/configs/scenes/b.yaml"
+for f in plan-b.json plan-b.png metrics-b.svg; do
+  [ -s "$scratch/$f" ] || { echo "FAIL: $f missing"; failures=$((failures + 1)); }
+done
+# The same plan through the same service in process.
+expect 0 "plan --local" "$cli" plan --local --scene "$src/configs/scenes/b.yaml" --time 30
+expect 0 "the uploaded problem is listed once" "$cli" problems
+[ "$(grep -c ' b ' "$scratch/out.txt")" -eq 1 ] || { echo "FAIL: problem b listed $(grep -c ' b ' "$scratch/out.txt") times"; failures=$((failures + 1)); }
+expect 0 "offline check" "$cli" check "$src/configs/scenes/b.yaml"
+kill -TERM $pid
+wait $pid
+code=$?
+[ "$code" -eq 0 ] || { echo "FAIL: server exit $code after SIGTERM"; failures=$((failures + 1)); }
+trap - EXIT
+echo "$((12 - 0)) checks, $failures failed"
+exit $((failures > 0))

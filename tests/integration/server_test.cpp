@@ -1,0 +1,584 @@
+// The planning server end to end: a real m3plan-server process on a free loopback port, called
+// over gRPC like a fleet manager would.
+
+#include <gmock/gmock.h>
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "grpc/health/v1/health.grpc.pb.h"
+#include "m3plan/v1/planner.grpc.pb.h"
+#include "server_process.hpp"
+
+namespace m3plan::test {
+namespace {
+
+using ::testing::HasSubstr;
+using Clock = std::chrono::steady_clock;
+
+std::string sourcePath(const std::string& relative) { return std::string(M3PLAN_SOURCE_DIR) + "/" + relative; }
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Client {
+ public:
+  explicit Client(const std::string& address)
+      : channel_(grpc::CreateChannel(address, grpc::InsecureChannelCredentials())),
+        planner_(v1::Planner::NewStub(channel_)), health_(grpc::health::v1::Health::NewStub(channel_)) {}
+
+  v1::Planner::Stub& planner() { return *planner_; }
+
+  std::string health() {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    grpc::health::v1::HealthCheckResponse response;
+    const auto status = health_->Check(&context, {}, &response);
+    if (!status.ok()) return "error " + status.error_message();
+    return grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status());
+  }
+
+  grpc::Status plan(const v1::PlanObjectPathRequest& request, v1::PlanObjectPathResponse& response,
+                    double deadlineSeconds = 120) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() +
+                         std::chrono::milliseconds(static_cast<long>(deadlineSeconds * 1000)));
+    return planner_->PlanObjectPath(&context, request, &response);
+  }
+
+  v1::GetServerInfoResponse info() {
+    grpc::ClientContext context;
+    v1::GetServerInfoResponse response;
+    EXPECT_TRUE(planner_->GetServerInfo(&context, {}, &response).ok());
+    return response;
+  }
+
+ private:
+  std::shared_ptr<grpc::Channel> channel_;
+  std::unique_ptr<v1::Planner::Stub> planner_;
+  std::unique_ptr<grpc::health::v1::Health::Stub> health_;
+};
+
+v1::PlanObjectPathRequest planRequest(const std::string& problem, double time = 30, std::uint64_t seed = 1) {
+  v1::PlanObjectPathRequest request;
+  request.set_problem_id(problem);
+  request.set_time_limit_s(time);
+  request.set_seed(seed);
+  request.set_threads(1);
+  return request;
+}
+
+/// A plan that runs until its time limit: the decoupled framework on the trap keeps finding
+/// object paths the robots cannot follow.
+v1::PlanObjectPathRequest longPlan(double time) {
+  auto request = planRequest("decoupled_trap", time);
+  request.set_framework("decoupled");
+  return request;
+}
+
+class ServerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new ServerProcess(sourcePath("tests/data/server-test.yaml")); }
+  static void TearDownTestSuite() {
+    EXPECT_EQ(server_->stop(SIGTERM), 0) << "log: " << server_->logFile();
+    delete server_;
+  }
+  void TearDown() override {
+    // Whatever a test sent, the server is still serving.
+    EXPECT_EQ(client().health(), "SERVING");
+  }
+  static Client& client() {
+    static Client c(server_->address());
+    return c;
+  }
+  static ServerProcess* server_;
+};
+ServerProcess* ServerTest::server_ = nullptr;
+
+void expectError(const grpc::Status& status, grpc::StatusCode code, const std::string& text) {
+  EXPECT_EQ(status.error_code(), code) << status.error_message();
+  EXPECT_THAT(status.error_message(), HasSubstr(text));
+}
+
+TEST_F(ServerTest, ListsWhatItPreloaded) {
+  {
+    grpc::ClientContext context;
+    v1::ListProblemsResponse response;
+    ASSERT_TRUE(client().planner().ListProblems(&context, {}, &response).ok());
+    std::vector<std::string> names;
+    for (const auto& p : response.problems()) names.push_back(p.name());
+    EXPECT_THAT(names, ::testing::UnorderedElementsAre("a", "b", "decoupled_trap"));
+    for (const auto& p : response.problems()) {
+      EXPECT_THAT(p.id(), ::testing::StartsWith("problem-"));
+      for (const auto& m : p.team()) EXPECT_THAT(m.robot_id(), ::testing::StartsWith("robot-"));
+    }
+  }
+  {
+    grpc::ClientContext context;
+    v1::ListRobotsResponse response;
+    ASSERT_TRUE(client().planner().ListRobots(&context, {}, &response).ok());
+    ASSERT_EQ(response.robots_size(), 2);
+    for (const auto& r : response.robots()) EXPECT_EQ(r.coordinate_names_size(), r.dof());
+  }
+  {
+    grpc::ClientContext context;
+    v1::ListPluginsResponse response;
+    ASSERT_TRUE(client().planner().ListPlugins(&context, {}, &response).ok());
+    EXPECT_EQ(response.plugins_size(), 6);
+    EXPECT_EQ(response.refused_size(), 0);
+  }
+  {
+    grpc::ClientContext context;
+    v1::ListPlannersResponse response;
+    ASSERT_TRUE(client().planner().ListPlanners(&context, {}, &response).ok());
+    EXPECT_THAT(response.planners(), ::testing::Contains("RRTConnect"));
+    EXPECT_THAT(response.frameworks(), ::testing::Contains("decoupled"));
+  }
+  {
+    grpc::ClientContext context;
+    v1::ListEnvironmentsResponse response;
+    ASSERT_TRUE(client().planner().ListEnvironments(&context, {}, &response).ok());
+  }
+  const auto info = client().info();
+  EXPECT_EQ(info.server().name(), "m3plan-server");
+  EXPECT_FALSE(info.planner_library().version().empty());
+  EXPECT_EQ(info.limits().max_concurrent_plans(), 4);
+  EXPECT_GT(info.uptime_s(), 0.0);
+}
+
+TEST_F(ServerTest, PlansAPreloadedSceneAndReportsEverything) {
+  auto request = planRequest("b");
+  request.set_request_id("plan-b-1");
+  v1::PlanObjectPathResponse r;
+  ASSERT_TRUE(client().plan(request, r).ok());
+  ASSERT_EQ(r.status(), v1::PLAN_STATUS_SOLVED) << r.message();
+  EXPECT_EQ(r.request_id(), "plan-b-1");
+  EXPECT_TRUE(r.validation().valid());
+  EXPECT_LE(r.validation().max_position_residual_m(), 0.005);
+  ASSERT_EQ(r.trajectories_size(), 2);
+  ASSERT_EQ(r.metrics_size(), 2);
+  const int n = r.object_path_size();
+  EXPECT_GT(n, 2);
+  for (const auto& t : r.trajectories()) {
+    ASSERT_EQ(t.points_size(), n);
+    EXPECT_EQ(t.joint_names_size(), 9);  // ur5_omni: x, y, yaw + 6 joints
+    EXPECT_EQ(t.points(0).positions_size(), 9);
+    EXPECT_EQ(t.points(0).velocities_size(), 9);
+    for (int k = 1; k < n; ++k) EXPECT_GE(t.points(k).time_from_start_s(), t.points(k - 1).time_from_start_s());
+  }
+  for (const auto& m : r.metrics()) {
+    EXPECT_EQ(m.waypoints_size(), n);
+    EXPECT_LE(m.min(), m.p5());
+    EXPECT_LE(m.p5(), m.median());
+  }
+  EXPECT_NEAR(r.threshold(), 0.4, 1e-12);
+  EXPECT_EQ(r.sampler().name(), "semi_coupled");
+  EXPECT_FALSE(r.sampler().version().empty());
+  EXPECT_EQ(r.metric().name(), "dexterity_formation_obstacle");
+  EXPECT_FALSE(r.server().version().empty());
+  EXPECT_GT(r.timing().validity_checks(), 0);
+  EXPECT_GT(r.path_length_m(), 5.0);
+}
+
+TEST_F(ServerTest, StreamsProgressThenTheResult) {
+  grpc::ClientContext context;
+  auto reader = client().planner().PlanObjectPathStream(&context, longPlan(1.5));
+  v1::PlanObjectPathEvent event;
+  int progress = 0, results = 0;
+  double lastElapsed = -1;
+  while (reader->Read(&event)) {
+    if (event.has_progress()) {
+      EXPECT_EQ(results, 0) << "progress after the result";
+      EXPECT_GE(event.progress().elapsed_s(), lastElapsed);
+      lastElapsed = event.progress().elapsed_s();
+      EXPECT_NEAR(event.progress().time_limit_s(), 1.5, 1e-9);
+      ++progress;
+    }
+    if (event.has_result()) ++results;
+  }
+  ASSERT_TRUE(reader->Finish().ok());
+  EXPECT_EQ(results, 1);
+  EXPECT_GE(progress, 6);  // 5 Hz for 1.5 s
+  EXPECT_EQ(event.result().status(), v1::PLAN_STATUS_NOT_FOLLOWABLE);
+}
+
+TEST_F(ServerTest, ADeadlineStopsAPlanInTime) {
+  v1::PlanObjectPathResponse r;
+  const auto t0 = Clock::now();
+  const auto status = client().plan(longPlan(10), r, 1.0);
+  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+  EXPECT_LT(took, 1.05);
+  if (status.ok()) {
+    EXPECT_NE(r.status(), v1::PLAN_STATUS_SOLVED);
+  } else {
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
+  }
+}
+
+TEST_F(ServerTest, ClientCancellationStopsThePlan) {
+  grpc::ClientContext context;
+  v1::PlanObjectPathResponse r;
+  std::thread cancel([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    context.TryCancel();
+  });
+  const auto t0 = Clock::now();
+  const auto status = client().planner().PlanObjectPath(&context, longPlan(20), &r);
+  cancel.join();
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::CANCELLED);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 1.0);
+  // The server's plan stops within 50 ms of the cancellation, not at its 20 s limit.
+  const auto until = Clock::now() + std::chrono::milliseconds(500);
+  while (client().info().active_plans() > 0 && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(client().info().active_plans(), 0);
+}
+
+TEST_F(ServerTest, RefusesPlansPastTheConcurrencyLimit) {
+  std::vector<std::thread> running;
+  std::atomic<int> ok{0};
+  for (int k = 0; k < 4; ++k) {
+    running.emplace_back([&] {
+      v1::PlanObjectPathResponse r;
+      if (client().plan(longPlan(2.0), r).ok()) ++ok;
+    });
+  }
+  const auto until = Clock::now() + std::chrono::seconds(2);
+  while (client().info().active_plans() < 4 && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(client().info().active_plans(), 4);
+  v1::PlanObjectPathResponse r;
+  const auto t0 = Clock::now();
+  expectError(client().plan(longPlan(2.0), r), grpc::StatusCode::RESOURCE_EXHAUSTED, "max_concurrent_plans");
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 0.2);  // at once, not queued
+  for (auto& t : running) t.join();
+  EXPECT_EQ(ok, 4);
+}
+
+TEST_F(ServerTest, ServesConcurrentPlansAndResolves) {
+  // A plan of b, to resolve along.
+  v1::PlanObjectPathResponse base;
+  ASSERT_TRUE(client().plan(planRequest("b"), base).ok());
+  ASSERT_EQ(base.status(), v1::PLAN_STATUS_SOLVED);
+  std::atomic<int> failures{0}, resolves{0};
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k) {
+    threads.emplace_back([&, k] {
+      v1::PlanObjectPathResponse r;
+      const auto status = client().plan(planRequest("b", 30, 10 + static_cast<std::uint64_t>(k)), r);
+      if (!status.ok() || r.status() != v1::PLAN_STATUS_SOLVED) ++failures;
+    });
+  }
+  for (int k = 0; k < 4; ++k) {
+    threads.emplace_back([&, k] {
+      const auto& t = base.trajectories(k % 2);
+      for (int call = 0; call < 500; ++call) {
+        const int w = (call + 1) % (base.object_path_size() - 1) + 1;
+        v1::ResolveRedundancyRequest request;
+        request.set_problem_id("b");
+        auto* q = request.add_queries();
+        q->set_robot(t.robot());
+        *q->mutable_object_pose() = base.object_path(w).pose();
+        *q->mutable_current()->mutable_values() = t.points(w - 1).positions();
+        grpc::ClientContext context;
+        v1::ResolveRedundancyResponse response;
+        const auto status = client().planner().ResolveRedundancy(&context, request, &response);
+        if (!status.ok() || response.results(0).status() != v1::RESOLVE_STATUS_OK) ++failures;
+        ++resolves;
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(resolves, 2000);
+}
+
+TEST_F(ServerTest, ResolvesOneRobotABatchAndAStream) {
+  v1::PlanObjectPathResponse plan;
+  ASSERT_TRUE(client().plan(planRequest("a"), plan).ok());
+  ASSERT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED);
+  v1::ResolveRedundancyRequest request;
+  request.set_problem_id("a");
+  for (const auto& t : plan.trajectories()) {
+    auto* q = request.add_queries();
+    q->set_robot(t.robot());
+    *q->mutable_object_pose() = plan.object_path(1).pose();
+    *q->mutable_current()->mutable_values() = t.points(0).positions();
+  }
+  grpc::ClientContext context;
+  v1::ResolveRedundancyResponse batch;
+  ASSERT_TRUE(client().planner().ResolveRedundancy(&context, request, &batch).ok());
+  ASSERT_EQ(batch.results_size(), 2);
+  for (const auto& r : batch.results()) {
+    EXPECT_EQ(r.status(), v1::RESOLVE_STATUS_OK) << r.message();
+    EXPECT_LE(r.position_residual_m(), 1e-4);
+    EXPECT_LE(r.orientation_residual_rad(), 1e-4);
+    EXPECT_GT(r.metric().value(), 0.0);
+  }
+  // The stream keeps each robot's last answer as its next warm start: after the first message,
+  // `current` may be left out.
+  grpc::ClientContext streamContext;
+  auto stream = client().planner().ResolveRedundancyStream(&streamContext);
+  const auto& t = plan.trajectories(0);
+  for (int w = 1; w < std::min(plan.object_path_size(), 40); ++w) {
+    v1::ResolveRedundancyRequest message;
+    message.set_problem_id("a");
+    auto* q = message.add_queries();
+    q->set_robot(t.robot());
+    *q->mutable_object_pose() = plan.object_path(w).pose();
+    if (w == 1) *q->mutable_current()->mutable_values() = t.points(0).positions();
+    ASSERT_TRUE(stream->Write(message));
+    v1::ResolveRedundancyResponse response;
+    ASSERT_TRUE(stream->Read(&response));
+    ASSERT_EQ(response.results(0).status(), v1::RESOLVE_STATUS_OK) << "waypoint " << w << ": " << response.results(0).message();
+    EXPECT_LE(response.results(0).position_residual_m(), 1e-4);
+  }
+  stream->WritesDone();
+  EXPECT_TRUE(stream->Finish().ok());
+}
+
+TEST_F(ServerTest, ADynamicObstacleIsAvoidedAndCountedInB) {
+  v1::PlanObjectPathResponse plan;
+  ASSERT_TRUE(client().plan(planRequest("b"), plan).ok());
+  ASSERT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED);
+  const auto& t = plan.trajectories(0);
+  const auto& q0 = t.points(0).positions();
+  v1::ResolveRedundancyRequest request;
+  request.set_problem_id("b");
+  auto* q = request.add_queries();
+  q->set_robot(t.robot());
+  *q->mutable_object_pose() = plan.object_path(0).pose();
+  *q->mutable_current()->mutable_values() = q0;
+  request.set_max_evaluations(60);
+  grpc::ClientContext c1;
+  v1::ResolveRedundancyResponse free;
+  ASSERT_TRUE(client().planner().ResolveRedundancy(&c1, request, &free).ok());
+  EXPECT_FALSE(free.results(0).has_dynamic_clearance_m());
+  // A pedestrian half a metre beside the base: B and f_RC drop, the answer keeps clear of it.
+  auto* pedestrian = request.add_obstacles();
+  pedestrian->mutable_position()->set_x(q0[0] + 0.9);
+  pedestrian->mutable_position()->set_y(q0[1]);
+  pedestrian->mutable_position()->set_z(0.9);
+  pedestrian->set_radius_m(0.3);
+  grpc::ClientContext c2;
+  v1::ResolveRedundancyResponse crowded;
+  ASSERT_TRUE(client().planner().ResolveRedundancy(&c2, request, &crowded).ok());
+  const auto& r = crowded.results(0);
+  ASSERT_EQ(r.status(), v1::RESOLVE_STATUS_OK) << r.message();
+  ASSERT_TRUE(r.has_dynamic_clearance_m());
+  EXPECT_GT(r.dynamic_clearance_m(), 0.0);
+  EXPECT_LT(r.metric().clearance(), free.results(0).metric().clearance());
+  EXPECT_LE(r.position_residual_m(), 1e-4);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad input: the right code, a message naming the field, and the server keeps serving.
+
+TEST_F(ServerTest, UnknownNamesAreNotFoundAndListTheKnownOnes) {
+  v1::PlanObjectPathResponse r;
+  expectError(client().plan(planRequest("nowhere"), r), grpc::StatusCode::NOT_FOUND, "unknown problem 'nowhere' (known: ");
+  auto request = planRequest("b");
+  request.set_planner("RRTSharpest");
+  expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown planner 'RRTSharpest' (known: ");
+  request = planRequest("b");
+  request.mutable_metric()->set_name("happiness");
+  expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown metric 'happiness'");
+  request = planRequest("b");
+  request.set_framework("telepathy");
+  expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown sampler 'telepathy'");
+  // A problem naming a robot nobody loaded.
+  request = planRequest("");
+  request.mutable_inline_problem()->set_problem_yaml(
+      std::regex_replace(readFile(sourcePath("configs/scenes/b.yaml")), std::regex("\\.\\./robots/ur5_omni\\.yaml"), "ghost_bot"));
+  expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown robot 'ghost_bot' (known: ");
+  v1::ResolveRedundancyRequest resolve;
+  resolve.set_problem_id("b");
+  resolve.add_queries()->set_robot("r9");
+  grpc::ClientContext context;
+  v1::ResolveRedundancyResponse response;
+  expectError(client().planner().ResolveRedundancy(&context, resolve, &response), grpc::StatusCode::NOT_FOUND,
+              "no robot 'r9' (team: r1, r2)");
+}
+
+TEST_F(ServerTest, MalformedValuesAreInvalidArgumentsNamingTheField) {
+  v1::PlanObjectPathResponse r;
+  auto request = planRequest("b");
+  request.mutable_goal_object_pose()->mutable_position()->set_x(std::nan(""));
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "goal_object_pose.position.x");
+  request = planRequest("b");
+  request.mutable_goal_object_pose()->mutable_orientation()->set_w(2.0);
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "goal_object_pose.orientation: not a unit quaternion");
+  // A start configuration one value short.
+  grpc::ClientContext context;
+  v1::ListProblemsResponse problems;
+  ASSERT_TRUE(client().planner().ListProblems(&context, {}, &problems).ok());
+  const v1::ProblemInfo* b = nullptr;
+  for (const auto& p : problems.problems()) {
+    if (p.name() == "b") b = &p;
+  }
+  ASSERT_NE(b, nullptr);
+  request = planRequest("b");
+  *request.mutable_start_object_pose() = b->start();
+  for (const auto& m : b->team()) *request.add_start_configurations() = m.start();
+  request.mutable_start_configurations(1)->mutable_values()->RemoveLast();
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT,
+              "start_configurations[1]: 8 values, robot 'r2' (ur5_omni) has 9 coordinates");
+  request = planRequest("b");
+  request.set_threshold(1.5);
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "threshold: must be within [0, 1]");
+  request = planRequest("b");
+  request.mutable_sampler()->set_name("semi_coupled");
+  request.mutable_sampler()->set_config("max_samples: many");
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "max_samples");
+  request = planRequest("b");
+  request.mutable_bounds()->add_lower(0.0);
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "bounds: needs 6 lower and 6 upper values");
+}
+
+TEST_F(ServerTest, BrokenModelsAreRefusedWithTheParsersMessage) {
+  v1::LoadRobotModelRequest robot;
+  robot.mutable_source()->set_description_yaml(readFile(sourcePath("configs/robots/ur5_omni.yaml")));
+  robot.mutable_source()->set_urdf_xml("<robot name='broken'><link name='a'></robot>");
+  grpc::ClientContext c1;
+  v1::LoadRobotModelResponse loaded;
+  expectError(client().planner().LoadRobotModel(&c1, robot, &loaded), grpc::StatusCode::INVALID_ARGUMENT, "URDF");
+  v1::LoadEnvironmentRequest env;
+  env.mutable_source()->set_octree("# Octomap OcTree binary file\nid OcTree\nsize 100\nres 0.05\ndata\n\x01");
+  grpc::ClientContext c2;
+  v1::LoadEnvironmentResponse envLoaded;
+  expectError(client().planner().LoadEnvironment(&c2, env, &envLoaded), grpc::StatusCode::INVALID_ARGUMENT,
+              "invalid octree file");
+  v1::LoadProblemRequest problem;
+  problem.mutable_problem()->set_problem_yaml("name: x\nteam: [[[");
+  grpc::ClientContext c3;
+  v1::LoadProblemResponse problemLoaded;
+  expectError(client().planner().LoadProblem(&c3, problem, &problemLoaded), grpc::StatusCode::INVALID_ARGUMENT, "YAML");
+}
+
+TEST_F(ServerTest, OversizedRequestsAreResourceExhausted) {
+  v1::PlanObjectPathResponse r;
+  auto request = planRequest("b", 1e6);
+  expectError(client().plan(request, r), grpc::StatusCode::RESOURCE_EXHAUSTED, "max_planning_time_s");
+  request = planRequest("b");
+  request.set_threads(64);
+  expectError(client().plan(request, r), grpc::StatusCode::RESOURCE_EXHAUSTED, "max_threads_per_plan");
+  // Past max_message_bytes (8 MiB in the test config): gRPC refuses it before the service runs.
+  v1::LoadEnvironmentRequest env;
+  env.mutable_source()->set_octree(std::string(9u << 20, 'x'));
+  grpc::ClientContext context;
+  v1::LoadEnvironmentResponse loaded;
+  EXPECT_EQ(client().planner().LoadEnvironment(&context, env, &loaded).error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  // A team of nine (the limit is eight).
+  std::string yaml = readFile(sourcePath("configs/scenes/b.yaml"));
+  const auto team = yaml.find("team:");
+  const auto end = yaml.find("\nstart:", team);
+  ASSERT_NE(end, std::string::npos);
+  std::string members = yaml.substr(team + 5, end - team - 5);
+  std::string many;
+  for (int k = 0; k < 5; ++k) many += std::regex_replace(members, std::regex("name: r([0-9])"), "name: k" + std::to_string(k) + "r$1");
+  yaml = yaml.substr(0, team + 5) + many + yaml.substr(end);
+  v1::LoadProblemRequest problem;
+  problem.mutable_problem()->set_problem_yaml(yaml);
+  (*problem.mutable_problem()->mutable_references())["../robots/ur5_omni.yaml"] = "ur5_omni";
+  grpc::ClientContext c2;
+  v1::LoadProblemResponse problemLoaded;
+  expectError(client().planner().LoadProblem(&c2, problem, &problemLoaded), grpc::StatusCode::RESOURCE_EXHAUSTED,
+              "10 robots, the server allows 8 (limits.max_robots)");
+}
+
+TEST_F(ServerTest, AnUnreachableGoalIsAPlanningStatusNotAnError) {
+  auto request = planRequest("b");
+  request.mutable_goal_object_pose()->mutable_position()->set_x(12.5);
+  request.mutable_goal_object_pose()->mutable_position()->set_y(7.5);
+  request.mutable_goal_object_pose()->mutable_position()->set_z(2.9);  // above the reach of every arm
+  request.mutable_bounds()->CopyFrom(v1::PoseBounds{});
+  for (double v : {0.5, 0.5, 0.5, -0.25, -0.25, -3.1416}) request.mutable_bounds()->add_lower(v);
+  for (double v : {24.5, 14.5, 3.0, 0.25, 0.25, 3.1416}) request.mutable_bounds()->add_upper(v);
+  v1::PlanObjectPathResponse r;
+  ASSERT_TRUE(client().plan(request, r).ok());
+  EXPECT_EQ(r.status(), v1::PLAN_STATUS_INVALID_GOAL);
+  EXPECT_THAT(r.message(), HasSubstr("robot 'r"));
+}
+
+TEST_F(ServerTest, LoadingTheSameBytesTwiceIsANoOp) {
+  v1::LoadRobotModelRequest robot;
+  robot.mutable_source()->set_description_yaml(readFile(sourcePath("configs/robots/ur5_omni.yaml")));
+  robot.mutable_source()->set_urdf_xml(readFile(sourcePath("configs/robots/ur5_omni.urdf")));
+  grpc::ClientContext c1;
+  v1::LoadRobotModelResponse first;
+  ASSERT_TRUE(client().planner().LoadRobotModel(&c1, robot, &first).ok());
+  EXPECT_TRUE(first.already_loaded());  // preloaded from the same files
+  // An environment of primitives, twice.
+  v1::LoadEnvironmentRequest env;
+  auto* source = env.mutable_source();
+  source->set_name("two boxes");
+  source->mutable_workspace()->mutable_max()->set_x(10);
+  source->mutable_workspace()->mutable_max()->set_y(10);
+  source->mutable_workspace()->mutable_max()->set_z(3);
+  source->mutable_primitives()->set_resolution_m(0.1);
+  auto* box = source->mutable_primitives()->add_obstacles();
+  box->set_height_m(1.0);
+  box->mutable_box()->set_center_x_m(5);
+  box->mutable_box()->set_center_y_m(5);
+  box->mutable_box()->set_size_x_m(1);
+  box->mutable_box()->set_size_y_m(2);
+  grpc::ClientContext c2, c3;
+  v1::LoadEnvironmentResponse e1, e2;
+  ASSERT_TRUE(client().planner().LoadEnvironment(&c2, env, &e1).ok());
+  ASSERT_TRUE(client().planner().LoadEnvironment(&c3, env, &e2).ok());
+  EXPECT_EQ(e1.environment_id(), e2.environment_id());
+  EXPECT_TRUE(e2.already_loaded());
+  EXPECT_GT(e1.environment().occupied_voxels(), 0);
+}
+
+TEST_F(ServerTest, APlanThatRanLogsItsRequestId) {
+  auto request = planRequest("a");
+  request.set_request_id("look-for-me-42");
+  v1::PlanObjectPathResponse r;
+  ASSERT_TRUE(client().plan(request, r).ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const std::string log = readFile(server_->logFile());
+  // JSON lines (the test config's log format), in protobuf's JSON mapping.
+  EXPECT_THAT(log, HasSubstr("\"request_id\":\"look-for-me-42\""));
+  EXPECT_THAT(log, HasSubstr("\"rpc\":\"PlanObjectPath\""));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shutdown.
+
+TEST(ServerShutdown, SigtermDrainsAndExitsZero) {
+  ServerProcess server(sourcePath("tests/data/server-test.yaml"));
+  Client client(server.address());
+  ASSERT_EQ(client.health(), "SERVING");
+  std::atomic<bool> finished{false};
+  grpc::Status planStatus;
+  v1::PlanObjectPathResponse r;
+  std::thread plan([&] {
+    planStatus = client.plan(longPlan(1.5), r);
+    finished = true;
+  });
+  const auto until = Clock::now() + std::chrono::seconds(2);
+  while (client.info().active_plans() < 1 && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(server.pid(), SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // Draining: not serving, new calls refused, the running plan goes on.
+  EXPECT_EQ(client.health(), "NOT_SERVING");
+  v1::PlanObjectPathResponse refused;
+  expectError(client.plan(planRequest("a"), refused), grpc::StatusCode::UNAVAILABLE, "shutting down");
+  EXPECT_FALSE(finished);
+  EXPECT_EQ(server.waitExit(std::chrono::seconds(10)), 0);
+  plan.join();
+  EXPECT_TRUE(planStatus.ok()) << planStatus.error_message();
+  EXPECT_EQ(r.status(), v1::PLAN_STATUS_NOT_FOLLOWABLE);  // it ran to its time limit
+}
+
+}  // namespace
+}  // namespace m3plan::test
