@@ -13,6 +13,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Before any add_subdirectory: clients/ registers tests too.
+if(M3PLAN_BUILD_TESTS)
+  enable_testing()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(M3planBuildOptions)
@@ -78,6 +83,5 @@ endif()
 
 if(M3PLAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  enable_testing()
   add_subdirectory(tests)
 endif()

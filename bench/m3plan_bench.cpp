@@ -7,12 +7,19 @@
 #include "collision_benchmark.hpp"
 #include "ik_benchmark.hpp"
 #include "plan_benchmark.hpp"
+#ifdef M3PLAN_BENCH_SERVICE
+#include "service_benchmark.hpp"
+#endif
 
 namespace {
 
-void printSummary(const nlohmann::json& report) {
+void printSummary(const nlohmann::json& report, const std::string& prefix = {}) {
   for (const auto& [key, value] : report.items()) {
-    if (!value.is_object()) std::cout << key << ": " << value.dump() << '\n';
+    if (!value.is_object()) {
+      std::cout << prefix << key << ": " << value.dump() << '\n';
+    } else if (!prefix.empty() || key == "in_process" || key == "grpc" || key == "latency") {
+      printSummary(value, prefix + key + ".");  // the service benchmarks' modes
+    }
   }
 }
 
@@ -67,6 +74,26 @@ int main(int argc, char** argv) {
   planCommand->add_option("--thres", plan.threshold, "fRC threshold of the ASR (Eq. 15)");
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
+#ifdef M3PLAN_BENCH_SERVICE
+  m3plan::bench::ResolveBenchmarkOptions resolve;
+  auto* resolveCommand = app.add_subcommand("resolve", "ResolveRedundancy in process and over gRPC along a plan");
+  resolveCommand->add_option("--scene", resolve.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
+  resolveCommand->add_option("--server", resolve.server, "a running m3plan-server (default: one in this process)");
+  resolveCommand->add_option("--threads", resolve.threads, "calling threads")->check(CLI::PositiveNumber);
+  resolveCommand->add_option("--calls", resolve.calls, "calls per mode")->check(CLI::PositiveNumber);
+  resolveCommand->add_option("--seed", resolve.seed, "seed of the plan resolved along");
+  resolveCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+  m3plan::bench::ServeBenchmarkOptions serve;
+  auto* serveCommand = app.add_subcommand("serve", "PlanObjectPath over gRPC under concurrent clients");
+  serveCommand->add_option("--scene", serve.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
+  serveCommand->add_option("--server", serve.server, "a running m3plan-server (default: one in this process)");
+  serveCommand->add_option("--clients", serve.clients, "concurrent clients")->check(CLI::PositiveNumber);
+  serveCommand->add_option("--plans", serve.plans, "plans over all clients")->check(CLI::PositiveNumber);
+  serveCommand->add_option("--time", serve.timeLimit, "time limit per plan [s]")->check(CLI::PositiveNumber);
+  serveCommand->add_option("--threads", serve.threads, "racing planner threads per plan")->check(CLI::PositiveNumber);
+  serveCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+#endif
+
   CLI11_PARSE(app, argc, argv);
   try {
     nlohmann::json report;
@@ -82,6 +109,13 @@ int main(int argc, char** argv) {
     } else if (*planCommand) {
       report = m3plan::bench::runPlanBenchmark(plan);
     }
+#ifdef M3PLAN_BENCH_SERVICE
+    else if (*resolveCommand) {
+      report = m3plan::bench::runResolveBenchmark(resolve);
+    } else if (*serveCommand) {
+      report = m3plan::bench::runServeBenchmark(serve);
+    }
+#endif
     if (json) {
       std::cout << report.dump() << std::endl;
     } else {

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <thread>
 
 #include "m3plan/collision/dynamic_obstacle.hpp"
@@ -39,6 +40,14 @@ const char* toString(ErrorCode code) {
 }
 
 std::string serverVersion() { return M3PLAN_VERSION_STRING; }
+
+std::int64_t residentBytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stoll(line.substr(6)) * 1024;  // "VmRSS:   1234 kB"
+  }
+  return 0;
+}
 std::string serverBuildId() { return std::string(M3PLAN_GIT_COMMIT) + ", gcc " + __VERSION__; }
 
 namespace {
@@ -598,6 +607,8 @@ v1::GetServerInfoResponse PlannerService::serverInfo() const {
   response.set_active_plans(activePlans_.load());
   response.set_plans_served(plansServed_.load());
   response.set_listen_address(config_.listen);
+  response.set_rss_bytes(residentBytes());
+  response.set_loaded_models(store_.size());
   return response;
 }
 

@@ -97,5 +97,7 @@ class PlannerService {
 /// \brief The server's version (project version and the git commit it was built from).
 std::string serverVersion();
 std::string serverBuildId();
+/// \brief This process's resident memory (VmRSS) [bytes]; 0 where /proc is not there.
+std::int64_t residentBytes();
 
 }  // namespace m3plan::server

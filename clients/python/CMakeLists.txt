@@ -1,7 +1,7 @@
 # The Python client (m3plan_client, examples/, tests/): its gRPC stubs are generated here at build
 # time from the wire contract; the package itself runs from the source tree. It runs on Debian's
 # interpreter with Debian's python3-grpcio, python3-protobuf and python3-yaml (scripts/install-deps.sh).
-set(M3PLAN_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter of the Python client (Debian's, with python3-grpcio)")
+set(M3PLAN_PYTHON /usr/bin/python3 CACHE FILEPATH "Python of the Python client (Debian's, with python3-grpcio)")
 execute_process(COMMAND ${M3PLAN_PYTHON} -c "import grpc, google.protobuf, yaml"
   RESULT_VARIABLE python_modules_missing OUTPUT_QUIET ERROR_VARIABLE python_import_error)
 if(python_modules_missing)
@@ -35,7 +35,9 @@ foreach(proto IN LISTS M3PLAN_PROTO_FILES)
     list(APPEND contract_protos ${proto})
   endif()
   string(REGEX REPLACE "\\.proto$" "" module ${relative})
-  list(APPEND outputs ${python_out}/${module}_pb2.py ${python_out}/${module}_pb2.pyi ${python_out}/${module}_pb2_grpc.py)
+  foreach(suffix IN ITEMS _pb2.py _pb2.pyi _pb2_grpc.py)
+    list(APPEND outputs ${python_out}/${module}${suffix})
+  endforeach()
 endforeach()
 if(NOT health_source)
   message(FATAL_ERROR "M3PLAN_PROTO_FILES has no ${health_proto}")
@@ -59,8 +61,13 @@ if(M3PLAN_BUILD_TESTS)
   # Runs against a real m3plan-server that the tests start on a free port.
   add_test(NAME python_client
     COMMAND ${M3PLAN_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tests -v)
+  set(test_environment
+    PYTHONPATH=${python_out}:${CMAKE_CURRENT_SOURCE_DIR}
+    PYTHONPYCACHEPREFIX=${CMAKE_CURRENT_BINARY_DIR}/pycache  # bytecode in the build tree, not the sources
+    M3PLAN_SERVER_BIN=$<TARGET_FILE:m3plan-server>
+    M3PLAN_CONFIGS=${PROJECT_SOURCE_DIR}/configs)
   set_tests_properties(python_client PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${python_out}:${CMAKE_CURRENT_SOURCE_DIR};M3PLAN_SERVER_BIN=$<TARGET_FILE:m3plan-server>;M3PLAN_CONFIGS=${PROJECT_SOURCE_DIR}/configs"
+    ENVIRONMENT "${test_environment}"
     LABELS python
     TIMEOUT 900)
 endif()

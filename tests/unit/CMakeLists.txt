@@ -39,6 +39,7 @@ target_link_libraries(m3plan_collision_tests PRIVATE fcl octomap)
 m3plan_unit_test(m3plan_redundancy_tests
   redundancy/metric_test.cpp
   redundancy/resolver_test.cpp
+  redundancy/dynamic_obstacle_test.cpp
 )
 m3plan_unit_test(m3plan_planning_tests
   planning/asr_sampler_test.cpp

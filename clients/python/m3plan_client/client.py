@@ -25,6 +25,8 @@ from .poses import PoseLike, as_pose
 QueryLike = planner_pb2.ResolveQuery | Mapping[str, Any]
 ObstacleLike = types_pb2.DynamicObstacle | Mapping[str, Any]
 ProgressCallback = Callable[[planner_pb2.PlanProgress], None]
+# A problem to send: a problem file (uploaded with upload_scene) or an InlineProblem.
+SceneLike = str | os.PathLike[str] | planner_pb2.InlineProblem
 
 # Plans and octrees can be large: no client-side message limit (the server has its own).
 _CHANNEL_OPTIONS = [("grpc.max_receive_message_length", -1), ("grpc.max_send_message_length", -1)]
@@ -153,7 +155,7 @@ class PlannerClient:
             problem.references[ref] = self.load_environment(_relative_to(scene, ref)).environment_id
         return problem
 
-    def load_problem(self, scene: str | os.PathLike[str] | planner_pb2.InlineProblem) -> planner_pb2.LoadProblemResponse:
+    def load_problem(self, scene: SceneLike) -> planner_pb2.LoadProblemResponse:
         """Loads a problem (a problem file, uploaded with upload_scene, or an InlineProblem)."""
         request = planner_pb2.LoadProblemRequest(problem=self._inline(scene))
         return self._planner.LoadProblem(request, timeout=self.timeout)
@@ -163,7 +165,7 @@ class PlannerClient:
     def plan(
         self,
         problem_id: str | None = None,
-        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None = None,
+        scene: SceneLike | None = None,
         **options: Any,
     ) -> planner_pb2.PlanObjectPathResponse:
         """Plans a loaded problem (`problem_id`: ID or name) or a `scene` (a problem file, uploaded
@@ -179,7 +181,7 @@ class PlannerClient:
     def plan_with_progress(
         self,
         problem_id: str | None = None,
-        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None = None,
+        scene: SceneLike | None = None,
         on_progress: ProgressCallback | None = None,
         **options: Any,
     ) -> planner_pb2.PlanObjectPathResponse:
@@ -199,7 +201,7 @@ class PlannerClient:
     def plan_events(
         self,
         problem_id: str | None = None,
-        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None = None,
+        scene: SceneLike | None = None,
         **options: Any,
     ) -> Iterator[planner_pb2.PlanObjectPathEvent]:
         """The PlanObjectPathStream events as they come: progress, then the result. Stopping the
@@ -236,13 +238,13 @@ class PlannerClient:
 
     # -- helpers ---------------------------------------------------------------------------------
 
-    def _inline(self, scene: str | os.PathLike[str] | planner_pb2.InlineProblem) -> planner_pb2.InlineProblem:
+    def _inline(self, scene: SceneLike) -> planner_pb2.InlineProblem:
         return scene if isinstance(scene, planner_pb2.InlineProblem) else self.upload_scene(scene)
 
     def _plan_request(
         self,
         problem_id: str | None,
-        scene: str | os.PathLike[str] | planner_pb2.InlineProblem | None,
+        scene: SceneLike | None,
         options: Mapping[str, Any],
     ) -> planner_pb2.PlanObjectPathRequest:
         if (problem_id is None) == (scene is None):
@@ -295,16 +297,29 @@ class ResolveStream:
         try:
             return next(self._responses)
         except StopIteration:
+            self._finish()
             raise RuntimeError("the server ended the resolve stream without an answer") from None
+        except grpc.RpcError:
+            self._finish()
+            raise
 
     def close(self) -> None:
         """Ends the stream (half-close) and waits for the server to finish it."""
         if self._closed:
             return
-        self._closed = True
-        self._requests.put(self._END)
+        self._finish()
         for _ in self._responses:  # none is expected: every request had its answer
             pass
+
+    def cancel(self) -> None:
+        """Ends the stream at once, without waiting for the server."""
+        if not self._closed:
+            self._finish()
+            self._call.cancel()
+
+    def _finish(self) -> None:
+        self._closed = True
+        self._requests.put(self._END)  # ends the request iterator, and gRPC's thread reading it
 
     def __enter__(self) -> ResolveStream:
         return self
@@ -313,9 +328,7 @@ class ResolveStream:
         if exc_info[0] is None:
             self.close()
         else:  # do not wait on a stream that may be broken
-            self._closed = True
-            self._call.cancel()
-            self._requests.put(self._END)  # lets gRPC's request thread finish
+            self.cancel()
 
 
 def resolve_request(

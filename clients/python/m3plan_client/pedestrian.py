@@ -67,7 +67,7 @@ def choose_crossing(
     radius_m: float = 0.3,
     height_m: float = 1.0,
     miss_distance_m: float = 1.0,
-    clear_distance_m: float = 2.0,
+    clear_distance_m: float = 2.0,  # > safe distance 1 m + radius 0.3 m + half the base's diagonal
     passing_s: float = 3.0,
     recovery_s: float = 4.0,
     lead_in_s: float = 4.0,
@@ -103,7 +103,7 @@ def choose_crossing(
         closest = min(range(len(times)), key=distances.__getitem__)
         passed = times[closest] + passing_s
         if passed + recovery_s > times[-1]:
-            break  # later crossings leave no time to recover either
+            continue  # no time left to see the robot recover
         if any(d <= clear_distance_m for t, d in zip(times, distances) if passed <= t <= passed + recovery_s):
             continue
         if any(

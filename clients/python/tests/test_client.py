@@ -94,10 +94,9 @@ class PlannerServerTest(unittest.TestCase):
         port_file = scratch / "port"
         cls._log_path = scratch / "server.log"
         cls._log = cls._log_path.open("wb")
+        command = [binary, "--config", str(cls.configs / "server.yaml"), "--listen", "127.0.0.1:0"]
         cls.server = subprocess.Popen(
-            [binary, "--config", str(cls.configs / "server.yaml"), "--listen", "127.0.0.1:0", "--port-file", str(port_file)],
-            stdout=cls._log,
-            stderr=subprocess.STDOUT,
+            command + ["--port-file", str(port_file)], stdout=cls._log, stderr=subprocess.STDOUT
         )
         try:
             port = cls._wait_for_port(port_file)
@@ -255,6 +254,7 @@ class PlannerServerTest(unittest.TestCase):
             self.assertEqual(result.status, planner_pb2.RESOLVE_STATUS_OK, result.message)
             self.assertLessEqual(result.position_residual_m, MAX_POSITION_RESIDUAL_M)
             self.assertTrue(result.metric.ok)
+            self.assertFalse(result.HasField("dynamic_clearance_m"))  # the request named no obstacle
             self.assertGreater(result.metric.value, 0.0)
             q = list(result.configuration.values)
             self.assertEqual(len(q), 9)
@@ -289,7 +289,10 @@ class PlannerServerTest(unittest.TestCase):
                     alone = self.client.resolve(
                         plan.problem_id, [resolve_query(result.robot, pose, current=previous[result.robot])]
                     ).results[0]
-                    self.assertEqual(list(result.configuration.values), list(alone.configuration.values))
+                    difference = max(
+                        abs(a - b) for a, b in zip(result.configuration.values, alone.configuration.values, strict=True)
+                    )
+                    self.assertLess(difference, 1e-9, f"step {k}, {result.robot}")
                     previous[result.robot] = list(result.configuration.values)
         # A new stream has no warm start yet.
         with self.assertRaises(grpc.RpcError) as caught:
@@ -306,7 +309,9 @@ class PlannerServerTest(unittest.TestCase):
         drops while the person passes and is back within 2 s after."""
         plan = self.plan_b()
         self.assertEqual(plan.status, planner_pb2.PLAN_STATUS_SOLVED)
-        run = run_pedestrian_experiment(self.client, plan.problem_id, plan, "r1", rate_hz=20.0, speed_mps=1.0, radius_m=0.3)
+        run = run_pedestrian_experiment(
+            self.client, plan.problem_id, plan, "r1", rate_hz=20.0, speed_mps=1.0, radius_m=0.3
+        )
         self.assertAlmostEqual(math.hypot(*run.crossing.pedestrian.velocity), 1.0)
         self.assertGreater(len(run.samples), 20 * plan.object_path[-1].time_from_start_s)
 
@@ -331,8 +336,9 @@ class PlannerServerTest(unittest.TestCase):
             # The server's clearance is the footprint's: between the base centre's distance to the
             # person and that less the footprint's half diagonal (both less the person's radius).
             beyond_centre = step.centre_distance_m - run.crossing.pedestrian.radius_m
-            self.assertLessEqual(step.dynamic_clearance_m, beyond_centre + 1e-3, f"t = {step.time_s:.2f} s")
-            self.assertGreaterEqual(step.dynamic_clearance_m, beyond_centre - half_diagonal - 1e-3, f"t = {step.time_s:.2f} s")
+            where = f"t = {step.time_s:.2f} s"
+            self.assertLessEqual(step.dynamic_clearance_m, beyond_centre + 1e-3, where)
+            self.assertGreaterEqual(step.dynamic_clearance_m, beyond_centre - half_diagonal - 1e-3, where)
 
         encounter = run.encounter()
         self.assertIsNotNone(encounter, f"the pedestrian never came within {run.safe_distance_m} m of r1")

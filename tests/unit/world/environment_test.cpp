@@ -94,6 +94,25 @@ TEST(Environment, BinaryRoundTrip) {
   std::filesystem::remove(path);
 }
 
+TEST(Environment, BytesInMemoryLoadLikeTheFile) {
+  const auto env = buildEnvironment(sampleObstacles(), 0.05, kWorkspace, "test");
+  const auto path = tempFile("bytes.bt");
+  writeBinaryOctree(*env, path);
+  const auto fromBytes = loadEnvironmentBytes(readBytes(path), "upload", kWorkspace);
+  EXPECT_EQ(fromBytes->occupiedLeafCount(), env->occupiedLeafCount());
+  EXPECT_EQ(fromBytes->source(), "upload");
+  EXPECT_TRUE(fromBytes->isOccupied({3, 3, 0.5}));
+  EnvironmentLimits small;
+  small.maxFileBytes = 16;
+  try {
+    loadEnvironmentBytes(readBytes(path), "upload", kWorkspace, small);
+    FAIL() << "an oversized octree loaded";
+  } catch (const WorldError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("upload: octree is too large"));
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(Environment, FullFormatRoundTrip) {
   const auto env = buildEnvironment(sampleObstacles(), 0.1, kWorkspace, "test");
   const auto path = tempFile("round.ot");

@@ -192,5 +192,49 @@ TEST_F(StartValidation, RobotsOverlapping) {
               HasSubstr("robot 'r1' (ur5_omni) and robot 'r2' (ur5_omni) collide"));
 }
 
+
+// Problems as text with references resolved by the caller (what a server does with requests).
+TEST(ProblemText, ReferencesResolveThroughTheCallersFunctions) {
+  const auto model = model::loadRobotModel(test::robotPath("ur5_omni"));
+  ProblemReferences refs;
+  std::vector<std::string> asked;
+  refs.robot = [&](const std::string& ref) -> std::shared_ptr<const model::RobotModel> {
+    asked.push_back(ref);
+    return ref == "the-ur5" ? model : nullptr;
+  };
+  refs.environment = [](const std::string&, const Eigen::AlignedBox3d&) -> std::shared_ptr<const Environment> { return nullptr; };
+  const auto text = replaced(validProblem(), test::robotPath("ur5_omni").string(), "the-ur5");
+  const Problem p = parseProblem(text, "request", refs);
+  EXPECT_EQ(p.team->members[0].robot, model);  // the caller's model, not a copy
+  EXPECT_EQ(asked, std::vector<std::string>{"the-ur5"});
+  EXPECT_TRUE(p.sourcePath.empty());
+  try {
+    parseProblem(replaced(validProblem(), test::robotPath("ur5_omni").string(), "ghost"), "request", refs);
+    FAIL() << "an unknown robot loaded";
+  } catch (const WorldError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("request: 'team[0].robot': unknown robot 'ghost'"));
+  }
+}
+
+TEST(ProblemText, AnEnvironmentFileIsAReferenceToo) {
+  const auto built = buildEnvironment({}, 0.1, Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 10, 2)), "x");
+  ProblemReferences refs = fileReferences(test::robotPath("ur5_omni").parent_path());
+  Eigen::AlignedBox3d seen;
+  refs.environment = [&](const std::string& ref, const Eigen::AlignedBox3d& workspace) -> std::shared_ptr<const Environment> {
+    seen = workspace;
+    return ref == "warehouse" ? built : nullptr;
+  };
+  const std::string env = "  file: warehouse\n  workspace: {min: [0, 0, 0], max: [10, 10, 2]}\n";
+  const Problem p = parseProblem(validProblem(env), "request", refs);
+  EXPECT_EQ(p.environment, built);
+  EXPECT_TRUE(seen.isApprox(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 10, 2))));
+  try {
+    parseProblem(validProblem(replaced(env, "warehouse", "attic")), "request", refs);
+    FAIL() << "an unknown environment loaded";
+  } catch (const WorldError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'environment.file': unknown environment 'attic'"));
+  }
+}
+
 }  // namespace
 }  // namespace m3plan::world
