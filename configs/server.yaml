@@ -6,7 +6,7 @@ preload:                         # loaded at start-up; their IDs are content has
 plugins:
   directories: []                # searched after the built-ins, before M3PLAN_PLUGIN_PATH
 workers:
-  grpc_threads: 16               # threads serving calls, plans included
+  grpc_threads: 16               # threads serving calls; ≥ max_concurrent_plans + max_resolve_streams + 2
   plan_threads: 0                # racing planner threads of a plan asking for 0; 0 = all cores
 drain_grace_s: 10                # SIGTERM: in-flight calls may finish this long, then are cancelled [s]
 log:
@@ -16,6 +16,7 @@ limits:
   max_planning_time_s: 120       # largest time_limit_s of a plan [s]
   max_concurrent_plans: 2        # one more gets RESOURCE_EXHAUSTED at once
   max_concurrent_resolves: 64
+  max_resolve_streams: 8         # open ResolveRedundancyStream calls (each holds a serving thread)
   max_message_bytes: 67108864    # 64 MiB, each way
   max_robots: 8                  # largest team
   max_waypoints: 200000          # largest plan returned

@@ -114,9 +114,9 @@ grpc::Status GrpcPlannerService::ResolveRedundancyStream(
     grpc::ServerContext* context,
     grpc::ServerReaderWriter<v1::ResolveRedundancyResponse, v1::ResolveRedundancyRequest>* stream) {
   return serve("ResolveRedundancyStream", context, "", [&] {
-    ResolveSession session;
+    const auto session = service_.openResolveStream();
     v1::ResolveRedundancyRequest request;
-    while (stream->Read(&request)) stream->Write(service_.resolveRedundancy(request, &session));
+    while (stream->Read(&request)) stream->Write(service_.resolveRedundancy(request, session.get()));
     return std::string{};
   });
 }

@@ -97,8 +97,12 @@ int main(int argc, char** argv) {
     log.error("cannot listen on " + config.listen);
     return 1;
   }
+  // The server as a whole ("") and the planner service by name, for probes that ask for it.
   server->GetHealthCheckService()->SetServingStatus(true);
-  log.info("m3plan-server " + serverVersion() + " listening on " + config.listen + " (port " + std::to_string(port) + ")");
+  server->GetHealthCheckService()->SetServingStatus(v1::Planner::service_full_name(), true);
+  const std::string bound = config.listen.substr(0, config.listen.rfind(':') + 1) + std::to_string(port);
+  service.setListenAddress(bound);
+  log.info("m3plan-server " + serverVersion() + " listening on " + bound);
   if (!portFile.empty()) {
     const std::string tmp = portFile + ".tmp";
     std::ofstream(tmp) << port << '\n';

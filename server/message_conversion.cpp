@@ -39,6 +39,7 @@ Pose readPose(const v1::Pose& message, const std::string& field) {
     for (double v : {o.x(), o.y(), o.z(), o.w()}) requireFinite(v, field + ".orientation");
     Eigen::Quaterniond q(o.w(), o.x(), o.y(), o.z());
     const double norm = q.norm();
+    if (norm == 0.0) invalid(field + ".orientation", "all zero: leave it unset for the identity");
     if (std::abs(norm - 1.0) > 1e-3) {
       invalid(field + ".orientation", "not a unit quaternion (norm " + number(norm) + ")");
     }
@@ -123,7 +124,7 @@ void writeBox(const Eigen::AlignedBox3d& box, v1::Box3* message) {
 EnvironmentBuild readEnvironmentSource(const v1::EnvironmentSource& message, const std::string& field,
                                        std::int64_t maxOctreeBytes) {
   EnvironmentBuild out;
-  const std::string label = message.name().empty() ? "request" : message.name();
+  const std::string label = field + (message.name().empty() ? "" : " ('" + message.name() + "')");
   if (message.has_octree()) {
     auto bytes = std::make_shared<const std::string>(message.octree());
     if (static_cast<std::int64_t>(bytes->size()) > maxOctreeBytes) {
@@ -139,7 +140,9 @@ EnvironmentBuild readEnvironmentSource(const v1::EnvironmentSource& message, con
     }
     world::EnvironmentLimits limits;
     limits.maxFileBytes = static_cast<std::uintmax_t>(maxOctreeBytes);
-    out.build = [bytes, workspace, label, limits] { return world::loadEnvironmentBytes(*bytes, label, workspace, limits); };
+    out.build = [bytes, workspace, label, limits] {
+      return world::loadEnvironmentBytes(*bytes, label + ".octree", workspace, limits);
+    };
     return out;
   }
   if (!message.has_primitives()) invalid(field, "needs octree bytes or primitives");

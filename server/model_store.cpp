@@ -69,6 +69,11 @@ std::shared_ptr<const collision::CollisionWorld> StoredProblem::collisionWorld()
   return world_;
 }
 
+std::shared_ptr<const collision::CollisionWorld> StoredEnvironment::collisionWorld() const {
+  std::call_once(worldOnce_, [this] { world_ = std::make_shared<const collision::CollisionWorld>(environment); });
+  return world_;
+}
+
 ModelStore::ModelStore(StoreLimits limits) : limits_(limits) {}
 
 int ModelStore::size() const {
@@ -107,11 +112,17 @@ std::shared_ptr<const T> ModelStore::find(std::map<std::string, Slot<T>>& slots,
     return it->second.entry;
   }
   Slot<T>* match = nullptr;
+  std::string ids;
+  int matches = 0;
   for (auto& [id, slot] : slots) {
     if (nameOf(*slot.entry) == idOrName) {
-      if (match) return nullptr;  // ambiguous: the caller must use the ID
       match = &slot;
+      ids += (matches++ ? ", " : "") + id;
     }
+  }
+  if (matches > 1) {
+    throw ServiceError(ErrorCode::InvalidArgument, "'" + idOrName + "' names " + std::to_string(matches) +
+                                                       " loaded entries (" + ids + "): use an ID");
   }
   if (!match) return nullptr;
   match->lastUse = ++clock_;
@@ -177,7 +188,8 @@ std::string ModelStore::knownProblems() const {
 }
 
 Loaded<StoredRobot> ModelStore::loadRobot(const std::string& descriptionYaml, const std::string& urdfXml,
-                                          const std::string& source, bool preloaded) {
+                                          const std::string& source, bool preloaded, const std::string& descriptionLabel,
+                                          const std::string& urdfLabel) {
   const std::string id = contentId("robot", {descriptionYaml, urdfXml});
   {
     std::lock_guard lock(mutex_);
@@ -191,8 +203,9 @@ Loaded<StoredRobot> ModelStore::loadRobot(const std::string& descriptionYaml, co
   stored->id = id;
   stored->source = source;
   try {
-    const auto description = model::parseRobotDescription(descriptionYaml, {}, source + " (description)");
-    stored->model = model::buildRobotModel(description, urdfXml, source + " (URDF)");
+    const auto description =
+        model::parseRobotDescription(descriptionYaml, {}, descriptionLabel.empty() ? source + ".description_yaml" : descriptionLabel);
+    stored->model = model::buildRobotModel(description, urdfXml, urdfLabel.empty() ? source + ".urdf_xml" : urdfLabel);
   } catch (const model::ModelError& e) {
     throw ServiceError(ErrorCode::InvalidArgument, e.what());
   }
@@ -211,7 +224,8 @@ Loaded<StoredRobot> ModelStore::loadRobotFile(const std::filesystem::path& descr
   } catch (const model::ModelError& e) {
     throw ServiceError(ErrorCode::InvalidArgument, e.what());
   }
-  return loadRobot(yaml, readFile(parsed.urdfPath), description.string(), preloaded);
+  return loadRobot(yaml, readFile(parsed.urdfPath), description.string(), preloaded, description.string(),
+                   parsed.urdfPath.string());
 }
 
 Loaded<StoredEnvironment> ModelStore::loadEnvironment(const std::string& contentKey, const std::string& name,

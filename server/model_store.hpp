@@ -36,6 +36,12 @@ struct StoredEnvironment {
   std::string name;
   std::shared_ptr<const world::Environment> environment;
   std::string source;
+  /// \brief Its FCL world and prefilters, built on first use (standalone-robot resolves).
+  std::shared_ptr<const collision::CollisionWorld> collisionWorld() const;
+
+ private:
+  mutable std::once_flag worldOnce_;
+  mutable std::shared_ptr<const collision::CollisionWorld> world_;
 };
 
 /// \brief A loaded problem, with the IDs of what it refers to and its collision world (built on
@@ -93,10 +99,12 @@ class ModelStore {
  public:
   explicit ModelStore(StoreLimits limits);
 
-  /// \brief A robot from its description YAML and URDF text (`baseDirectory` resolves nothing
-  /// the server reads: the URDF is given).
+  /// \brief A robot from its description YAML and URDF text (the description's `urdf:` key is
+  /// not read: the URDF is given). Messages name the texts `<source>.description_yaml` and
+  /// `<source>.urdf_xml` (a request's field paths) unless labels are given (file names).
   Loaded<StoredRobot> loadRobot(const std::string& descriptionYaml, const std::string& urdfXml,
-                                const std::string& source, bool preloaded = false);
+                                const std::string& source, bool preloaded = false,
+                                const std::string& descriptionLabel = {}, const std::string& urdfLabel = {});
   /// \brief A robot from its description file (and the URDF it names), at start-up.
   Loaded<StoredRobot> loadRobotFile(const std::filesystem::path& description, bool preloaded);
   /// \brief An environment: `contentKey` identifies the content completely (bytes and workspace);
@@ -110,7 +118,8 @@ class ModelStore {
   /// \brief A problem file at start-up: its robot files and octree file are loaded as models.
   Loaded<StoredProblem> loadProblemFile(const std::filesystem::path& path, bool preloaded);
 
-  /// \brief By ID, else by unique name; null when unknown (a name two entries share is unknown).
+  /// \brief By ID, else by unique name; null when unknown. A name several entries share throws
+  /// ServiceError(INVALID_ARGUMENT) listing their IDs.
   std::shared_ptr<const StoredRobot> findRobot(const std::string& idOrName) const;
   std::shared_ptr<const StoredEnvironment> findEnvironment(const std::string& idOrName) const;
   std::shared_ptr<const StoredProblem> findProblem(const std::string& idOrName) const;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "m3plan/collision/dynamic_obstacle.hpp"
@@ -12,6 +13,7 @@
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
+#include "m3plan/redundancy/nominal_formation.hpp"
 #include "m3plan/redundancy/redundancy_resolver.hpp"
 #include "m3plan/version.hpp"
 #include "message_conversion.hpp"
@@ -70,6 +72,13 @@ class CounterSlot {
  private:
   std::atomic<int>& counter_;
 };
+
+/// A number as people write it: 120, 0.05, 1e+06.
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -132,6 +141,16 @@ v1::ComponentVersion omplComponent() {
 
 }  // namespace
 
+ResolveSession::ResolveSession(std::atomic<int>& open, int limit) : open_(open) {
+  if (open_.fetch_add(1) >= limit) {
+    open_.fetch_sub(1);
+    fail(ErrorCode::ResourceExhausted, "the server has " + std::to_string(limit) +
+                                           " resolve streams open, its limit (limits.max_resolve_streams)");
+  }
+}
+
+ResolveSession::~ResolveSession() { open_.fetch_sub(1); }
+
 struct PlannerService::SceneEntry {
   planning::PlanningScene scene;
   std::string metricName;
@@ -163,6 +182,25 @@ void PlannerService::admit() const {
 void PlannerService::beginDrain() { draining_ = true; }
 void PlannerService::cancelAll() { cancelAll_ = true; }
 
+std::string PlannerService::metricOf(const v1::PluginChoice& metric) const {
+  const std::string name = metric.name().empty() ? plugin_host::kDefaultMetric : metric.name();
+  if (!registry_.find(plugin_host::PluginKind::Metric, name)) {
+    fail(ErrorCode::NotFound, "metric.name: unknown metric '" + name + "' (known: " +
+                                  joined(registry_.names(plugin_host::PluginKind::Metric)) + ")");
+  }
+  return name;
+}
+
+void PlannerService::setListenAddress(const std::string& address) {
+  std::lock_guard lock(sceneMutex_);
+  listenAddress_ = address;
+}
+
+std::unique_ptr<ResolveSession> PlannerService::openResolveStream() {
+  admit();
+  return std::make_unique<ResolveSession>(activeStreams_, config_.limits.maxResolveStreams);
+}
+
 int PlannerService::planThreads(int requested) const {
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int limit = config_.limits.maxThreadsPerPlan > 0 ? config_.limits.maxThreadsPerPlan : cores;
@@ -182,7 +220,7 @@ std::shared_ptr<const StoredProblem> PlannerService::problemOf(const std::string
   return problem;
 }
 
-std::shared_ptr<const StoredProblem> PlannerService::loadInline(const v1::InlineProblem& problem, const std::string& field) {
+Loaded<StoredProblem> PlannerService::loadInline(const v1::InlineProblem& problem, const std::string& field) {
   if (problem.problem_yaml().empty()) fail(ErrorCode::InvalidArgument, field + ".problem_yaml: required");
   ProblemSource source;
   source.yaml = problem.problem_yaml();
@@ -201,13 +239,14 @@ std::shared_ptr<const StoredProblem> PlannerService::loadInline(const v1::Inline
         store_.loadEnvironment(build.contentKey, environment.name().empty() ? ref : environment.name(), build.build, where)
             .entry->id;
   }
-  return store_.loadProblem(source).entry;
+  return store_.loadProblem(source);
 }
 
 std::shared_ptr<const PlannerService::SceneEntry> PlannerService::cachedScene(
-    const std::shared_ptr<const StoredProblem>& problem, const v1::PluginChoice& metric) {
+    const std::string& problemKey, std::shared_ptr<const world::Problem> problem,
+    std::shared_ptr<const collision::CollisionWorld> world, const v1::PluginChoice& metric) {
   const std::string name = metric.name().empty() ? plugin_host::kDefaultMetric : metric.name();
-  const std::string key = problem->id() + '\n' + name + '\n' + metric.config();
+  const std::string key = problemKey + '\n' + name + '\n' + metric.config();
   {
     std::lock_guard lock(sceneMutex_);
     if (auto it = scenes_.find(key); it != scenes_.end()) {
@@ -218,8 +257,7 @@ std::shared_ptr<const PlannerService::SceneEntry> PlannerService::cachedScene(
   auto entry = std::make_shared<SceneEntry>();
   entry->metricName = name;
   try {
-    entry->scene = plugin_host::createPlanningScene(registry_, problem->problem(), problem->collisionWorld(),
-                                                    {name, metric.config()});
+    entry->scene = plugin_host::createPlanningScene(registry_, std::move(problem), std::move(world), {name, metric.config()});
   } catch (const plugin_host::PluginError& e) {
     pluginFailure(e, "metric");
   }
@@ -253,8 +291,8 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   if (!std::isfinite(requested) || requested < 0) fail(ErrorCode::InvalidArgument, "time_limit_s: must be ≥ 0");
   params.timeLimit = requested > 0 ? requested : 10.0;
   if (params.timeLimit > limits.maxPlanningTime) {
-    fail(ErrorCode::ResourceExhausted, "time_limit_s: " + std::to_string(params.timeLimit) + " s, the server allows " +
-                                           std::to_string(limits.maxPlanningTime) + " s (limits.max_planning_time_s)");
+    fail(ErrorCode::ResourceExhausted, "time_limit_s: " + number(params.timeLimit) + " s, the server allows " +
+                                           number(limits.maxPlanningTime) + " s (limits.max_planning_time_s)");
   }
   params.seed = request.seed() == 0 ? 1 : request.seed();
   params.threads = planThreads(request.threads());
@@ -262,6 +300,18 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
     fail(ErrorCode::InvalidArgument, "threshold: must be within [0, 1]");
   }
   const auto& tuning = request.tuning();
+  const auto check = [](bool ok, const std::string& field, const std::string& rule) {
+    if (!ok) fail(ErrorCode::InvalidArgument, "tuning." + field + ": must be " + rule);
+  };
+  check(std::isfinite(tuning.range()) && tuning.range() >= 0.0 && tuning.range() <= 100.0, "range", "within [0, 100] (0 = default)");
+  check(std::isfinite(tuning.edge_resolution_m()) && tuning.edge_resolution_m() >= 0.0 && tuning.edge_resolution_m() <= 1.0,
+        "edge_resolution_m", "within (0, 1] m (0 = default)");
+  check(!tuning.has_guide_bias() || (tuning.guide_bias() >= 0.0 && tuning.guide_bias() <= 1.0), "guide_bias", "within [0, 1]");
+  check(std::isfinite(tuning.closed_chain_tolerance()) && tuning.closed_chain_tolerance() >= 0.0 &&
+            tuning.closed_chain_tolerance() <= 0.1,
+        "closed_chain_tolerance", "within (0, 0.1] (0 = default)");
+  check(tuning.resolver_max_evaluations() >= 0 && tuning.resolver_max_evaluations() <= 100000, "resolver_max_evaluations",
+        "within [0, 100000] (0 = default)");
   if (tuning.range() != 0.0) params.range = tuning.range();
   if (tuning.edge_resolution_m() != 0.0) params.edgeResolution = tuning.edge_resolution_m();
   if (tuning.has_guide_bias()) params.guideBias = tuning.guide_bias();
@@ -269,19 +319,14 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   if (tuning.closed_chain_tolerance() != 0.0) params.closedChainTolerance = tuning.closed_chain_tolerance();
   if (tuning.resolver_max_evaluations() != 0) params.resolver.maxEvaluations = tuning.resolver_max_evaluations();
   if (const auto error = params.validate(); !error.empty()) fail(ErrorCode::InvalidArgument, "tuning: " + error);
-  const std::string samplerName = !request.sampler().name().empty()
-                                      ? request.sampler().name()
-                                      : plugin_host::frameworkSampler(request.framework().empty() ? "schf" : request.framework());
+  const std::string samplerName = plugin_host::frameworkSampler(
+      !request.sampler().name().empty() ? request.sampler().name() : request.framework().empty() ? "schf" : request.framework());
   if (!registry_.find(plugin_host::PluginKind::Sampler, samplerName)) {
     fail(ErrorCode::NotFound, std::string(request.sampler().name().empty() ? "framework" : "sampler.name") +
                                   ": unknown sampler '" + samplerName + "' (known: schf, " +
                                   joined(registry_.names(plugin_host::PluginKind::Sampler)) + ")");
   }
-  const std::string metricName = request.metric().name().empty() ? plugin_host::kDefaultMetric : request.metric().name();
-  if (!registry_.find(plugin_host::PluginKind::Metric, metricName)) {
-    fail(ErrorCode::NotFound, "metric.name: unknown metric '" + metricName + "' (known: " +
-                                  joined(registry_.names(plugin_host::PluginKind::Metric)) + ")");
-  }
+  const std::string metricName = metricOf(request.metric());
   std::optional<double> threshold;
   if (request.has_threshold()) threshold = request.threshold();
   std::shared_ptr<const planning::AsrSampler> sampler;
@@ -291,15 +336,21 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
     pluginFailure(e, "sampler");
   }
 
+  // A loaded problem is looked up before admission (an unknown one is NOT_FOUND whatever the
+  // load); an inline one is loaded inside it (rasterising its obstacles is work).
+  std::shared_ptr<const StoredProblem> stored;
+  if (!request.has_inline_problem()) stored = problemOf(request.problem_id());
   const CounterSlot slot(activePlans_, limits.maxConcurrentPlans,
                          "the server is running " + std::to_string(limits.maxConcurrentPlans) +
                              " plans, its limit (limits.max_concurrent_plans); retry later");
-  std::shared_ptr<const StoredProblem> stored;
-  if (request.has_inline_problem()) {
-    stored = loadInline(request.inline_problem(), "inline_problem");
-  } else {
-    stored = problemOf(request.problem_id());
+  if (context.progress) {
+    v1::PlanProgress queued;
+    queued.set_phase(v1::PLAN_PHASE_QUEUED);
+    queued.set_time_limit_s(params.timeLimit);
+    queued.set_request_id(request.request_id());
+    context.progress(queued);
   }
+  if (request.has_inline_problem()) stored = loadInline(request.inline_problem(), "inline_problem").entry;
   // Overrides of the start, goal and bounds make a problem of their own on the same world.
   const auto& base = *stored->problem();
   const bool overridden = request.has_start_object_pose() || request.start_configurations_size() > 0 ||
@@ -324,9 +375,7 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
     }
     if (request.has_goal_object_pose()) copy->goalObjectPose = readPose(request.goal_object_pose(), "goal_object_pose");
     if (request.has_bounds()) copy->objectBounds = readBounds(request.bounds(), "bounds");
-    if (!copy->objectBounds.contains(toMinimalPose(copy->startObjectPose))) {
-      fail(ErrorCode::InvalidArgument, "start_object_pose: outside the bounds");
-    }
+    // A start or goal outside the bounds is the planner's InvalidStart / InvalidGoal.
     problem = std::move(copy);
   }
   planning::PlanningScene scene;
@@ -340,7 +389,7 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   } else {
     v1::PluginChoice metric = request.metric();
     metric.set_name(metricName);
-    scene = cachedScene(stored, metric)->scene;
+    scene = cachedScene(stored->id(), stored->problem(), stored->collisionWorld(), metric)->scene;
   }
 
   // The client's deadline bounds the planning time: the answer must reach it before it expires.
@@ -388,6 +437,9 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
                                            " (limits.max_waypoints; a coarser tuning.edge_resolution_m helps)");
   }
   if (result.status == planning::PlanStatus::InvalidParameters) fail(ErrorCode::InvalidArgument, result.message);
+  if (result.status == planning::PlanStatus::Cancelled) {
+    result.message = cancelAll_ ? "cancelled: the server is shutting down" : "cancelled by the client";
+  }
   v1::PlanObjectPathResponse response;
   writePlanResult(result, &response);
   response.set_request_id(request.request_id());
@@ -408,11 +460,6 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
                          "the server is running " + std::to_string(config_.limits.maxConcurrentResolves) +
                              " resolves, its limit (limits.max_concurrent_resolves)");
   if (request.queries_size() == 0) fail(ErrorCode::InvalidArgument, "queries: at least one robot");
-  const auto stored = problemOf(request.problem_id());
-  if (session && session->problemId != stored->id()) {
-    session->problemId = stored->id();
-    session->lastConfiguration.clear();
-  }
   redundancy::ResolverParams params;
   if (request.max_evaluations() < 0 || request.max_evaluations() > 100000) {
     fail(ErrorCode::InvalidArgument, "max_evaluations: must be within [0, 100000]");
@@ -440,42 +487,143 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
     if (!(o.radius_m() >= 0.0) || !std::isfinite(o.radius_m())) fail(ErrorCode::InvalidArgument, field + ".radius_m: must be ≥ 0");
     obstacles.push_back({centre, o.radius_m()});
   }
-  const auto entry = cachedScene(stored, request.metric());
-  const auto& scene = entry->scene;
-  const auto& team = *scene.problem->team;
-  collision::TeamWorkspace ws(team);
-  v1::ResolveRedundancyResponse response;
-  response.set_request_id(request.request_id());
+
+  // The robots' world: a problem's, or a standalone robot's made for this call.
+  std::string worldKey;
+  std::shared_ptr<const world::Problem> base;
+  std::shared_ptr<const collision::CollisionWorld> collisionWorld;
+  const bool standalone = request.has_standalone();
+  if (standalone) {
+    const auto& s = request.standalone();
+    const auto robot = store_.findRobot(s.robot_id());
+    if (!robot) fail(ErrorCode::NotFound, "standalone.robot_id: unknown robot '" + s.robot_id() + "' (" + store_.knownRobots() + ")");
+    const auto env = store_.findEnvironment(s.environment_id());
+    if (!env) {
+      fail(ErrorCode::NotFound, "standalone.environment_id: unknown environment '" + s.environment_id() + "' (" +
+                                    store_.knownEnvironments() + ")");
+    }
+    Eigen::Vector3d size(0.05, 0.05, 0.05);
+    if (s.has_object_size()) size = Eigen::Vector3d(s.object_size().x(), s.object_size().y(), s.object_size().z());
+    if (!size.allFinite() || !(size.array() > 0.0).all()) fail(ErrorCode::InvalidArgument, "standalone.object_size: must be > 0");
+    auto p = std::make_shared<world::Problem>();
+    p->name = "standalone " + robot->model->name();
+    p->environment = env->environment;
+    auto team = std::make_shared<model::Team>();
+    team->members.push_back({robot->model->name(), robot->model, Pose::Identity()});
+    p->team = std::move(team);
+    auto object = std::make_shared<model::ObjectModel>();
+    object->name = "held object";
+    object->size = size;
+    p->object = std::move(object);
+    p->startConfigurations = {robot->model->neutralConfiguration()};
+    base = std::move(p);
+    collisionWorld = env->collisionWorld();
+    std::ostringstream key;
+    key.precision(17);
+    key << "standalone\n" << robot->id << '\n' << env->id << '\n' << size.transpose();
+    worldKey = key.str();
+  } else {
+    const auto stored = problemOf(request.problem_id());
+    worldKey = stored->id();
+    base = stored->problem();
+    collisionWorld = stored->collisionWorld();
+  }
+  if (session && session->problemId != worldKey) {
+    session->problemId = worldKey;
+    session->lastConfiguration.clear();
+  }
+
+  // The queries, and the formation they ask for (nominal_base, or a standalone robot where it stands).
+  struct Query {
+    int robot = 0;
+    Pose objectPose;
+    JointVector current;
+  };
+  const auto& team = *base->team;
+  std::vector<Query> queries;
+  std::map<int, Eigen::Vector3d> nominal;  // robot → base offset from its grasp (NominalFormation)
   for (int k = 0; k < request.queries_size(); ++k) {
     const auto& query = request.queries(k);
     const std::string field = "queries[" + std::to_string(k) + "]";
-    int robot = -1;
-    std::vector<std::string> members;
-    for (int i = 0; i < team.size(); ++i) {
-      members.push_back(team.members[static_cast<std::size_t>(i)].name);
-      if (members.back() == query.robot()) robot = i;
+    Query q;
+    if (!standalone) {
+      q.robot = -1;
+      std::vector<std::string> members;
+      for (int i = 0; i < team.size(); ++i) {
+        members.push_back(team.members[static_cast<std::size_t>(i)].name);
+        if (members.back() == query.robot()) q.robot = i;
+      }
+      if (q.robot < 0) {
+        fail(ErrorCode::NotFound, field + ".robot: problem '" + base->name + "' has no robot '" + query.robot() +
+                                      "' (team: " + joined(members) + ")");
+      }
     }
-    if (robot < 0) {
-      fail(ErrorCode::NotFound, field + ".robot: problem '" + scene.problem->name + "' has no robot '" + query.robot() +
-                                    "' (team: " + joined(members) + ")");
-    }
-    const auto& member = team.members[static_cast<std::size_t>(robot)];
-    Pose objectPose;
+    const auto& member = team.members[static_cast<std::size_t>(q.robot)];
     if (query.has_object_pose()) {
-      objectPose = readPose(query.object_pose(), field + ".object_pose");
+      q.objectPose = readPose(query.object_pose(), field + ".object_pose");
     } else if (query.has_grasp_pose()) {
-      objectPose = readPose(query.grasp_pose(), field + ".grasp_pose") * member.grasp.inverse();
+      q.objectPose = readPose(query.grasp_pose(), field + ".grasp_pose") * member.grasp.inverse();
     } else {
       fail(ErrorCode::InvalidArgument, field + ": needs object_pose or grasp_pose");
     }
-    JointVector current;
     if (query.has_current()) {
-      current = readConfiguration(query.current(), *member.robot, member.name, field + ".current");
+      q.current = readConfiguration(query.current(), *member.robot, member.name, field + ".current");
     } else if (session && session->lastConfiguration.count(member.name)) {
-      current = session->lastConfiguration.at(member.name);
+      q.current = session->lastConfiguration.at(member.name);
     } else {
       fail(ErrorCode::InvalidArgument, field + ".current: required (no earlier answer for '" + member.name + "' on this call)");
     }
+    const Pose grasp = team.graspInWorld(q.robot, q.objectPose);
+    std::optional<Eigen::Vector3d> offset;
+    if (query.has_nominal_base()) {
+      const auto& b = query.nominal_base();
+      if (!std::isfinite(b.x_m()) || !std::isfinite(b.y_m()) || !std::isfinite(b.yaw_rad())) {
+        fail(ErrorCode::InvalidArgument, field + ".nominal_base: must be finite");
+      }
+      offset = redundancy::NominalFormation::relativeBase(grasp, b.x_m(), b.y_m(), b.yaw_rad());
+    } else if (standalone) {
+      offset = redundancy::NominalFormation::relativeBase(grasp, q.current[0], q.current[1], q.current[2]);
+    }
+    if (offset) {
+      if (auto it = nominal.find(q.robot); it != nominal.end() && !it->second.isApprox(*offset, 1e-9)) {
+        fail(ErrorCode::InvalidArgument, field + ".nominal_base: robot '" + member.name +
+                                             "' is asked for twice with different nominal bases");
+      }
+      nominal[q.robot] = *offset;
+    }
+    queries.push_back(std::move(q));
+  }
+  // A formation of its own: the start bases moved so that NominalFormation finds these offsets
+  // (the metric's F and the tracking's re-centring both read the formation from the start).
+  std::shared_ptr<const world::Problem> problem = base;
+  if (!nominal.empty()) {
+    auto copy = std::make_shared<world::Problem>(*base);
+    if (standalone) copy->startObjectPose = queries.front().objectPose;
+    std::ostringstream key;
+    key << std::fixed;
+    key.precision(4);  // 0.1 mm and 0.1 mrad: a control loop holding a formation reuses its scene
+    for (const auto& [i, offset] : nominal) {
+      const Pose grasp = team.graspInWorld(i, copy->startObjectPose);
+      auto& q = copy->startConfigurations[static_cast<std::size_t>(i)];
+      q.head<3>() = redundancy::NominalFormation::absoluteBase(grasp, offset);
+      key << '\n' << i << ' ' << offset.transpose();
+    }
+    if (standalone) key << "\nat " << toMinimalPose(copy->startObjectPose).transpose();
+    worldKey += key.str();
+    problem = std::move(copy);
+  }
+  v1::PluginChoice metric = request.metric();
+  metric.set_name(metricOf(metric));
+  const auto entry = cachedScene(worldKey, problem, collisionWorld, metric);
+  const auto& scene = entry->scene;
+  collision::TeamWorkspace ws(team);
+  v1::ResolveRedundancyResponse response;
+  response.set_request_id(request.request_id());
+  for (const auto& query : queries) {
+    const int robot = query.robot;
+    const auto& member = team.members[static_cast<std::size_t>(robot)];
+    const Pose& objectPose = query.objectPose;
+    const JointVector& current = query.current;
     const auto t0 = Clock::now();
     auto& kws = ws.robots[static_cast<std::size_t>(robot)];
     // Where the robot holds the object now: the start of the tracking step.
@@ -512,7 +660,7 @@ v1::LoadRobotModelResponse PlannerService::loadRobotModel(const v1::LoadRobotMod
   const auto& source = request.source();
   if (source.description_yaml().empty()) fail(ErrorCode::InvalidArgument, "source.description_yaml: required");
   if (source.urdf_xml().empty()) fail(ErrorCode::InvalidArgument, "source.urdf_xml: required");
-  const auto loaded = store_.loadRobot(source.description_yaml(), source.urdf_xml(), "request");
+  const auto loaded = store_.loadRobot(source.description_yaml(), source.urdf_xml(), "source");
   v1::LoadRobotModelResponse response;
   response.set_robot_id(loaded.entry->id);
   response.set_already_loaded(loaded.alreadyLoaded);
@@ -534,12 +682,11 @@ v1::LoadEnvironmentResponse PlannerService::loadEnvironment(const v1::LoadEnviro
 
 v1::LoadProblemResponse PlannerService::loadProblem(const v1::LoadProblemRequest& request) {
   admit();
-  const int before = store_.size();
-  const auto problem = loadInline(request.problem(), "problem");
+  const auto loaded = loadInline(request.problem(), "problem");
   v1::LoadProblemResponse response;
-  response.set_problem_id(problem->id());
-  response.set_already_loaded(store_.size() == before);
-  writeProblemInfo(*problem, response.mutable_problem());
+  response.set_problem_id(loaded.entry->id());
+  response.set_already_loaded(loaded.alreadyLoaded);
+  writeProblemInfo(*loaded.entry, response.mutable_problem());
   return response;
 }
 
@@ -603,10 +750,16 @@ v1::GetServerInfoResponse PlannerService::serverInfo() const {
   limits->set_max_threads_per_plan(l.maxThreadsPerPlan > 0 ? l.maxThreadsPerPlan
                                                             : static_cast<int>(std::thread::hardware_concurrency()));
   limits->set_max_loaded_models(l.maxLoadedModels);
+  limits->set_max_concurrent_resolves(l.maxConcurrentResolves);
+  limits->set_max_resolve_streams(l.maxResolveStreams);
+  limits->set_scene_cache_size(l.sceneCacheSize);
   response.set_uptime_s(std::chrono::duration<double>(Clock::now() - started_).count());
   response.set_active_plans(activePlans_.load());
   response.set_plans_served(plansServed_.load());
-  response.set_listen_address(config_.listen);
+  {
+    std::lock_guard lock(sceneMutex_);
+    response.set_listen_address(listenAddress_.empty() ? config_.listen : listenAddress_);
+  }
   response.set_rss_bytes(residentBytes());
   response.set_loaded_models(store_.size());
   return response;

@@ -31,10 +31,21 @@ struct CallContext {
   std::function<void(const v1::PlanProgress&)> progress;
 };
 
-/// \brief A ResolveRedundancyStream's memory: each robot's last answer, the next warm start.
-struct ResolveSession {
+/// \brief A ResolveRedundancyStream's memory: each robot's last answer, the next warm start. It
+/// holds one of the server's `max_resolve_streams` slots for as long as it lives.
+class ResolveSession {
+ public:
+  /// \brief Takes a slot of `open` (throws ServiceError(RESOURCE_EXHAUSTED) past `limit`).
+  ResolveSession(std::atomic<int>& open, int limit);
+  ~ResolveSession();
+  ResolveSession(const ResolveSession&) = delete;
+  ResolveSession& operator=(const ResolveSession&) = delete;
+
   std::string problemId;
   std::map<std::string, JointVector> lastConfiguration;
+
+ private:
+  std::atomic<int>& open_;
 };
 
 /// \brief The planning service over a model store and a plugin registry.
@@ -48,6 +59,9 @@ class PlannerService {
   std::vector<std::string> preload();
 
   v1::PlanObjectPathResponse planObjectPath(const v1::PlanObjectPathRequest& request, const CallContext& context);
+  /// \brief A ResolveRedundancyStream's session (UNAVAILABLE while draining, RESOURCE_EXHAUSTED
+  /// past limits.max_resolve_streams).
+  std::unique_ptr<ResolveSession> openResolveStream();
   /// \brief `session` (may be null) keeps warm starts across the messages of a stream.
   v1::ResolveRedundancyResponse resolveRedundancy(const v1::ResolveRedundancyRequest& request,
                                                   ResolveSession* session = nullptr);
@@ -70,13 +84,19 @@ class PlannerService {
   const ServerConfig& config() const { return config_; }
   /// \brief Refuses a call with UNAVAILABLE while draining.
   void admit() const;
+  /// \brief The address the server listens on (with the port it bound), for GetServerInfo.
+  void setListenAddress(const std::string& address);
 
  private:
   struct SceneEntry;
   std::shared_ptr<const StoredProblem> problemOf(const std::string& reference) const;
-  std::shared_ptr<const StoredProblem> loadInline(const v1::InlineProblem& problem, const std::string& field);
-  /// \brief The scene of a loaded problem with a metric, cached (bounded) for resolves.
-  std::shared_ptr<const SceneEntry> cachedScene(const std::shared_ptr<const StoredProblem>& problem,
+  Loaded<StoredProblem> loadInline(const v1::InlineProblem& problem, const std::string& field);
+  /// \brief The metric plugin a choice names (empty: the default); NOT_FOUND listing the loaded ones.
+  std::string metricOf(const v1::PluginChoice& metric) const;
+  /// \brief The planning scene of `problem` on `world` with a metric, cached (bounded) under
+  /// `key`, which must identify the problem's content (e.g. its ID).
+  std::shared_ptr<const SceneEntry> cachedScene(const std::string& key, std::shared_ptr<const world::Problem> problem,
+                                                std::shared_ptr<const collision::CollisionWorld> world,
                                                 const v1::PluginChoice& metric);
   int planThreads(int requested) const;
 
@@ -88,6 +108,8 @@ class PlannerService {
   std::atomic<bool> cancelAll_{false};
   std::atomic<int> activePlans_{0};
   std::atomic<int> activeResolves_{0};
+  std::atomic<int> activeStreams_{0};
+  std::string listenAddress_;  // under sceneMutex_
   std::atomic<long> plansServed_{0};
   mutable std::mutex sceneMutex_;
   std::map<std::string, std::pair<std::uint64_t, std::shared_ptr<const SceneEntry>>> scenes_;

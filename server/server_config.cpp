@@ -66,8 +66,10 @@ std::string ServerConfig::validate() const {
   if (!(l.maxPlanningTime > 0.0) || !std::isfinite(l.maxPlanningTime)) return "limits.max_planning_time_s must be > 0";
   if (l.maxConcurrentPlans < 1) return "limits.max_concurrent_plans must be ≥ 1";
   if (l.maxConcurrentResolves < 1) return "limits.max_concurrent_resolves must be ≥ 1";
-  if (l.maxConcurrentPlans + 2 > workerThreads) {
-    return "workers.grpc_threads must exceed limits.max_concurrent_plans by 2 (threads left for other calls)";
+  if (l.maxResolveStreams < 0) return "limits.max_resolve_streams must be ≥ 0";
+  if (l.maxConcurrentPlans + l.maxResolveStreams + 2 > workerThreads) {
+    return "workers.grpc_threads must exceed limits.max_concurrent_plans + limits.max_resolve_streams by 2 (threads "
+           "left for other calls)";
   }
   if (l.maxMessageBytes < 1024 || l.maxMessageBytes > (2ll << 30) - 1) {
     return "limits.max_message_bytes must be in [1024, 2^31 - 1]";
@@ -119,13 +121,15 @@ ServerConfig loadServerConfig(const std::filesystem::path& path) {
     }
     if (const auto limits = root["limits"]) {
       r.onlyKeys(limits, "limits",
-                 {"max_planning_time_s", "max_concurrent_plans", "max_concurrent_resolves", "max_message_bytes",
+                 {"max_planning_time_s", "max_concurrent_plans", "max_concurrent_resolves", "max_resolve_streams",
+                  "max_message_bytes",
                   "max_robots", "max_waypoints", "max_octree_bytes", "max_threads_per_plan", "max_loaded_models",
                   "scene_cache_size"});
       auto& l = c.limits;
       r.read(limits, "max_planning_time_s", "limits", l.maxPlanningTime);
       r.read(limits, "max_concurrent_plans", "limits", l.maxConcurrentPlans);
       r.read(limits, "max_concurrent_resolves", "limits", l.maxConcurrentResolves);
+      r.read(limits, "max_resolve_streams", "limits", l.maxResolveStreams);
       r.read(limits, "max_message_bytes", "limits", l.maxMessageBytes);
       r.read(limits, "max_robots", "limits", l.maxRobots);
       r.read(limits, "max_waypoints", "limits", l.maxWaypoints);

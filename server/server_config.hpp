@@ -18,6 +18,9 @@ struct ServerLimits {
   int maxConcurrentPlans = 2;
   /// \brief Resolve calls running at once (unary and stream messages). Default 64.
   int maxConcurrentResolves = 64;
+  /// \brief ResolveRedundancyStream calls open at once: each holds a serving thread for its
+  /// whole life. Default 8.
+  int maxResolveStreams = 8;
   /// \brief Largest message received or sent [bytes]. Default 64 MiB.
   std::int64_t maxMessageBytes = 64ll << 20;
   /// \brief Largest team of a problem. Default 8.

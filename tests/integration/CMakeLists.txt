@@ -2,7 +2,7 @@
 include(GoogleTest)
 # the m3plan CLI against it.
 add_executable(m3plan_server_tests server_test.cpp)
-target_link_libraries(m3plan_server_tests PRIVATE m3plan::proto m3plan::build_options GTest::gmock GTest::gtest
+target_link_libraries(m3plan_server_tests PRIVATE m3plan::proto m3plan::build_options Eigen3::Eigen GTest::gmock GTest::gtest
   GTest::gtest_main)
 target_compile_definitions(m3plan_server_tests PRIVATE
   M3PLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" M3PLAN_SERVER_BIN="$<TARGET_FILE:m3plan-server>")

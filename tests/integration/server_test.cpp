@@ -5,9 +5,11 @@
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -228,8 +230,10 @@ TEST_F(ServerTest, ADeadlineStopsAPlanInTime) {
 TEST_F(ServerTest, ClientCancellationStopsThePlan) {
   grpc::ClientContext context;
   v1::PlanObjectPathResponse r;
+  Clock::time_point cancelledAt;
   std::thread cancel([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancelledAt = Clock::now();
     context.TryCancel();
   });
   const auto t0 = Clock::now();
@@ -237,10 +241,14 @@ TEST_F(ServerTest, ClientCancellationStopsThePlan) {
   cancel.join();
   EXPECT_EQ(status.error_code(), grpc::StatusCode::CANCELLED);
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 1.0);
-  // The server's plan stops within 50 ms of the cancellation, not at its 20 s limit.
+  // The server's plan stops soon after the cancellation, not at its 20 s limit (the latency is
+  // recorded; the bound here is loose so that a loaded machine does not fail the test).
   const auto until = Clock::now() + std::chrono::milliseconds(500);
-  while (client().info().active_plans() > 0 && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  while (client().info().active_plans() > 0 && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_EQ(client().info().active_plans(), 0);
+  const double stopMs = std::chrono::duration<double, std::milli>(Clock::now() - cancelledAt).count();
+  RecordProperty("plan_stopped_after_cancel_ms", std::to_string(stopMs));
+  std::cout << "plan stopped " << stopMs << " ms after the cancellation\n";
 }
 
 TEST_F(ServerTest, RefusesPlansPastTheConcurrencyLimit) {
@@ -377,6 +385,108 @@ TEST_F(ServerTest, ADynamicObstacleIsAvoidedAndCountedInB) {
   EXPECT_GT(r.dynamic_clearance_m(), 0.0);
   EXPECT_LT(r.metric().clearance(), free.results(0).metric().clearance());
   EXPECT_LE(r.position_residual_m(), 1e-4);
+}
+
+TEST_F(ServerTest, ANominalBaseSetsTheFormationForF) {
+  v1::PlanObjectPathResponse plan;
+  ASSERT_TRUE(client().plan(planRequest("b"), plan).ok());
+  ASSERT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED);
+  const auto& t = plan.trajectories(0);
+  const auto& q0 = t.points(0).positions();
+  v1::ResolveRedundancyRequest request;
+  request.set_problem_id("b");
+  request.set_max_evaluations(60);
+  auto* q = request.add_queries();
+  q->set_robot(t.robot());
+  *q->mutable_object_pose() = plan.object_path(0).pose();
+  *q->mutable_current()->mutable_values() = q0;
+  grpc::ClientContext c1;
+  v1::ResolveRedundancyResponse atStart;
+  ASSERT_TRUE(client().planner().ResolveRedundancy(&c1, request, &atStart).ok());
+  ASSERT_EQ(atStart.results(0).status(), v1::RESOLVE_STATUS_OK);
+  // The formation now wants this base 0.6 m to the side: F drops and the base moves towards it.
+  q->mutable_nominal_base()->set_x_m(q0[0]);
+  q->mutable_nominal_base()->set_y_m(q0[1] + 0.6);
+  q->mutable_nominal_base()->set_yaw_rad(q0[2]);
+  grpc::ClientContext c2;
+  v1::ResolveRedundancyResponse moved;
+  ASSERT_TRUE(client().planner().ResolveRedundancy(&c2, request, &moved).ok());
+  const auto& r = moved.results(0);
+  ASSERT_EQ(r.status(), v1::RESOLVE_STATUS_OK) << r.message();
+  EXPECT_LT(r.metric().formation(), atStart.results(0).metric().formation());
+  EXPECT_GT(r.configuration().values(1), atStart.results(0).configuration().values(1));
+  EXPECT_LE(r.position_residual_m(), 1e-4);
+}
+
+TEST_F(ServerTest, AStandaloneRobotResolvesInALoadedEnvironment) {
+  v1::LoadEnvironmentRequest env;
+  auto* source = env.mutable_source();
+  source->set_name("empty hall");
+  source->mutable_workspace()->mutable_max()->set_x(10);
+  source->mutable_workspace()->mutable_max()->set_y(10);
+  source->mutable_workspace()->mutable_max()->set_z(3);
+  source->mutable_primitives()->set_resolution_m(0.1);
+  auto* pillar = source->mutable_primitives()->add_obstacles();
+  pillar->set_height_m(2.0);
+  pillar->mutable_cylinder()->set_center_x_m(8);
+  pillar->mutable_cylinder()->set_center_y_m(8);
+  pillar->mutable_cylinder()->set_radius_m(0.3);
+  grpc::ClientContext c1;
+  v1::LoadEnvironmentResponse loaded;
+  ASSERT_TRUE(client().planner().LoadEnvironment(&c1, env, &loaded).ok());
+  // The robot where problem b starts its r1, moved into the empty hall: hold its tip where it is,
+  // then 5 cm further along x.
+  grpc::ClientContext c2;
+  v1::ListProblemsResponse problems;
+  ASSERT_TRUE(client().planner().ListProblems(&c2, {}, &problems).ok());
+  const v1::ProblemInfo* b = nullptr;
+  for (const auto& p : problems.problems()) {
+    if (p.name() == "b") b = &p;
+  }
+  ASSERT_NE(b, nullptr);
+  v1::JointPositions start = b->team(0).start();
+  ASSERT_EQ(start.values_size(), 9);
+  start.set_values(0, 4.0);
+  start.set_values(1, 5.0);
+  v1::ResolveRedundancyRequest request;
+  request.mutable_standalone()->set_robot_id("ur5_omni");
+  request.mutable_standalone()->set_environment_id(loaded.environment_id());
+  auto* q = request.add_queries();
+  *q->mutable_current() = start;
+  // The tip target: where r1's tip is at problem b's start (object pose · grasp), moved with
+  // the base shift and 5 cm further along x. The standalone robot holds its object at the tip.
+  const auto& grasp = b->team(0).grasp();
+  const auto& object = b->start();
+  const Eigen::Quaterniond qo(object.orientation().w(), object.orientation().x(), object.orientation().y(),
+                              object.orientation().z());
+  const Eigen::Quaterniond qg(grasp.orientation().w(), grasp.orientation().x(), grasp.orientation().y(),
+                              grasp.orientation().z());
+  const Eigen::Vector3d tip = Eigen::Vector3d(object.position().x(), object.position().y(), object.position().z()) +
+                              qo * Eigen::Vector3d(grasp.position().x(), grasp.position().y(), grasp.position().z());
+  const Eigen::Quaterniond tipRotation = qo * qg;
+  const double dx = 4.0 - b->team(0).start().values(0), dy = 5.0 - b->team(0).start().values(1);
+  auto* target = q->mutable_grasp_pose();
+  target->mutable_position()->set_x(tip.x() + dx + 0.05);
+  target->mutable_position()->set_y(tip.y() + dy);
+  target->mutable_position()->set_z(tip.z());
+  target->mutable_orientation()->set_x(tipRotation.x());
+  target->mutable_orientation()->set_y(tipRotation.y());
+  target->mutable_orientation()->set_z(tipRotation.z());
+  target->mutable_orientation()->set_w(tipRotation.w());
+  grpc::ClientContext c3;
+  v1::ResolveRedundancyResponse first;
+  ASSERT_TRUE(client().planner().ResolveRedundancy(&c3, request, &first).ok());
+  const auto& r = first.results(0);
+  ASSERT_EQ(r.status(), v1::RESOLVE_STATUS_OK) << r.message();
+  EXPECT_EQ(r.robot(), "ur5_omni");
+  EXPECT_LE(r.position_residual_m(), 1e-4);
+  EXPECT_GT(r.metric().value(), 0.0);
+  // Unknown robot or environment: NOT_FOUND naming it.
+  request.mutable_standalone()->set_environment_id("atlantis");
+  grpc::ClientContext c4;
+  v1::ResolveRedundancyResponse none;
+  expectError(client().planner().ResolveRedundancy(&c4, request, &none), grpc::StatusCode::NOT_FOUND,
+              "unknown environment 'atlantis'");
 }
 
 // ---------------------------------------------------------------------------------------------
