@@ -65,11 +65,14 @@ int plan(PlannerClient& client, const PlanOptions& o) {
   request.set_request_id(o.requestId);
   const bool terminal = isatty(STDERR_FILENO) != 0;
   int lastSecond = -1;
+  v1::PlanPhase lastPhase = v1::PLAN_PHASE_UNSPECIFIED;
   const auto response = client.plan(request, [&](const v1::PlanProgress& p) {
     if (terminal && !o.progressLines) {
       std::fprintf(stderr, "\r%s\033[K", progressLine(p).c_str());
-    } else if (o.progressLines && static_cast<int>(p.elapsed_s()) != lastSecond) {
+    } else if (o.progressLines && (static_cast<int>(p.elapsed_s()) != lastSecond || p.phase() != lastPhase)) {
+      // A line each second, and at each new phase.
       lastSecond = static_cast<int>(p.elapsed_s());
+      lastPhase = p.phase();
       std::fprintf(stderr, "%s\n", progressLine(p).c_str());
     }
   });
@@ -147,7 +150,7 @@ int main(int argc, char** argv) {
   planCmd->add_option("--png", o.png, "write the top view with the plan, PNG or .svg (needs --scene)");
   planCmd->add_option("--plot", o.plot, "plot mu, F, B and f_RC per robot against time, PNG or .svg");
   planCmd->add_option("--plugin-path", o.pluginDirs, "with --local: extra plugin directory (repeatable)");
-  planCmd->add_flag("--progress", o.progressLines, "print a progress line every second (also off a terminal)");
+  planCmd->add_flag("--progress", o.progressLines, "print a progress line each second and phase (also off a terminal)");
 
   std::string problem, robot, objectPose, current, metric;
   auto* resolve = app.add_subcommand("resolve", "resolve one robot's redundancy (Eq. (13)) on the server");
