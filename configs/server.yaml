@@ -23,4 +23,4 @@ limits:
   max_octree_bytes: 268435456    # 256 MiB
   max_threads_per_plan: 0        # 0 = the number of cores
   max_loaded_models: 512         # robots + environments + problems
-  scene_cache_size: 16           # planning scenes kept for ResolveRedundancy
+  scene_cache_size: 16           # planning scenes (problem + metric) kept for plans and resolves

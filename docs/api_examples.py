@@ -19,7 +19,8 @@ sends the server SIGTERM while a plan runs and checks that the server exits 0 (t
 10 s: the running plan is cancelled after the config's drain_grace_s of 10 s). The whole run takes
 about 20 s. With `--server HOST:PORT` it uses a server that is already running instead (it must
 have been started with configs/server.yaml and nothing loaded since, for the IDs and lists to
-match; the low_wall environment and problem it loads stay loaded) and skips the drain example.
+match; what it loads stays loaded: the environments `low wall` and `pillar hall`, the problem
+low_wall and the two problems named twin) and skips the drain example.
 The script asserts the outcome of every call (code or status) and fails if one differs.
 
 Output: Markdown, one section per example, with the request and the response (or the gRPC error)
@@ -247,6 +248,13 @@ def plan_request(problem_id: str, **options: Any) -> planner_pb2.PlanObjectPathR
 def models_and_lists(report: Report, client: PlannerClient, stub: planner_pb2_grpc.PlannerStub) -> None:
     report.section("Health")
     report.block("`grpc.health.v1.Health/Check` with an empty service name answers:", client.health(), "text")
+    report.block("With the service name `m3plan.v1.Planner`:", client.health("m3plan.v1.Planner"), "text")
+    try:
+        client.health("m3plan.v1.Nothing")
+        raise AssertionError("health answered for an unknown service")
+    except grpc.RpcError as error:
+        assert error.code().name == "NOT_FOUND"
+        report.error(error, "With another name (`m3plan.v1.Nothing`)")
 
     report.section("ListRobots")
     call(report, planner_pb2.ListRobotsRequest(),
@@ -294,8 +302,8 @@ def models_and_lists(report: Report, client: PlannerClient, stub: planner_pb2_gr
     bad.source.primitives.resolution_m = 0.001
     call(report, bad, lambda: stub.LoadEnvironment(bad), expect="INVALID_ARGUMENT")
 
-    report.section("ListEnvironments", "After the LoadEnvironment above (the preloaded scenes have inline "
-                   "obstacles, so the list starts empty).")
+    report.section("ListEnvironments", "After the LoadEnvironment above, before the standalone example loads "
+                   "`pillar hall` (the preloaded scenes have inline obstacles, so the list starts empty).")
     call(report, planner_pb2.ListEnvironmentsRequest(),
          lambda: planner_pb2.ListEnvironmentsResponse(environments=client.list_environments()))
 
@@ -304,6 +312,11 @@ def models_and_lists(report: Report, client: PlannerClient, stub: planner_pb2_gr
     report.block("", LOW_WALL_YAML.rstrip("\n"), "yaml")
     request = planner_pb2.LoadProblemRequest(problem=planner_pb2.InlineProblem(problem_yaml=LOW_WALL_YAML))
     call(report, request, lambda: client.load_problem(request.problem), {"problemYaml": 40})
+    report.text("The same request again (the problem part of the response is left out here):")
+    again = client.load_problem(request.problem)
+    assert again.already_loaded
+    again.ClearField("problem")
+    report.response(again)
     report.text("Errors: a robot reference that resolves to nothing, and an unknown key.")
     ghost = planner_pb2.LoadProblemRequest(
         problem=planner_pb2.InlineProblem(problem_yaml=LOW_WALL_YAML.replace("robot: ur5_omni", "robot: ghost_bot")))
@@ -323,10 +336,15 @@ def models_and_lists(report: Report, client: PlannerClient, stub: planner_pb2_gr
     def problem(yaml_text: str) -> Callable[[], Any]:
         return lambda: client.load_problem(planner_pb2.InlineProblem(problem_yaml=yaml_text))
 
+    broken_upload = planner_pb2.InlineProblem(problem_yaml=LOW_WALL_YAML.replace("robot: ur5_omni", "robot: mine"))
+    broken_upload.robots["mine"].CopyFrom(broken.source)
+
     error_table(report, [
         ("LoadRobotModel without `source`", lambda: stub.LoadRobotModel(planner_pb2.LoadRobotModelRequest())),
         ("LoadRobotModel without `urdfXml`", lambda: stub.LoadRobotModel(planner_pb2.LoadRobotModelRequest(
             source=types_pb2.RobotModelSource(description_yaml=request_robot.source.description_yaml)))),
+        ("LoadRobotModel, malformed `descriptionYaml`", lambda: stub.LoadRobotModel(planner_pb2.LoadRobotModelRequest(
+            source=types_pb2.RobotModelSource(description_yaml="name: [\n", urdf_xml=request_robot.source.urdf_xml)))),
         ("LoadEnvironment without `source`", lambda: stub.LoadEnvironment(planner_pb2.LoadEnvironmentRequest())),
         ("LoadEnvironment with neither octree nor primitives", environment({"name": "x", "workspace": space})),
         ("LoadEnvironment, primitives without `workspace`", environment({"primitives": {"resolutionM": 0.05}})),
@@ -338,9 +356,12 @@ def models_and_lists(report: Report, client: PlannerClient, stub: planner_pb2_gr
          environment({"primitives": {"resolutionM": 0.05, "obstacles": [{**box, "heightM": 0.0}]}, "workspace": space})),
         ("LoadEnvironment, truncated octree bytes", environment(
             {"octree": "IyBPY3RvbWFwIE9jVHJlZSBiaW5hcnkgZmlsZQppZCBPY1RyZWUKc2l6ZSAxMDAKcmVzIDAuMDUKZGF0YQoB"})),
+        ("LoadEnvironment, truncated octree bytes, `name` `\"hall\"`", environment(
+            {"name": "hall", "octree": "IyBPY3RvbWFwIE9jVHJlZSBiaW5hcnkgZmlsZQppZCBPY1RyZWUKc2l6ZSAxMDAKcmVzIDAuMDUKZGF0YQoB"})),
         ("LoadProblem with an empty `problemYaml`", problem("")),
         ("LoadProblem, malformed YAML", problem("name: x\nteam: [[[")),
         ("LoadProblem, no `environment`", problem("name: q")),
+        ("LoadProblem, a broken URDF in `robots[\"mine\"]`", lambda: client.load_problem(broken_upload)),
     ])
 
 
@@ -350,21 +371,39 @@ def planning(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plann
     call(report, plan_request("b", **options), lambda: client.plan("b", **options), PLAN_SPEC)
 
     report.section("PlanObjectPathStream: the decoupled framework on low_wall",
-                   "The events as they arrive: progress every 200 ms, then the result.")
+                   "The events as they arrive: QUEUED, progress every 200 ms, then the result.")
     options = {"framework": "decoupled", "time_limit_s": 1.5, "seed": 1, "threads": 1, "request_id": "doc-stream"}
     report.request(plan_request("low_wall", **options))
     events = list(client.plan_events("low_wall", **options))
-    shown = [show(e, PLAN_SPEC) for e in events[:2]]
-    shown.append(f"// … {len(events) - 3} more progress events")
+    shown = [show(e, PLAN_SPEC) for e in events[:3]]
+    shown.append(f"// … {len(events) - 4} more progress events")
     shown.append(show(events[-1], PLAN_SPEC))
     report.block(f"Events (`m3plan.v1.PlanObjectPathEvent`, {len(events)} in all):", "\n".join(shown))
+    assert events[0].progress.phase == planner_pb2.PLAN_PHASE_QUEUED
     assert events[-1].HasField("result")
+
+    report.text("A request whose overrides are wrong (a start configuration one value short) is refused after "
+                "it was queued: the stream has the QUEUED event, then ends with the error.")
+    b = next(p for p in client.list_problems() if p.name == "b")
+    configurations = [list(m.start.values) for m in b.team]
+    configurations[1] = configurations[1][:-1]
+    options = {"start_object_pose": b.start, "start_configurations": configurations, "request_id": "doc-stream-bad"}
+    report.request(plan_request("b", **options))
+    events = []
+    try:
+        for event in client.plan_events("b", **options):
+            events.append(event)
+        raise AssertionError("a stream with a short start configuration ran")
+    except grpc.RpcError as error:
+        report.block(f"Events ({len(events)}):", "\n".join(show(e) for e in events))
+        report.error(error, "Then the stream ends with")
+        assert error.code().name == "INVALID_ARGUMENT"
+    assert [e.progress.phase for e in events] == [planner_pb2.PLAN_PHASE_QUEUED]
 
     report.section("Planning outcomes in an OK response")
     report.text("Threshold 1.0 on problem a: no configuration has f_RC above 1.")
     options = {"threshold": 1.0, "time_limit_s": 10.0, "threads": 1}
     call(report, plan_request("a", **options), lambda: client.plan("a", **options))
-    b = next(p for p in client.list_problems() if p.name == "b")
     report.text("A start 0.3 m off the one the configurations hold (problem b):")
     start = types_pb2.Pose()
     start.CopyFrom(b.start)
@@ -427,7 +466,6 @@ def planning(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plann
         ("`problemId` empty", lambda: client.plan("")),
         ("`inlineProblem` with an empty `problemYaml`",
          lambda: client.plan(scene=planner_pb2.InlineProblem())),
-        ("`sampler.name` `\"schf\"`", lambda: client.plan("b", sampler="schf")),
         ("`metric.name` unknown", lambda: client.plan("b", metric="happiness")),
         ("`timeLimitS` -1", lambda: client.plan("b", time_limit_s=-1.0)),
         ("`threads` -1", lambda: client.plan("b", threads=-1)),
@@ -438,8 +476,10 @@ def planning(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plann
          lambda: client.plan("b", sampler={"name": "semi_coupled", "config": "bogus: 1"})),
         ("`metric.config` with an unknown key",
          lambda: client.plan("b", metric={"name": "dexterity_formation_obstacle", "config": "bogus: 1"})),
+        ("`tuning.range` -1", lambda: client.plan("b", tuning={"range": -1.0})),
         ("`tuning.guideBias` 2", lambda: client.plan("b", tuning={"guide_bias": 2.0})),
         ("`tuning.edgeResolutionM` 2", lambda: client.plan("b", tuning={"edge_resolution_m": 2.0})),
+        ("`tuning.closedChainTolerance` 1", lambda: client.plan("b", tuning={"closed_chain_tolerance": 1.0})),
         ("`tuning.resolverMaxEvaluations` -1", lambda: client.plan("b", tuning={"resolver_max_evaluations": -1})),
         ("`bounds` with one value", lambda: client.plan("b", bounds={"lower": [0.0]})),
         ("`bounds` with yaw lower > upper",
@@ -448,18 +488,66 @@ def planning(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plann
         ("`startObjectPose` without `startConfigurations`", lambda: client.plan("b", start_object_pose=b.start)),
         ("`startConfigurations` for one robot of two",
          lambda: client.plan("b", start_object_pose=b.start, start_configurations=starts[:1])),
-        ("`startObjectPose` outside the bounds",
-         lambda: client.plan("b", start_object_pose=outside, start_configurations=starts)),
     ])
-    report.text("A goal outside the bounds (problem b, the goal raised to z = 2 m; the bounds end at 1.4 m) is "
-                "not refused: the plan runs and returns `PLAN_STATUS_INVALID_GOAL`:")
+
+    def answer(label: str, response: planner_pb2.PlanObjectPathResponse, expect: str) -> None:
+        status = planner_pb2.PlanStatus.Name(response.status)
+        report.block(label, f"{status}: {response.message}", "text")
+        if status != expect:
+            raise AssertionError(f"expected {expect}, got {status}: {response.message}")
+
+    report.text("A start outside the bounds (problem b with its own start, and `bounds` that end at z = 0.9 m "
+                "below it) is not refused: the plan runs and returns `PLAN_STATUS_INVALID_START`:")
+    low = {"lower": list(b.bounds.lower), "upper": list(b.bounds.upper)}
+    low["upper"][2] = 0.9
+    answer("Answer:", client.plan("b", start_object_pose=b.start, start_configurations=starts, bounds=low, threads=1),
+           "PLAN_STATUS_INVALID_START")
+    report.text("Nor is a goal outside the bounds (the goal raised to z = 2 m): `PLAN_STATUS_INVALID_GOAL`:")
     outside.CopyFrom(b.goal)
     outside.position.z = 2.0
-    response = client.plan("b", goal_object_pose=outside, threads=1)
-    report.block("Answer:", f"{planner_pb2.PlanStatus.Name(response.status)}: {response.message}", "text")
+    answer("Answer:", client.plan("b", goal_object_pose=outside, threads=1), "PLAN_STATUS_INVALID_GOAL")
+    report.text("`sampler.name` `\"schf\"` is accepted: it is the `semi_coupled` sampler, as for `framework`:")
+    response = client.plan("b", sampler="schf", threads=1)
+    assert response.framework == "semi_coupled" and response.sampler.name == "semi_coupled"
+    answer(f"Answer (`framework`: `{response.framework}`):", response, "PLAN_STATUS_SOLVED")
 
 
-def resolving(report: Report, client: PlannerClient) -> None:
+Quaternion = tuple[float, float, float, float]  # x, y, z, w
+
+
+def _qmul(a: Quaternion, b: Quaternion) -> Quaternion:
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
+
+
+def _rotate(q: Quaternion, v: tuple[float, float, float]) -> tuple[float, float, float]:
+    x, y, z, _ = _qmul(_qmul(q, (*v, 0.0)), (-q[0], -q[1], -q[2], q[3]))
+    return x, y, z
+
+
+def compose(a: types_pb2.Pose, b: types_pb2.Pose) -> types_pb2.Pose:
+    """a·b: the pose b (given in the frame of a) in the world."""
+    qa = (a.orientation.x, a.orientation.y, a.orientation.z, a.orientation.w)
+    qb = (b.orientation.x, b.orientation.y, b.orientation.z, b.orientation.w)
+    offset = _rotate(qa, (b.position.x, b.position.y, b.position.z))
+    out = types_pb2.Pose()
+    out.position.x, out.position.y, out.position.z = (a.position.x + offset[0], a.position.y + offset[1],
+                                                      a.position.z + offset[2])
+    out.orientation.x, out.orientation.y, out.orientation.z, out.orientation.w = _qmul(qa, qb)
+    return out
+
+
+PILLAR_HALL = {
+    "name": "pillar hall",
+    "workspace": {"min": {"x": 0, "y": 0, "z": 0}, "max": {"x": 10, "y": 10, "z": 3}},
+    "primitives": {"resolutionM": 0.1, "obstacles": [
+        {"cylinder": {"centerXM": 8.0, "centerYM": 8.0, "radiusM": 0.3}, "heightM": 2.0}]},
+}
+
+
+def resolving(report: Report, client: PlannerClient, stub: planner_pb2_grpc.PlannerStub) -> None:
     b = next(p for p in client.list_problems() if p.name == "b")
     target = types_pb2.Pose()
     target.CopyFrom(b.start)
@@ -481,6 +569,79 @@ def resolving(report: Report, client: PlannerClient) -> None:
     report.section("ResolveRedundancy: a target out of one step's reach", "r1 asked to hold the goal of b from its start.")
     queries = [resolve_query("r1", b.goal, current=list(b.team[0].start.values))]
     call(report, resolve_request("b", queries, (), {}), lambda: client.resolve("b", queries))
+
+    report.section("ResolveRedundancy with a nominal base",
+                   "r1 of b holding the object where b starts, from its start configuration, at most 60 "
+                   "evaluations: first with the problem's formation, then with `nominalBase` 0.6 m to the side "
+                   "(+y) of where its base stands.")
+    q0 = list(b.team[0].start.values)
+    query = resolve_query("r1", b.start, current=q0)
+    first = call(report, resolve_request("b", [query], (), {"max_evaluations": 60}),
+                 lambda: client.resolve("b", [query], max_evaluations=60))
+    report.text("The same with `nominalBase`:")
+    moved_query = resolve_query("r1", b.start, current=q0)
+    moved_query.nominal_base.CopyFrom(types_pb2.BasePose(x_m=q0[0], y_m=q0[1] + 0.6, yaw_rad=q0[2]))
+    moved = call(report, resolve_request("b", [moved_query], (), {"max_evaluations": 60}),
+                 lambda: client.resolve("b", [moved_query], max_evaluations=60))
+    assert first is not None and moved is not None
+    r0, r = first.results[0], moved.results[0]
+    assert r.status == planner_pb2.RESOLVE_STATUS_OK and r.position_residual_m <= 1e-4
+    assert r.metric.formation < r0.metric.formation and r.configuration.values[1] > r0.configuration.values[1]
+
+    report.section("ResolveRedundancy: a standalone robot",
+                   "A primitives environment first: an empty 10 m × 10 m hall with one pillar.")
+    request = planner_pb2.LoadEnvironmentRequest(source=json_format.ParseDict(PILLAR_HALL, types_pb2.EnvironmentSource()))
+    call(report, request, lambda: stub.LoadEnvironment(request))
+    report.text("Then `ur5_omni` on its own in it. Its `current` is r1's start configuration in problem b with the "
+                "base moved to (4, 5); the target (`graspPose`) is where r1's tip is at b's start (b's start object "
+                "pose composed with r1's grasp), moved by the same shift as the base and 5 cm further along x.")
+    start = list(b.team[0].start.values)
+    shift = (4.0 - start[0], 5.0 - start[1])
+    start[0], start[1] = 4.0, 5.0
+    tip = compose(b.start, b.team[0].grasp)
+    tip.position.x += shift[0] + 0.05
+    tip.position.y += shift[1]
+    standalone = planner_pb2.ResolveRedundancyRequest(
+        standalone=planner_pb2.StandaloneRobot(robot_id="ur5_omni", environment_id="pillar hall"),
+        queries=[resolve_query("", grasp_pose=tip, current=start)], request_id="doc-standalone")
+    response = call(report, standalone, lambda: stub.ResolveRedundancy(standalone))
+    assert response is not None
+    r = response.results[0]
+    assert r.status == planner_pb2.RESOLVE_STATUS_OK and r.robot == "ur5_omni" and r.position_residual_m <= 1e-4
+    assert r.metric.value > 0
+
+    report.section("Standalone and nominal-base errors", "Each row is a real call with one thing wrong: the "
+                   "standalone rows change the standalone request above, the others a query of r1 on problem b.")
+
+    def changed(edit: Callable[[planner_pb2.ResolveRedundancyRequest], None]) -> Callable[[], Any]:
+        request = planner_pb2.ResolveRedundancyRequest()
+        request.CopyFrom(standalone)
+        edit(request)
+        return lambda: stub.ResolveRedundancy(request)
+
+    def twice(request: planner_pb2.ResolveRedundancyRequest) -> None:
+        request.queries.add().CopyFrom(request.queries[0])
+        request.queries[1].current.values[0] += 0.01
+
+    def nan_base(request: planner_pb2.ResolveRedundancyRequest) -> None:
+        request.queries[0].nominal_base.x_m = math.nan
+
+    def two_bases() -> Any:
+        other = planner_pb2.ResolveQuery()
+        other.CopyFrom(moved_query)
+        other.nominal_base.y_m += 0.1
+        return client.resolve("b", [moved_query, other])
+
+    error_table(report, [
+        ("neither `problemId` nor `standalone`",
+         lambda: stub.ResolveRedundancy(planner_pb2.ResolveRedundancyRequest(queries=standalone.queries))),
+        ("`standalone.robotId` unknown", changed(lambda r: setattr(r.standalone, "robot_id", "ghost_bot"))),
+        ("`standalone.environmentId` unknown", changed(lambda r: setattr(r.standalone, "environment_id", "atlantis"))),
+        ("`standalone.objectSize` with x = -1", changed(lambda r: setattr(r.standalone.object_size, "x", -1.0))),
+        ("`nominalBase.xM` NaN", changed(nan_base)),
+        ("standalone: a second query, its `current` 1 cm off the first's, no `nominalBase`", changed(twice)),
+        ("problem b: r1 twice, `nominalBase` 0.1 m apart", two_bases),
+    ])
 
     report.section("ResolveRedundancy errors")
     for name, queries in (("unknown robot", [resolve_query("r9", target, current=list(b.team[0].start.values))]),
@@ -527,6 +688,30 @@ def resolving(report: Report, client: PlannerClient) -> None:
         except grpc.RpcError as error:
             report.error(error, "The stream ends with")
 
+    limit = client.server_info().limits.max_resolve_streams
+    report.section("ResolveRedundancyStream past the limit",
+                   f"`limits.max_resolve_streams` is {limit}: {limit} streams are open (each has had one "
+                   "answer), and one more is opened. Its first message gets the error; once the others are "
+                   "closed, a new stream is served again.")
+    query = [resolve_query("r1", b.start, current=list(b.team[0].start.values))]
+    streams = [client.resolve_stream("b") for _ in range(limit)]
+    try:
+        for open_stream in streams:
+            open_stream.resolve(query)
+        extra = client.resolve_stream("b")
+        try:
+            extra.resolve(query)
+            raise AssertionError("a stream past limits.max_resolve_streams was served")
+        except grpc.RpcError as error:
+            report.error(error)
+            if error.code().name != "RESOURCE_EXHAUSTED":
+                raise AssertionError(f"expected RESOURCE_EXHAUSTED, got {error.code().name}") from None
+    finally:
+        for open_stream in streams:
+            open_stream.close()
+    with client.resolve_stream("b") as stream:  # once they are closed, a new stream is served
+        assert stream.resolve(query).results[0].status == planner_pb2.RESOLVE_STATUS_OK
+
 
 def admission(report: Report, client: PlannerClient, stub: planner_pb2_grpc.PlannerStub) -> None:
     options = {"framework": "decoupled", "time_limit_s": 2.0, "threads": 1}
@@ -541,6 +726,9 @@ def admission(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plan
     report.section("Admission: a third plan while two run",
                    "`limits.max_concurrent_plans` is 2; two plans of 2 s run in other threads.")
     call(report, plan_request("b"), lambda: client.plan("b"), expect="RESOURCE_EXHAUSTED")
+    report.text("An unknown problem at the same time: a loaded problem is looked up before admission.")
+    call(report, plan_request("nowhere"), lambda: client.plan("nowhere"), expect="NOT_FOUND")
+    assert client.server_info().active_plans == 2, "the plans ended before the examples of a full server"
     for t in threads:
         t.join()
 
@@ -555,6 +743,23 @@ def admission(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plan
         raise AssertionError("a cancelled stream went on")
     except grpc.RpcError as error:
         report.error(error, "The client sees")
+
+
+def shared_names(report: Report, client: PlannerClient) -> None:
+    report.section("A name that several loaded problems share",
+                   "Two problems named `twin` are loaded (the low_wall YAML renamed; the second has another "
+                   "description, so another ID). Then a plan of `twin`, and one by the first's ID.")
+    twin = LOW_WALL_YAML.replace("name: low_wall", "name: twin")
+    ids = [client.load_problem(planner_pb2.InlineProblem(problem_yaml=text)).problem_id
+           for text in (twin, twin.replace("description: a low wall", "description: another low wall"))]
+    assert len(set(ids)) == 2
+    report.block("Their IDs (`LoadProblemResponse.problemId`):", "\n".join(ids), "text")
+    call(report, plan_request("twin", threads=1), lambda: client.plan("twin", threads=1), expect="INVALID_ARGUMENT")
+    options = {"framework": "decoupled", "time_limit_s": 0.5, "threads": 1}
+    report.request(plan_request(ids[0], **options))
+    response = client.plan(ids[0], **options)
+    assert response.problem_id == ids[0]
+    report.block("Answer:", f"{planner_pb2.PlanStatus.Name(response.status)}: {response.message}", "text")
 
 
 def drain(report: Report, client: PlannerClient, server: subprocess.Popen, log: Path) -> None:
@@ -578,7 +783,8 @@ def drain(report: Report, client: PlannerClient, server: subprocess.Popen, log: 
         time.sleep(0.01)
     server.send_signal(signal.SIGTERM)
     time.sleep(0.3)
-    report.block("Health:", client.health(), "text")
+    report.block("Health (empty service name, and `m3plan.v1.Planner`):",
+                 f"{client.health()}\n{client.health('m3plan.v1.Planner')}", "text")
     report.text("A new plan:")
     call(report, plan_request("b"), lambda: client.plan("b"), expect="UNAVAILABLE")
     active = client.server_info().active_plans
@@ -586,6 +792,8 @@ def drain(report: Report, client: PlannerClient, server: subprocess.Popen, log: 
     report.request(plan_request("low_wall", **options))
     worker.join()
     report.response(result["response"], PLAN_SPEC)
+    assert result["response"].status == planner_pb2.PLAN_STATUS_CANCELLED
+    assert result["response"].message == "cancelled: the server is shutting down", result["response"].message
     code = server.wait(timeout=30)
     report.block("Server exit code:", str(code), "text")
     assert code == 0
@@ -628,8 +836,9 @@ def main() -> None:
         stub = planner_pb2_grpc.PlannerStub(grpc.insecure_channel(address))
         models_and_lists(report, client, stub)
         planning(report, client, stub, address)
-        resolving(report, client)
+        resolving(report, client, stub)
         admission(report, client, stub)
+        shared_names(report, client)
         if server is not None:
             drain(report, client, server, args.log)
     finally:

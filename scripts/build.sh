@@ -10,6 +10,8 @@ launcher=()
 if command -v ccache >/dev/null 2>&1; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  # Paths below the checkout hash as relative ones, so that another clone (CI's) hits the cache.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 fi
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${M3PLAN_BUILD_TYPE:-Release}" "${launcher[@]}" "$@" >/dev/null

@@ -22,8 +22,6 @@ grpc::StatusCode toGrpc(ErrorCode code) {
   return grpc::StatusCode::UNKNOWN;
 }
 
-namespace {
-
 const char* codeName(grpc::StatusCode code) {
   switch (code) {
     case grpc::StatusCode::OK: return "OK";
@@ -35,11 +33,17 @@ const char* codeName(grpc::StatusCode code) {
     case grpc::StatusCode::RESOURCE_EXHAUSTED: return "RESOURCE_EXHAUSTED";
     case grpc::StatusCode::UNAVAILABLE: return "UNAVAILABLE";
     case grpc::StatusCode::INTERNAL: return "INTERNAL";
+    case grpc::StatusCode::UNKNOWN: return "UNKNOWN";
+    case grpc::StatusCode::ALREADY_EXISTS: return "ALREADY_EXISTS";
+    case grpc::StatusCode::PERMISSION_DENIED: return "PERMISSION_DENIED";
+    case grpc::StatusCode::UNAUTHENTICATED: return "UNAUTHENTICATED";
+    case grpc::StatusCode::ABORTED: return "ABORTED";
+    case grpc::StatusCode::OUT_OF_RANGE: return "OUT_OF_RANGE";
+    case grpc::StatusCode::UNIMPLEMENTED: return "UNIMPLEMENTED";
+    case grpc::StatusCode::DATA_LOSS: return "DATA_LOSS";
     default: return "UNKNOWN";
   }
 }
-
-}  // namespace
 
 CallContext callContextOf(grpc::ServerContext* context) {
   CallContext call;

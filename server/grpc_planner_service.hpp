@@ -58,4 +58,7 @@ CallContext callContextOf(grpc::ServerContext* context);
 /// \brief grpc::StatusCode of an ErrorCode.
 grpc::StatusCode toGrpc(ErrorCode code);
 
+/// \brief gRPC's name of a status code ("OK", "INVALID_ARGUMENT", …).
+const char* codeName(grpc::StatusCode code);
+
 }  // namespace m3plan::server

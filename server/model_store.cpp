@@ -129,6 +129,26 @@ std::shared_ptr<const T> ModelStore::find(std::map<std::string, Slot<T>>& slots,
   return match->entry;
 }
 
+template <typename T>
+Loaded<T> ModelStore::existing(std::map<std::string, Slot<T>>& slots, const std::string& id, bool preloaded) {
+  std::lock_guard lock(mutex_);
+  auto it = slots.find(id);
+  if (it == slots.end()) return {};
+  it->second.lastUse = ++clock_;
+  it->second.preloaded = it->second.preloaded || preloaded;
+  return {it->second.entry, true};
+}
+
+template <typename T>
+Loaded<T> ModelStore::insert(std::map<std::string, Slot<T>>& slots, const std::string& id, std::shared_ptr<const T> entry,
+                             bool preloaded) {
+  std::lock_guard lock(mutex_);
+  if (auto it = slots.find(id); it != slots.end()) return {it->second.entry, true};  // a racing load won
+  makeRoom();
+  slots[id] = {entry, preloaded, ++clock_};
+  return {entry, false};
+}
+
 std::shared_ptr<const StoredRobot> ModelStore::findRobot(const std::string& idOrName) const {
   std::lock_guard lock(mutex_);
   return find(robots_, idOrName);
@@ -191,14 +211,7 @@ Loaded<StoredRobot> ModelStore::loadRobot(const std::string& descriptionYaml, co
                                           const std::string& source, bool preloaded, const std::string& descriptionLabel,
                                           const std::string& urdfLabel) {
   const std::string id = contentId("robot", {descriptionYaml, urdfXml});
-  {
-    std::lock_guard lock(mutex_);
-    if (auto it = robots_.find(id); it != robots_.end()) {
-      it->second.lastUse = ++clock_;
-      it->second.preloaded = it->second.preloaded || preloaded;
-      return {it->second.entry, true};
-    }
-  }
+  if (auto loaded = existing(robots_, id, preloaded); loaded.entry) return loaded;
   auto stored = std::make_shared<StoredRobot>();
   stored->id = id;
   stored->source = source;
@@ -209,11 +222,7 @@ Loaded<StoredRobot> ModelStore::loadRobot(const std::string& descriptionYaml, co
   } catch (const model::ModelError& e) {
     throw ServiceError(ErrorCode::InvalidArgument, e.what());
   }
-  std::lock_guard lock(mutex_);
-  if (auto it = robots_.find(id); it != robots_.end()) return {it->second.entry, true};  // a racing load won
-  makeRoom();
-  robots_[id] = {stored, preloaded, ++clock_};
-  return {stored, false};
+  return insert(robots_, id, std::shared_ptr<const StoredRobot>(std::move(stored)), preloaded);
 }
 
 Loaded<StoredRobot> ModelStore::loadRobotFile(const std::filesystem::path& description, bool preloaded) {
@@ -232,14 +241,7 @@ Loaded<StoredEnvironment> ModelStore::loadEnvironment(const std::string& content
                                                       const std::function<std::shared_ptr<const world::Environment>()>& build,
                                                       const std::string& source, bool preloaded) {
   const std::string id = contentId("env", {contentKey});
-  {
-    std::lock_guard lock(mutex_);
-    if (auto it = environments_.find(id); it != environments_.end()) {
-      it->second.lastUse = ++clock_;
-      it->second.preloaded = it->second.preloaded || preloaded;
-      return {it->second.entry, true};
-    }
-  }
+  if (auto loaded = existing(environments_, id, preloaded); loaded.entry) return loaded;
   auto stored = std::make_shared<StoredEnvironment>();
   stored->id = id;
   stored->name = name.empty() ? id : name;
@@ -249,11 +251,7 @@ Loaded<StoredEnvironment> ModelStore::loadEnvironment(const std::string& content
   } catch (const world::WorldError& e) {
     throw ServiceError(ErrorCode::InvalidArgument, e.what());
   }
-  std::lock_guard lock(mutex_);
-  if (auto it = environments_.find(id); it != environments_.end()) return {it->second.entry, true};
-  makeRoom();
-  environments_[id] = {stored, preloaded, ++clock_};
-  return {stored, false};
+  return insert(environments_, id, std::shared_ptr<const StoredEnvironment>(std::move(stored)), preloaded);
 }
 
 std::string ModelStore::resolveReference(const ProblemSource& source, const std::string& reference, bool robot) const {
@@ -300,14 +298,7 @@ Loaded<StoredProblem> ModelStore::loadProblem(const ProblemSource& source, bool 
   if (environment) parts.push_back(environment->id);
   std::vector<std::string_view> views(parts.begin(), parts.end());
   const std::string id = contentId("problem", views);
-  {
-    std::lock_guard lock(mutex_);
-    if (auto it = problems_.find(id); it != problems_.end()) {
-      it->second.lastUse = ++clock_;
-      it->second.preloaded = it->second.preloaded || preloaded;
-      return {it->second.entry, true};
-    }
-  }
+  if (auto loaded = existing(problems_, id, preloaded); loaded.entry) return loaded;
   world::ProblemReferences resolver;
   resolver.robot = [&robots](const std::string& ref) -> std::shared_ptr<const model::RobotModel> {
     auto it = robots.find(ref);
@@ -332,11 +323,7 @@ Loaded<StoredProblem> ModelStore::loadProblem(const ProblemSource& source, bool 
   for (std::size_t i = 0; i < refs.robots.size(); ++i) memberRobots.push_back(robots.at(refs.robots[i])->id);
   auto stored = std::make_shared<const StoredProblem>(id, problem, std::move(memberRobots),
                                                       environment ? environment->id : std::string{}, source.sourceName);
-  std::lock_guard lock(mutex_);
-  if (auto it = problems_.find(id); it != problems_.end()) return {it->second.entry, true};
-  makeRoom();
-  problems_[id] = {stored, preloaded, ++clock_};
-  return {stored, false};
+  return insert(problems_, id, std::move(stored), preloaded);
 }
 
 Loaded<StoredProblem> ModelStore::loadProblemFile(const std::filesystem::path& path, bool preloaded) {

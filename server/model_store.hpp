@@ -147,6 +147,13 @@ class ModelStore {
   std::string resolveReference(const ProblemSource& source, const std::string& reference, bool robot) const;
   template <typename T>
   std::shared_ptr<const T> find(std::map<std::string, Slot<T>>& slots, const std::string& idOrName) const;
+  /// The entry under `id` (marked used, and preloaded if asked), or an empty Loaded.
+  template <typename T>
+  Loaded<T> existing(std::map<std::string, Slot<T>>& slots, const std::string& id, bool preloaded);
+  /// Adds `entry` under `id` unless a racing load did first; makes room for it.
+  template <typename T>
+  Loaded<T> insert(std::map<std::string, Slot<T>>& slots, const std::string& id, std::shared_ptr<const T> entry,
+                   bool preloaded);
 
   StoreLimits limits_;
   mutable std::mutex mutex_;

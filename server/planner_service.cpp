@@ -73,6 +73,11 @@ class CounterSlot {
   std::atomic<int>& counter_;
 };
 
+/// Time the answer needs to reach a client before its deadline [s].
+constexpr double kAnswerMargin = 0.02;
+
+double secondsUntil(Clock::time_point t) { return std::chrono::duration<double>(t - Clock::now()).count(); }
+
 /// A number as people write it: 120, 0.05, 1e+06.
 std::string number(double v) {
   std::ostringstream out;
@@ -215,7 +220,12 @@ int PlannerService::planThreads(int requested) const {
 
 std::shared_ptr<const StoredProblem> PlannerService::problemOf(const std::string& reference) const {
   if (reference.empty()) fail(ErrorCode::InvalidArgument, "problem_id: required");
-  auto problem = store_.findProblem(reference);
+  std::shared_ptr<const StoredProblem> problem;
+  try {
+    problem = store_.findProblem(reference);
+  } catch (const ServiceError& e) {
+    fail(e.code(), std::string("problem_id: ") + e.what());
+  }
   if (!problem) fail(ErrorCode::NotFound, "problem_id: unknown problem '" + reference + "' (" + store_.knownProblems() + ")");
   return problem;
 }
@@ -346,7 +356,8 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   if (context.progress) {
     v1::PlanProgress queued;
     queued.set_phase(v1::PLAN_PHASE_QUEUED);
-    queued.set_time_limit_s(params.timeLimit);
+    queued.set_time_limit_s(context.deadline ? std::min(params.timeLimit, secondsUntil(*context.deadline) - kAnswerMargin)
+                                             : params.timeLimit);
     queued.set_request_id(request.request_id());
     context.progress(queued);
   }
@@ -395,7 +406,7 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   // The client's deadline bounds the planning time: the answer must reach it before it expires.
   const auto now = Clock::now();
   if (context.deadline) {
-    const double left = std::chrono::duration<double>(*context.deadline - now).count() - 0.02;
+    const double left = secondsUntil(*context.deadline) - kAnswerMargin;
     if (left <= 0.0) fail(ErrorCode::DeadlineExceeded, "the call's deadline leaves no time to plan");
     params.timeLimit = std::min(params.timeLimit, left);
   }
@@ -495,9 +506,15 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
   const bool standalone = request.has_standalone();
   if (standalone) {
     const auto& s = request.standalone();
-    const auto robot = store_.findRobot(s.robot_id());
+    std::shared_ptr<const StoredRobot> robot;
+    std::shared_ptr<const StoredEnvironment> env;
+    try {
+      robot = store_.findRobot(s.robot_id());
+      env = store_.findEnvironment(s.environment_id());
+    } catch (const ServiceError& e) {
+      fail(e.code(), std::string("standalone: ") + e.what());
+    }
     if (!robot) fail(ErrorCode::NotFound, "standalone.robot_id: unknown robot '" + s.robot_id() + "' (" + store_.knownRobots() + ")");
-    const auto env = store_.findEnvironment(s.environment_id());
     if (!env) {
       fail(ErrorCode::NotFound, "standalone.environment_id: unknown environment '" + s.environment_id() + "' (" +
                                     store_.knownEnvironments() + ")");
@@ -523,6 +540,7 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
     key << "standalone\n" << robot->id << '\n' << env->id << '\n' << size.transpose();
     worldKey = key.str();
   } else {
+    if (request.problem_id().empty()) fail(ErrorCode::InvalidArgument, "problem_id or standalone: required");
     const auto stored = problemOf(request.problem_id());
     worldKey = stored->id();
     base = stored->problem();
@@ -585,11 +603,13 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
       offset = redundancy::NominalFormation::relativeBase(grasp, q.current[0], q.current[1], q.current[2]);
     }
     if (offset) {
-      if (auto it = nominal.find(q.robot); it != nominal.end() && !it->second.isApprox(*offset, 1e-9)) {
+      const auto it = nominal.find(q.robot);
+      if (it == nominal.end()) {
+        nominal[q.robot] = *offset;
+      } else if (query.has_nominal_base() && !it->second.isApprox(*offset, 1e-9)) {
         fail(ErrorCode::InvalidArgument, field + ".nominal_base: robot '" + member.name +
                                              "' is asked for twice with different nominal bases");
-      }
-      nominal[q.robot] = *offset;
+      }  // a standalone robot's implicit formation is its first query's
     }
     queries.push_back(std::move(q));
   }
@@ -597,8 +617,9 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
   // (the metric's F and the tracking's re-centring both read the formation from the start).
   std::shared_ptr<const world::Problem> problem = base;
   if (!nominal.empty()) {
+    // Offsets are relative to the grasp, so the start object pose they are laid out at does not
+    // matter: a formation held while the object moves keeps its scene.
     auto copy = std::make_shared<world::Problem>(*base);
-    if (standalone) copy->startObjectPose = queries.front().objectPose;
     std::ostringstream key;
     key << std::fixed;
     key.precision(4);  // 0.1 mm and 0.1 mrad: a control loop holding a formation reuses its scene
@@ -608,7 +629,6 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
       q.head<3>() = redundancy::NominalFormation::absoluteBase(grasp, offset);
       key << '\n' << i << ' ' << offset.transpose();
     }
-    if (standalone) key << "\nat " << toMinimalPose(copy->startObjectPose).transpose();
     worldKey += key.str();
     problem = std::move(copy);
   }
@@ -672,7 +692,7 @@ v1::LoadEnvironmentResponse PlannerService::loadEnvironment(const v1::LoadEnviro
   admit();
   if (!request.has_source()) fail(ErrorCode::InvalidArgument, "source: required");
   const auto build = readEnvironmentSource(request.source(), "source", config_.limits.maxOctreeBytes);
-  const auto loaded = store_.loadEnvironment(build.contentKey, request.source().name(), build.build, "request");
+  const auto loaded = store_.loadEnvironment(build.contentKey, request.source().name(), build.build, "source");
   v1::LoadEnvironmentResponse response;
   response.set_environment_id(loaded.entry->id);
   response.set_already_loaded(loaded.alreadyLoaded);

@@ -33,7 +33,7 @@ struct ServerLimits {
   int maxThreadsPerPlan = 0;
   /// \brief Robots + environments + problems that may be loaded at once. Default 512.
   int maxLoadedModels = 512;
-  /// \brief Planning scenes (problem + metric) kept for ResolveRedundancy. Default 16.
+  /// \brief Planning scenes (problem + metric) kept for plans and resolves. Default 16.
   int sceneCacheSize = 16;
 };
 

@@ -8,28 +8,15 @@
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "m3plan/plugin_host/plugin_registry.hpp"
 #include "m3plan/v1/planner.grpc.pb.h"
+#include "grpc_planner_service.hpp"
 #include "planner_service.hpp"
 #include "service_error.hpp"
 
 namespace m3plan::cli {
 namespace {
 
-std::string codeName(grpc::StatusCode code) {
-  switch (code) {
-    case grpc::StatusCode::CANCELLED: return "CANCELLED";
-    case grpc::StatusCode::INVALID_ARGUMENT: return "INVALID_ARGUMENT";
-    case grpc::StatusCode::DEADLINE_EXCEEDED: return "DEADLINE_EXCEEDED";
-    case grpc::StatusCode::NOT_FOUND: return "NOT_FOUND";
-    case grpc::StatusCode::FAILED_PRECONDITION: return "FAILED_PRECONDITION";
-    case grpc::StatusCode::RESOURCE_EXHAUSTED: return "RESOURCE_EXHAUSTED";
-    case grpc::StatusCode::UNAVAILABLE: return "UNAVAILABLE";
-    case grpc::StatusCode::INTERNAL: return "INTERNAL";
-    default: return "UNKNOWN";
-  }
-}
-
 void check(const grpc::Status& status) {
-  if (!status.ok()) throw CallError(codeName(status.error_code()), status.error_message());
+  if (!status.ok()) throw CallError(server::codeName(status.error_code()), status.error_message());
 }
 
 class RemotePlanner final : public PlannerClient {
@@ -174,7 +161,7 @@ bool checkHealth(const std::string& address, double deadlineSeconds, std::string
   grpc::health::v1::HealthCheckResponse response;
   const grpc::Status status = stub->Check(&context, grpc::health::v1::HealthCheckRequest{}, &response);
   if (!status.ok()) {
-    state = codeName(status.error_code()) + ": " + status.error_message();
+    state = std::string(server::codeName(status.error_code())) + ": " + status.error_message();
     return false;
   }
   state = grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status());

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <regex>
 #include <sstream>
@@ -56,6 +57,17 @@ class Client {
     context.set_deadline(std::chrono::system_clock::now() +
                          std::chrono::milliseconds(static_cast<long>(deadlineSeconds * 1000)));
     return planner_->PlanObjectPath(&context, request, &response);
+  }
+
+  /// The loaded problem of that name, if any.
+  std::optional<v1::ProblemInfo> problem(const std::string& name) {
+    grpc::ClientContext context;
+    v1::ListProblemsResponse response;
+    EXPECT_TRUE(planner_->ListProblems(&context, {}, &response).ok());
+    for (const auto& p : response.problems()) {
+      if (p.name() == name) return p;
+    }
+    return std::nullopt;
   }
 
   v1::GetServerInfoResponse info() {
@@ -436,14 +448,8 @@ TEST_F(ServerTest, AStandaloneRobotResolvesInALoadedEnvironment) {
   ASSERT_TRUE(client().planner().LoadEnvironment(&c1, env, &loaded).ok());
   // The robot where problem b starts its r1, moved into the empty hall: hold its tip where it is,
   // then 5 cm further along x.
-  grpc::ClientContext c2;
-  v1::ListProblemsResponse problems;
-  ASSERT_TRUE(client().planner().ListProblems(&c2, {}, &problems).ok());
-  const v1::ProblemInfo* b = nullptr;
-  for (const auto& p : problems.problems()) {
-    if (p.name() == "b") b = &p;
-  }
-  ASSERT_NE(b, nullptr);
+  const auto b = client().problem("b");
+  ASSERT_TRUE(b);
   v1::JointPositions start = b->team(0).start();
   ASSERT_EQ(start.values_size(), 9);
   start.set_values(0, 4.0);
@@ -527,14 +533,8 @@ TEST_F(ServerTest, MalformedValuesAreInvalidArgumentsNamingTheField) {
   request.mutable_goal_object_pose()->mutable_orientation()->set_w(2.0);
   expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "goal_object_pose.orientation: not a unit quaternion");
   // A start configuration one value short.
-  grpc::ClientContext context;
-  v1::ListProblemsResponse problems;
-  ASSERT_TRUE(client().planner().ListProblems(&context, {}, &problems).ok());
-  const v1::ProblemInfo* b = nullptr;
-  for (const auto& p : problems.problems()) {
-    if (p.name() == "b") b = &p;
-  }
-  ASSERT_NE(b, nullptr);
+  const auto b = client().problem("b");
+  ASSERT_TRUE(b);
   request = planRequest("b");
   *request.mutable_start_object_pose() = b->start();
   for (const auto& m : b->team()) *request.add_start_configurations() = m.start();

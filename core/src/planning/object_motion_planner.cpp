@@ -32,6 +32,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <mutex>
 #include <thread>
 #include <unordered_map>
@@ -719,7 +720,9 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
                                                  " object paths found, the robots could follow none (last: " +
                                                  outcome.lastFailure + ")");
   }
-  return finish(PlanStatus::Timeout, "no object path found in " + std::to_string(params.timeLimit) + " s");
+  std::ostringstream limit;
+  limit << params.timeLimit;
+  return finish(PlanStatus::Timeout, "no object path found in " + limit.str() + " s");
 }
 
 }  // namespace m3plan::planning
