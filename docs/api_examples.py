@@ -17,9 +17,10 @@ By default it starts its own server, exactly as docs/api.md describes:
 waits for the port file, runs every example against it, and ends with the drain example: it
 sends the server SIGTERM while a plan runs and checks that the server exits 0 (this takes about
 10 s: the running plan is cancelled after the config's drain_grace_s of 10 s). The whole run takes
-about 20 s. With `--server HOST:PORT` it uses a server that is already running instead (it must
-have been started with configs/server.yaml and nothing loaded since, for the IDs and lists to
-match; what it loads stays loaded: the environments `low wall` and `pillar hall`, the problem
+about 30 s, of which the standalone control loop (5 × 300 resolves) takes about 10 s. With
+`--server HOST:PORT` it uses a server that is already running instead (it must have been started
+with configs/server.yaml and nothing loaded since, for the IDs and lists to match; what it loads
+stays loaded: the environment `low wall`, the two environments named `pillar hall`, the problem
 low_wall and the two problems named twin) and skips the drain example.
 The script asserts the outcome of every call (code or status) and fails if one differs.
 
@@ -39,6 +40,7 @@ import json
 import math
 import os
 import signal
+import statistics
 import subprocess
 import sys
 import threading
@@ -400,6 +402,19 @@ def planning(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plann
         assert error.code().name == "INVALID_ARGUMENT"
     assert [e.progress.phase for e in events] == [planner_pb2.PLAN_PHASE_QUEUED]
 
+    report.text("A stream with a deadline of 1 s and no `timeLimitS` (so the default 10 s): the QUEUED event "
+                "already has the limit the deadline leaves (less the 20 ms the answer needs), as the events after "
+                "it do. The first two events are shown; then the client cancels the call.")
+    request = plan_request("low_wall", framework="decoupled", threads=1, request_id="doc-stream-deadline")
+    report.request(request)
+    stream = stub.PlanObjectPathStream(request, timeout=1.0)
+    events = [next(stream), next(stream)]
+    stream.cancel()
+    report.block("Events (the first 2):", "\n".join(show(e) for e in events))
+    assert events[0].progress.phase == planner_pb2.PLAN_PHASE_QUEUED
+    assert 0.9 < events[0].progress.time_limit_s < 1.0, events[0].progress.time_limit_s
+    assert events[1].progress.time_limit_s <= events[0].progress.time_limit_s
+
     report.section("Planning outcomes in an OK response")
     report.text("Threshold 1.0 on problem a: no configuration has f_RC above 1.")
     options = {"threshold": 1.0, "time_limit_s": 10.0, "threads": 1}
@@ -547,6 +562,55 @@ PILLAR_HALL = {
 }
 
 
+LOOP_CALLS = 300  # calls per case of the standalone control loop
+
+
+def standalone_loop(report: Report, stub: planner_pb2_grpc.PlannerStub, start: list[float],
+                    tip: types_pb2.Pose) -> None:
+    """The per-call time of a standalone resolve in a loop, with and without a nominal base."""
+    report.section("ResolveRedundancy: a standalone control loop",
+                   f"The standalone request above (one query) sent {LOOP_CALLS} times in a row in each case, one "
+                   "unary call at a time; the client measures each call (gRPC over the loopback included). In "
+                   "the moving cases the target moves 1 mm further along +x at every call and `current` is the "
+                   "previous answer's configuration. `nominalBase`, where set, is (4, 5) with the base's yaw: "
+                   "where the base stands at the start.")
+    cases = [("the same request each time, `nominalBase` fixed", "fixed", False),
+             ("the same request each time, no `nominalBase`", None, False),
+             ("moving target, `nominalBase` fixed in the world", "fixed", True),
+             ("moving target, `nominalBase` moved with the target", "held", True),
+             ("moving target, no `nominalBase`", None, True)]
+    lines = ["| case | median [ms] | mean [ms] | 95th percentile [ms] | `timeS`, median [ms] |",
+             "|---|---|---|---|---|"]
+    for label, nominal, moving in cases:
+        current = list(start)
+        times: list[float] = []
+        server: list[float] = []
+        for k in range(1, LOOP_CALLS + 1):
+            target = types_pb2.Pose()
+            target.CopyFrom(tip)
+            dx = 0.001 * k if moving else 0.0
+            target.position.x += dx
+            query = resolve_query("", grasp_pose=target, current=current)
+            if nominal is not None:
+                query.nominal_base.CopyFrom(types_pb2.BasePose(
+                    x_m=start[0] + (dx if nominal == "held" else 0.0), y_m=start[1], yaw_rad=start[2]))
+            request = planner_pb2.ResolveRedundancyRequest(
+                standalone=planner_pb2.StandaloneRobot(robot_id="ur5_omni", environment_id="pillar hall"),
+                queries=[query])
+            t0 = time.perf_counter()
+            result = stub.ResolveRedundancy(request).results[0]
+            times.append(time.perf_counter() - t0)
+            if result.status != planner_pb2.RESOLVE_STATUS_OK:
+                raise AssertionError(f"{label}, call {k}: {result.message}")
+            server.append(result.time_s)
+            if moving:
+                current = list(result.configuration.values)
+        times.sort()
+        lines.append(f"| {label} | {1e3 * statistics.median(times):.2f} | {1e3 * statistics.fmean(times):.2f} | "
+                     f"{1e3 * times[int(0.95 * len(times))]:.2f} | {1e3 * statistics.median(server):.3f} |")
+    report.text("\n".join(lines))
+
+
 def resolving(report: Report, client: PlannerClient, stub: planner_pb2_grpc.PlannerStub) -> None:
     b = next(p for p in client.list_problems() if p.name == "b")
     target = types_pb2.Pose()
@@ -610,6 +674,21 @@ def resolving(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plan
     assert r.status == planner_pb2.RESOLVE_STATUS_OK and r.robot == "ur5_omni" and r.position_residual_m <= 1e-4
     assert r.metric.value > 0
 
+    report.text("Two queries for it in one call, the second one's `current` 1 cm further along x, neither with "
+                "`nominalBase`: both are answered. The robot's formation is the first query's (its base where that "
+                "query's `current` has it), and F of the second result is measured against it.")
+    two = planner_pb2.ResolveRedundancyRequest()
+    two.CopyFrom(standalone)
+    two.request_id = "doc-standalone-two"
+    two.queries.add().CopyFrom(two.queries[0])
+    two.queries[1].current.values[0] += 0.01
+    response = call(report, two, lambda: stub.ResolveRedundancy(two))
+    assert response is not None
+    assert [r.status for r in response.results] == [planner_pb2.RESOLVE_STATUS_OK] * 2
+    assert response.results[0].metric.formation == r.metric.formation  # the first query's formation, as alone
+
+    standalone_loop(report, stub, start, tip)
+
     report.section("Standalone and nominal-base errors", "Each row is a real call with one thing wrong: the "
                    "standalone rows change the standalone request above, the others a query of r1 on problem b.")
 
@@ -619,9 +698,10 @@ def resolving(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plan
         edit(request)
         return lambda: stub.ResolveRedundancy(request)
 
-    def twice(request: planner_pb2.ResolveRedundancyRequest) -> None:
+    def second_base(request: planner_pb2.ResolveRedundancyRequest) -> None:
         request.queries.add().CopyFrom(request.queries[0])
-        request.queries[1].current.values[0] += 0.01
+        q = request.queries[0].current.values
+        request.queries[1].nominal_base.CopyFrom(types_pb2.BasePose(x_m=q[0] + 0.1, y_m=q[1], yaw_rad=q[2]))
 
     def nan_base(request: planner_pb2.ResolveRedundancyRequest) -> None:
         request.queries[0].nominal_base.x_m = math.nan
@@ -639,7 +719,7 @@ def resolving(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plan
         ("`standalone.environmentId` unknown", changed(lambda r: setattr(r.standalone, "environment_id", "atlantis"))),
         ("`standalone.objectSize` with x = -1", changed(lambda r: setattr(r.standalone.object_size, "x", -1.0))),
         ("`nominalBase.xM` NaN", changed(nan_base)),
-        ("standalone: a second query, its `current` 1 cm off the first's, no `nominalBase`", changed(twice)),
+        ("standalone: a second query with `nominalBase` 0.1 m off the first one's `current` base", changed(second_base)),
         ("problem b: r1 twice, `nominalBase` 0.1 m apart", two_bases),
     ])
 
@@ -745,8 +825,8 @@ def admission(report: Report, client: PlannerClient, stub: planner_pb2_grpc.Plan
         report.error(error, "The client sees")
 
 
-def shared_names(report: Report, client: PlannerClient) -> None:
-    report.section("A name that several loaded problems share",
+def shared_names(report: Report, client: PlannerClient, stub: planner_pb2_grpc.PlannerStub) -> None:
+    report.section("A name that several loaded models share",
                    "Two problems named `twin` are loaded (the low_wall YAML renamed; the second has another "
                    "description, so another ID). Then a plan of `twin`, and one by the first's ID.")
     twin = LOW_WALL_YAML.replace("name: low_wall", "name: twin")
@@ -760,6 +840,30 @@ def shared_names(report: Report, client: PlannerClient) -> None:
     response = client.plan(ids[0], **options)
     assert response.problem_id == ids[0]
     report.block("Answer:", f"{planner_pb2.PlanStatus.Name(response.status)}: {response.message}", "text")
+
+    report.text("Then a second environment named `pillar hall` (its pillar 1 m further along −x, so another ID). "
+                "Each row is a real call that names `pillar hall`: the standalone request of the "
+                "[standalone example](#example-a-standalone-robot), and the low_wall problem YAML with "
+                "`file: pillar hall` (LoadProblem, and PlanObjectPath with it as `inlineProblem`).")
+    hall = json.loads(json.dumps(PILLAR_HALL))
+    hall["primitives"]["obstacles"][0]["cylinder"]["centerXM"] -= 1.0
+    request = planner_pb2.LoadEnvironmentRequest(source=json_format.ParseDict(hall, types_pb2.EnvironmentSource()))
+    assert not stub.LoadEnvironment(request).already_loaded
+    b = next(p for p in client.list_problems() if p.name == "b")
+    start = list(b.team[0].start.values)
+    start[0], start[1] = 4.0, 5.0
+    tip = compose(b.start, b.team[0].grasp)
+    tip.position.x += 1.05
+    tip.position.y -= 0.5
+    standalone = planner_pb2.ResolveRedundancyRequest(
+        standalone=planner_pb2.StandaloneRobot(robot_id="ur5_omni", environment_id="pillar hall"),
+        queries=[resolve_query("", grasp_pose=tip, current=start)])
+    in_hall = planner_pb2.InlineProblem(problem_yaml=LOW_WALL_YAML.replace("file: low wall", "file: pillar hall"))
+    error_table(report, [
+        ("ResolveRedundancy, `standalone.environmentId` `\"pillar hall\"`", lambda: stub.ResolveRedundancy(standalone)),
+        ("LoadProblem, `file: pillar hall`", lambda: client.load_problem(in_hall)),
+        ("PlanObjectPath, `inlineProblem` with `file: pillar hall`", lambda: client.plan(scene=in_hall)),
+    ])
 
 
 def drain(report: Report, client: PlannerClient, server: subprocess.Popen, log: Path) -> None:
@@ -838,7 +942,7 @@ def main() -> None:
         planning(report, client, stub, address)
         resolving(report, client, stub)
         admission(report, client, stub)
-        shared_names(report, client)
+        shared_names(report, client, stub)
         if server is not None:
             drain(report, client, server, args.log)
     finally:

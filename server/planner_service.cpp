@@ -346,6 +346,10 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
     pluginFailure(e, "sampler");
   }
 
+  // A deadline that leaves no time to plan is refused before anything is loaded.
+  if (context.deadline && secondsUntil(*context.deadline) - kAnswerMargin <= 0.0) {
+    fail(ErrorCode::DeadlineExceeded, "the call's deadline leaves no time to plan");
+  }
   // A loaded problem is looked up before admission (an unknown one is NOT_FOUND whatever the
   // load); an inline one is loaded inside it (rasterising its obstacles is work).
   std::shared_ptr<const StoredProblem> stored;
@@ -356,7 +360,7 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   if (context.progress) {
     v1::PlanProgress queued;
     queued.set_phase(v1::PLAN_PHASE_QUEUED);
-    queued.set_time_limit_s(context.deadline ? std::min(params.timeLimit, secondsUntil(*context.deadline) - kAnswerMargin)
+    queued.set_time_limit_s(context.deadline ? std::clamp(secondsUntil(*context.deadline) - kAnswerMargin, 0.0, params.timeLimit)
                                              : params.timeLimit);
     queued.set_request_id(request.request_id());
     context.progress(queued);

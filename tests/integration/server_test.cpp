@@ -2,6 +2,7 @@
 // over gRPC like a fleet manager would.
 
 #include <gmock/gmock.h>
+#include <grpcpp/generic/generic_stub.h>
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
@@ -11,7 +12,6 @@
 #include <fstream>
 #include <optional>
 #include <iostream>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -26,6 +26,14 @@ using ::testing::HasSubstr;
 using Clock = std::chrono::steady_clock;
 
 std::string sourcePath(const std::string& relative) { return std::string(M3PLAN_SOURCE_DIR) + "/" + relative; }
+
+/// `text` with every `from` replaced by `to`.
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+  for (auto pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size())) {
+    text.replace(pos, from.size(), to);
+  }
+  return text;
+}
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -495,6 +503,45 @@ TEST_F(ServerTest, AStandaloneRobotResolvesInALoadedEnvironment) {
               "unknown environment 'atlantis'");
 }
 
+TEST_F(ServerTest, ReflectionListsThePlannerService) {
+  // grpc.reflection.v1alpha without its .proto (Debian ships none): a ServerReflectionRequest with
+  // list_services = "" is field 7, length 0; the answer names the services in plain bytes.
+  auto channel = grpc::CreateChannel(server_->address(), grpc::InsecureChannelCredentials());
+  grpc::GenericStub stub(channel);
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
+  grpc::CompletionQueue cq;
+  auto call = stub.PrepareCall(&context, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
+  void* tag = nullptr;
+  bool ok = false;
+  const auto step = [&](int expected) {
+    EXPECT_TRUE(cq.Next(&tag, &ok));
+    EXPECT_EQ(tag, reinterpret_cast<void*>(expected));
+    return ok;
+  };
+  call->StartCall(reinterpret_cast<void*>(1));
+  ASSERT_TRUE(step(1));
+  const char request[] = {0x3a, 0x00};
+  grpc::Slice slice(request, sizeof request);
+  call->Write(grpc::ByteBuffer(&slice, 1), reinterpret_cast<void*>(2));
+  ASSERT_TRUE(step(2));
+  grpc::ByteBuffer reply;
+  call->Read(&reply, reinterpret_cast<void*>(3));
+  ASSERT_TRUE(step(3));
+  std::vector<grpc::Slice> slices;
+  ASSERT_TRUE(reply.Dump(&slices).ok());
+  std::string bytes;
+  for (const auto& s : slices) bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  EXPECT_THAT(bytes, HasSubstr("m3plan.v1.Planner"));
+  EXPECT_THAT(bytes, HasSubstr("grpc.health.v1.Health"));
+  call->WritesDone(reinterpret_cast<void*>(4));
+  step(4);
+  grpc::Status status;
+  call->Finish(&status, reinterpret_cast<void*>(5));
+  step(5);
+  EXPECT_TRUE(status.ok()) << status.error_message();
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad input: the right code, a message naming the field, and the server keeps serving.
 
@@ -513,7 +560,7 @@ TEST_F(ServerTest, UnknownNamesAreNotFoundAndListTheKnownOnes) {
   // A problem naming a robot nobody loaded.
   request = planRequest("");
   request.mutable_inline_problem()->set_problem_yaml(
-      std::regex_replace(readFile(sourcePath("configs/scenes/b.yaml")), std::regex("\\.\\./robots/ur5_omni\\.yaml"), "ghost_bot"));
+      replaceAll(readFile(sourcePath("configs/scenes/b.yaml")), "../robots/ur5_omni.yaml", "ghost_bot"));
   expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown robot 'ghost_bot' (known: ");
   v1::ResolveRedundancyRequest resolve;
   resolve.set_problem_id("b");
@@ -593,7 +640,7 @@ TEST_F(ServerTest, OversizedRequestsAreResourceExhausted) {
   ASSERT_NE(end, std::string::npos);
   std::string members = yaml.substr(team + 5, end - team - 5);
   std::string many;
-  for (int k = 0; k < 5; ++k) many += std::regex_replace(members, std::regex("name: r([0-9])"), "name: k" + std::to_string(k) + "r$1");
+  for (int k = 0; k < 5; ++k) many += replaceAll(members, "name: r", "name: k" + std::to_string(k) + "r");
   yaml = yaml.substr(0, team + 5) + many + yaml.substr(end);
   v1::LoadProblemRequest problem;
   problem.mutable_problem()->set_problem_yaml(yaml);
