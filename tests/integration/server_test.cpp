@@ -100,6 +100,18 @@ v1::PlanObjectPathRequest planRequest(const std::string& problem, double time = 
   return request;
 }
 
+/// An environment of primitives: a 10 m × 10 m × 3 m hall at 0.1 m, its obstacles to be added.
+v1::LoadEnvironmentRequest hall(const std::string& name) {
+  v1::LoadEnvironmentRequest request;
+  auto* source = request.mutable_source();
+  source->set_name(name);
+  source->mutable_workspace()->mutable_max()->set_x(10);
+  source->mutable_workspace()->mutable_max()->set_y(10);
+  source->mutable_workspace()->mutable_max()->set_z(3);
+  source->mutable_primitives()->set_resolution_m(0.1);
+  return request;
+}
+
 /// A plan that runs until its time limit: the decoupled framework on the trap keeps finding
 /// object paths the robots cannot follow.
 v1::PlanObjectPathRequest longPlan(double time) {
@@ -439,14 +451,8 @@ TEST_F(ServerTest, ANominalBaseSetsTheFormationForF) {
 }
 
 TEST_F(ServerTest, AStandaloneRobotResolvesInALoadedEnvironment) {
-  v1::LoadEnvironmentRequest env;
-  auto* source = env.mutable_source();
-  source->set_name("empty hall");
-  source->mutable_workspace()->mutable_max()->set_x(10);
-  source->mutable_workspace()->mutable_max()->set_y(10);
-  source->mutable_workspace()->mutable_max()->set_z(3);
-  source->mutable_primitives()->set_resolution_m(0.1);
-  auto* pillar = source->mutable_primitives()->add_obstacles();
+  auto env = hall("empty hall");
+  auto* pillar = env.mutable_source()->mutable_primitives()->add_obstacles();
   pillar->set_height_m(2.0);
   pillar->mutable_cylinder()->set_center_x_m(8);
   pillar->mutable_cylinder()->set_center_y_m(8);
@@ -674,14 +680,8 @@ TEST_F(ServerTest, LoadingTheSameBytesTwiceIsANoOp) {
   ASSERT_TRUE(client().planner().LoadRobotModel(&c1, robot, &first).ok());
   EXPECT_TRUE(first.already_loaded());  // preloaded from the same files
   // An environment of primitives, twice.
-  v1::LoadEnvironmentRequest env;
-  auto* source = env.mutable_source();
-  source->set_name("two boxes");
-  source->mutable_workspace()->mutable_max()->set_x(10);
-  source->mutable_workspace()->mutable_max()->set_y(10);
-  source->mutable_workspace()->mutable_max()->set_z(3);
-  source->mutable_primitives()->set_resolution_m(0.1);
-  auto* box = source->mutable_primitives()->add_obstacles();
+  auto env = hall("two boxes");
+  auto* box = env.mutable_source()->mutable_primitives()->add_obstacles();
   box->set_height_m(1.0);
   box->mutable_box()->set_center_x_m(5);
   box->mutable_box()->set_center_y_m(5);
