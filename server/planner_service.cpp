@@ -346,10 +346,15 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
     pluginFailure(e, "sampler");
   }
 
-  // A deadline that leaves no time to plan is refused before anything is loaded.
-  if (context.deadline && secondsUntil(*context.deadline) - kAnswerMargin <= 0.0) {
-    fail(ErrorCode::DeadlineExceeded, "the call's deadline leaves no time to plan");
-  }
+  // The client's deadline bounds the planning time (the answer must reach it before it
+  // expires); one that leaves no time is refused before anything is loaded.
+  const auto deadlineCapped = [&] {
+    if (!context.deadline) return params.timeLimit;
+    const double left = secondsUntil(*context.deadline) - kAnswerMargin;
+    if (left <= 0.0) fail(ErrorCode::DeadlineExceeded, "the call's deadline leaves no time to plan");
+    return std::min(params.timeLimit, left);
+  };
+  const double queuedLimit = deadlineCapped();
   // A loaded problem is looked up before admission (an unknown one is NOT_FOUND whatever the
   // load); an inline one is loaded inside it (rasterising its obstacles is work).
   std::shared_ptr<const StoredProblem> stored;
@@ -360,8 +365,7 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   if (context.progress) {
     v1::PlanProgress queued;
     queued.set_phase(v1::PLAN_PHASE_QUEUED);
-    queued.set_time_limit_s(context.deadline ? std::clamp(secondsUntil(*context.deadline) - kAnswerMargin, 0.0, params.timeLimit)
-                                             : params.timeLimit);
+    queued.set_time_limit_s(queuedLimit);
     queued.set_request_id(request.request_id());
     context.progress(queued);
   }
@@ -407,13 +411,9 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
     scene = cachedScene(stored->id(), stored->problem(), stored->collisionWorld(), metric)->scene;
   }
 
-  // The client's deadline bounds the planning time: the answer must reach it before it expires.
+  // Loading and the scene took time: cap again.
   const auto now = Clock::now();
-  if (context.deadline) {
-    const double left = secondsUntil(*context.deadline) - kAnswerMargin;
-    if (left <= 0.0) fail(ErrorCode::DeadlineExceeded, "the call's deadline leaves no time to plan");
-    params.timeLimit = std::min(params.timeLimit, left);
-  }
+  params.timeLimit = deadlineCapped();
   const planning::ObjectMotionPlanner planner(scene, sampler);
   std::atomic<bool> cancel{false};
   planning::PlanProgress progress;

@@ -100,6 +100,18 @@ v1::PlanObjectPathRequest planRequest(const std::string& problem, double time = 
   return request;
 }
 
+/// Adds a query for robot `robot` of `plan`: hold the object where it is at waypoint `waypoint`,
+/// warm-started from its configuration at waypoint `from` (none when `from` < 0).
+v1::ResolveQuery* addQuery(v1::ResolveRedundancyRequest& request, const v1::PlanObjectPathResponse& plan, int robot,
+                           int waypoint, int from) {
+  const auto& t = plan.trajectories(robot);
+  auto* q = request.add_queries();
+  q->set_robot(t.robot());
+  *q->mutable_object_pose() = plan.object_path(waypoint).pose();
+  if (from >= 0) *q->mutable_current()->mutable_values() = t.points(from).positions();
+  return q;
+}
+
 /// An environment of primitives: a 10 m × 10 m × 3 m hall at 0.1 m, its obstacles to be added.
 v1::LoadEnvironmentRequest hall(const std::string& name) {
   v1::LoadEnvironmentRequest request;
@@ -319,15 +331,11 @@ TEST_F(ServerTest, ServesConcurrentPlansAndResolves) {
   }
   for (int k = 0; k < 4; ++k) {
     threads.emplace_back([&, k] {
-      const auto& t = base.trajectories(k % 2);
       for (int call = 0; call < 500; ++call) {
         const int w = (call + 1) % (base.object_path_size() - 1) + 1;
         v1::ResolveRedundancyRequest request;
         request.set_problem_id("b");
-        auto* q = request.add_queries();
-        q->set_robot(t.robot());
-        *q->mutable_object_pose() = base.object_path(w).pose();
-        *q->mutable_current()->mutable_values() = t.points(w - 1).positions();
+        addQuery(request, base, k % 2, w, w - 1);
         grpc::ClientContext context;
         v1::ResolveRedundancyResponse response;
         const auto status = client().planner().ResolveRedundancy(&context, request, &response);
@@ -347,12 +355,7 @@ TEST_F(ServerTest, ResolvesOneRobotABatchAndAStream) {
   ASSERT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED);
   v1::ResolveRedundancyRequest request;
   request.set_problem_id("a");
-  for (const auto& t : plan.trajectories()) {
-    auto* q = request.add_queries();
-    q->set_robot(t.robot());
-    *q->mutable_object_pose() = plan.object_path(1).pose();
-    *q->mutable_current()->mutable_values() = t.points(0).positions();
-  }
+  for (int i = 0; i < plan.trajectories_size(); ++i) addQuery(request, plan, i, 1, 0);
   grpc::ClientContext context;
   v1::ResolveRedundancyResponse batch;
   ASSERT_TRUE(client().planner().ResolveRedundancy(&context, request, &batch).ok());
@@ -367,14 +370,10 @@ TEST_F(ServerTest, ResolvesOneRobotABatchAndAStream) {
   // `current` may be left out.
   grpc::ClientContext streamContext;
   auto stream = client().planner().ResolveRedundancyStream(&streamContext);
-  const auto& t = plan.trajectories(0);
   for (int w = 1; w < std::min(plan.object_path_size(), 40); ++w) {
     v1::ResolveRedundancyRequest message;
     message.set_problem_id("a");
-    auto* q = message.add_queries();
-    q->set_robot(t.robot());
-    *q->mutable_object_pose() = plan.object_path(w).pose();
-    if (w == 1) *q->mutable_current()->mutable_values() = t.points(0).positions();
+    addQuery(message, plan, 0, w, w == 1 ? 0 : -1);
     ASSERT_TRUE(stream->Write(message));
     v1::ResolveRedundancyResponse response;
     ASSERT_TRUE(stream->Read(&response));
@@ -389,14 +388,10 @@ TEST_F(ServerTest, ADynamicObstacleIsAvoidedAndCountedInB) {
   v1::PlanObjectPathResponse plan;
   ASSERT_TRUE(client().plan(planRequest("b"), plan).ok());
   ASSERT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED);
-  const auto& t = plan.trajectories(0);
-  const auto& q0 = t.points(0).positions();
+  const auto& q0 = plan.trajectories(0).points(0).positions();
   v1::ResolveRedundancyRequest request;
   request.set_problem_id("b");
-  auto* q = request.add_queries();
-  q->set_robot(t.robot());
-  *q->mutable_object_pose() = plan.object_path(0).pose();
-  *q->mutable_current()->mutable_values() = q0;
+  addQuery(request, plan, 0, 0, 0);
   request.set_max_evaluations(60);
   grpc::ClientContext c1;
   v1::ResolveRedundancyResponse free;
@@ -423,15 +418,11 @@ TEST_F(ServerTest, ANominalBaseSetsTheFormationForF) {
   v1::PlanObjectPathResponse plan;
   ASSERT_TRUE(client().plan(planRequest("b"), plan).ok());
   ASSERT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED);
-  const auto& t = plan.trajectories(0);
-  const auto& q0 = t.points(0).positions();
+  const auto& q0 = plan.trajectories(0).points(0).positions();
   v1::ResolveRedundancyRequest request;
   request.set_problem_id("b");
   request.set_max_evaluations(60);
-  auto* q = request.add_queries();
-  q->set_robot(t.robot());
-  *q->mutable_object_pose() = plan.object_path(0).pose();
-  *q->mutable_current()->mutable_values() = q0;
+  auto* q = addQuery(request, plan, 0, 0, 0);
   grpc::ClientContext c1;
   v1::ResolveRedundancyResponse atStart;
   ASSERT_TRUE(client().planner().ResolveRedundancy(&c1, request, &atStart).ok());
