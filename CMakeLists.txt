@@ -35,6 +35,11 @@ find_package(console_bridge REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
+# Robot meshes: assimp reads them, qhull (reentrant C API) makes their convex hulls, tinyxml2
+# reads SRDFs.
+find_package(assimp CONFIG REQUIRED)
+find_package(Qhull CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Pictures (render/): Cairo, found through pkg-config (Debian ships no CMake config for it).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -76,6 +81,9 @@ if(M3PLAN_BUILD_TOOLS)
   add_subdirectory(clients)
 endif()
 
+if(M3PLAN_BUILD_BENCH OR M3PLAN_BUILD_TESTS)
+  add_subdirectory(tests/support)
+endif()
 if(M3PLAN_BUILD_BENCH)
   find_package(nlohmann_json 3 REQUIRED)
   add_subdirectory(bench)

@@ -121,6 +121,23 @@ void writeBox(const Eigen::AlignedBox3d& box, v1::Box3* message) {
   message->mutable_max()->set_z(box.max().z());
 }
 
+model::RobotFiles readRobotSource(const v1::RobotModelSource& message, const std::string& field) {
+  if (message.description_yaml().empty()) invalid(field + ".description_yaml", "required");
+  if (message.urdf_xml().empty()) invalid(field + ".urdf_xml", "required");
+  model::RobotFiles files{message.description_yaml(), message.urdf_xml(), {}};
+  for (const auto& [reference, content] : message.files()) {
+    if (reference.empty()) invalid(field + ".files", "a file needs its reference (as the URDF writes it) as key");
+    files.files.emplace(reference, content);
+  }
+  return files;
+}
+
+void writeRobotSource(const model::RobotFiles& files, v1::RobotModelSource* message) {
+  message->set_description_yaml(files.descriptionYaml);
+  message->set_urdf_xml(files.urdfXml);
+  for (const auto& [reference, content] : files.files) (*message->mutable_files())[reference] = content;
+}
+
 EnvironmentBuild readEnvironmentSource(const v1::EnvironmentSource& message, const std::string& field,
                                        std::int64_t maxOctreeBytes) {
   EnvironmentBuild out;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "m3plan/math/pose.hpp"
+#include "m3plan/model/robot_resources.hpp"
 #include "m3plan/planning/plan_progress.hpp"
 #include "m3plan/planning/plan_result.hpp"
 #include "m3plan/world/pose_bounds.hpp"
@@ -42,6 +43,11 @@ struct EnvironmentBuild {
 /// \brief Checks an EnvironmentSource (octree within `maxOctreeBytes`, primitives valid).
 EnvironmentBuild readEnvironmentSource(const v1::EnvironmentSource& message, const std::string& field,
                                        std::int64_t maxOctreeBytes);
+
+/// \brief A request's robot model: description, URDF (both required) and files by reference.
+model::RobotFiles readRobotSource(const v1::RobotModelSource& message, const std::string& field);
+/// \brief The message carrying `files` (what a client uploads for a model it loaded locally).
+void writeRobotSource(const model::RobotFiles& files, v1::RobotModelSource* message);
 
 void writeMetric(const redundancy::MetricValue& value, v1::MetricValue* message);
 v1::PlanStatus toMessage(planning::PlanStatus status);

@@ -207,18 +207,26 @@ std::string ModelStore::knownProblems() const {
   return known(problems_);
 }
 
-Loaded<StoredRobot> ModelStore::loadRobot(const std::string& descriptionYaml, const std::string& urdfXml,
-                                          const std::string& source, bool preloaded, const std::string& descriptionLabel,
-                                          const std::string& urdfLabel) {
-  const std::string id = contentId("robot", {descriptionYaml, urdfXml});
+namespace {
+
+std::string robotId(const model::RobotFiles& files) {
+  std::vector<std::string_view> parts{files.descriptionYaml, files.urdfXml};
+  for (const auto& [reference, content] : files.files) parts.insert(parts.end(), {reference, content});
+  return contentId("robot", parts);
+}
+
+}  // namespace
+
+Loaded<StoredRobot> ModelStore::loadRobot(const model::RobotFiles& files, const std::string& source, bool preloaded) {
+  const std::string id = robotId(files);
   if (auto loaded = existing(robots_, id, preloaded); loaded.entry) return loaded;
   auto stored = std::make_shared<StoredRobot>();
   stored->id = id;
   stored->source = source;
   try {
-    const auto description =
-        model::parseRobotDescription(descriptionYaml, {}, descriptionLabel.empty() ? source + ".description_yaml" : descriptionLabel);
-    stored->model = model::buildRobotModel(description, urdfXml, urdfLabel.empty() ? source + ".urdf_xml" : urdfLabel);
+    const auto description = model::parseRobotDescription(files.descriptionYaml, {}, source + ".description_yaml");
+    const model::UploadedRobotResources uploaded(files.files);
+    stored->model = model::buildRobotModel(description, files.urdfXml, source + ".urdf_xml", uploaded);
   } catch (const model::ModelError& e) {
     throw ServiceError(ErrorCode::InvalidArgument, e.what());
   }
@@ -226,15 +234,17 @@ Loaded<StoredRobot> ModelStore::loadRobot(const std::string& descriptionYaml, co
 }
 
 Loaded<StoredRobot> ModelStore::loadRobotFile(const std::filesystem::path& description, bool preloaded) {
-  const std::string yaml = readFile(description);
-  model::RobotDescription parsed;
+  auto stored = std::make_shared<StoredRobot>();
+  model::RobotFiles files;
   try {
-    parsed = model::parseRobotDescription(yaml, description.parent_path(), description.string());
+    stored->model = model::loadRobotModel(description, &files);
   } catch (const model::ModelError& e) {
     throw ServiceError(ErrorCode::InvalidArgument, e.what());
   }
-  return loadRobot(yaml, readFile(parsed.urdfPath), description.string(), preloaded, description.string(),
-                   parsed.urdfPath.string());
+  stored->id = robotId(files);
+  stored->source = description.string();
+  if (auto loaded = existing(robots_, stored->id, preloaded); loaded.entry) return loaded;
+  return insert(robots_, stored->id, std::shared_ptr<const StoredRobot>(std::move(stored)), preloaded);
 }
 
 Loaded<StoredEnvironment> ModelStore::loadEnvironment(const std::string& contentKey, const std::string& name,

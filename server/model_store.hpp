@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "m3plan/model/robot_model.hpp"
+#include "m3plan/model/robot_resources.hpp"
 #include "m3plan/world/environment.hpp"
 #include "m3plan/world/problem.hpp"
 
@@ -99,13 +100,13 @@ class ModelStore {
  public:
   explicit ModelStore(StoreLimits limits);
 
-  /// \brief A robot from its description YAML and URDF text (the description's `urdf:` key is
-  /// not read: the URDF is given). Messages name the texts `<source>.description_yaml` and
-  /// `<source>.urdf_xml` (a request's field paths) unless labels are given (file names).
-  Loaded<StoredRobot> loadRobot(const std::string& descriptionYaml, const std::string& urdfXml,
-                                const std::string& source, bool preloaded = false,
-                                const std::string& descriptionLabel = {}, const std::string& urdfLabel = {});
-  /// \brief A robot from its description file (and the URDF it names), at start-up.
+  /// \brief A robot from its description YAML, URDF text and the files they name (the
+  /// description's `urdf:` key is not read: the URDF is given; nothing is read from disk).
+  /// Messages name the texts `<source>.description_yaml` and `<source>.urdf_xml` (a request's
+  /// field paths).
+  Loaded<StoredRobot> loadRobot(const model::RobotFiles& files, const std::string& source, bool preloaded = false);
+  /// \brief A robot from its description file (and the URDF, meshes and SRDF it names), at
+  /// start-up. Gets the ID the same model uploaded by a client gets.
   Loaded<StoredRobot> loadRobotFile(const std::filesystem::path& description, bool preloaded);
   /// \brief An environment: `contentKey` identifies the content completely (bytes and workspace);
   /// `build` is called only when it is new.

@@ -238,9 +238,7 @@ Loaded<StoredProblem> PlannerService::loadInline(const v1::InlineProblem& proble
   for (const auto& [ref, id] : problem.references()) source.references[ref] = id;
   for (const auto& [ref, robot] : problem.robots()) {
     const std::string where = field + ".robots[\"" + ref + "\"]";
-    if (robot.description_yaml().empty()) fail(ErrorCode::InvalidArgument, where + ".description_yaml: required");
-    if (robot.urdf_xml().empty()) fail(ErrorCode::InvalidArgument, where + ".urdf_xml: required");
-    source.references[ref] = store_.loadRobot(robot.description_yaml(), robot.urdf_xml(), where).entry->id;
+    source.references[ref] = store_.loadRobot(readRobotSource(robot, where), where).entry->id;
   }
   for (const auto& [ref, environment] : problem.environments()) {
     const std::string where = field + ".environments[\"" + ref + "\"]";
@@ -681,10 +679,7 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
 
 v1::LoadRobotModelResponse PlannerService::loadRobotModel(const v1::LoadRobotModelRequest& request) {
   admit();
-  const auto& source = request.source();
-  if (source.description_yaml().empty()) fail(ErrorCode::InvalidArgument, "source.description_yaml: required");
-  if (source.urdf_xml().empty()) fail(ErrorCode::InvalidArgument, "source.urdf_xml: required");
-  const auto loaded = store_.loadRobot(source.description_yaml(), source.urdf_xml(), "source");
+  const auto loaded = store_.loadRobot(readRobotSource(request.source(), "source"), "source");
   v1::LoadRobotModelResponse response;
   response.set_robot_id(loaded.entry->id);
   response.set_already_loaded(loaded.alreadyLoaded);

@@ -11,6 +11,7 @@ target_link_libraries(m3plan_client PUBLIC m3plan::service m3plan::core PRIVATE 
 
 add_executable(m3plan
   m3plan.cpp
-  offline_commands.cpp)
+  offline_commands.cpp
+  robot_check.cpp)
 target_link_libraries(m3plan PRIVATE m3plan::client m3plan::build_options CLI11::CLI11)
 install(TARGETS m3plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

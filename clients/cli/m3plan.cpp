@@ -15,6 +15,7 @@
 #include "m3plan/world/problem.hpp"
 #include "offline_commands.hpp"
 #include "plan_report.hpp"
+#include "robot_check.hpp"
 #include "planner_client.hpp"
 #include "scene_upload.hpp"
 
@@ -116,6 +117,12 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "load and validate a problem file; is the goal plannable?");
   check->add_option("scene", scene, "problem YAML")->required();
   check->add_option("--plugin-path", pluginDirs, "extra plugin directory (repeatable)");
+  RobotCheckOptions robotCheck;
+  auto* checkRobotCmd = app.add_subcommand("check-robot", "check a robot description: joints, reach, self-collision pairs, IK, timing");
+  checkRobotCmd->add_option("description", robotCheck.description, "robot description YAML")->required();
+  checkRobotCmd->add_option("--samples", robotCheck.samples, "random configurations (default 1000)")->check(CLI::PositiveNumber);
+  checkRobotCmd->add_option("--seed", robotCheck.seed, "seed of the random configurations");
+  checkRobotCmd->add_option("--srdf-out", robotCheck.srdfOut, "write the pairs never to check as an SRDF");
   auto* render = app.add_subcommand("render", "write a problem's top view (PNG, or SVG for .svg)");
   render->add_option("scene", scene, "problem YAML")->required();
   render->add_option("out", out, "PNG file")->required();
@@ -166,7 +173,7 @@ int main(int argc, char** argv) {
   auto* info = app.add_subcommand("info", "the server's version, limits and load");
   auto* health = app.add_subcommand("health", "grpc.health.v1 check: exit 0 when serving");
   std::string file, name;
-  auto* loadRobot = app.add_subcommand("load-robot", "upload a robot description and its URDF");
+  auto* loadRobot = app.add_subcommand("load-robot", "upload a robot description, its URDF and its meshes and SRDF");
   loadRobot->add_option("description", file, "robot description YAML")->required();
   auto* loadEnv = app.add_subcommand("load-env", "upload an OctoMap .bt/.ot file");
   loadEnv->add_option("octree", file, "octree file")->required();
@@ -188,6 +195,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*check) return checkScene(scene, pluginDirs);
+    if (*checkRobotCmd) return checkRobot(robotCheck);
     if (*render) return renderScene(scene, out);
     if (*solve) return solveStart(scene);
     if (*plugins) return listPlugins(pluginDirs);
@@ -250,12 +258,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*loadRobot) {
-      v1::LoadRobotModelRequest request;
-      request.mutable_source()->set_description_yaml(readFile(file));
-      const auto description = model::parseRobotDescription(request.source().description_yaml(),
-                                                             std::filesystem::path(file).parent_path(), file);
-      request.mutable_source()->set_urdf_xml(readFile(description.urdfPath));
-      const auto r = client->loadRobot(request);
+      const auto r = client->loadRobot(robotUpload(file));
       std::cout << r.robot_id() << (r.already_loaded() ? " (already loaded)" : " (loaded)") << '\n';
       return 0;
     }

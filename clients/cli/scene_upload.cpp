@@ -6,7 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "m3plan/model/robot_description.hpp"
+#include "m3plan/model/robot_model.hpp"
+#include "message_conversion.hpp"
 
 namespace m3plan::cli {
 
@@ -16,6 +17,14 @@ std::string readFile(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+v1::LoadRobotModelRequest robotUpload(const std::filesystem::path& description) {
+  model::RobotFiles files;
+  model::loadRobotModel(description, &files);
+  v1::LoadRobotModelRequest request;
+  server::writeRobotSource(files, request.mutable_source());
+  return request;
 }
 
 v1::InlineProblem uploadScene(PlannerClient& client, const std::filesystem::path& scene) {
@@ -33,13 +42,7 @@ v1::InlineProblem uploadScene(PlannerClient& client, const std::filesystem::path
       if (!member.IsMap() || !member["robot"]) continue;  // the server names the fault
       const auto ref = member["robot"].as<std::string>();
       if (!robots.insert(ref).second) continue;
-      const auto file = resolve(ref);
-      v1::LoadRobotModelRequest request;
-      request.mutable_source()->set_description_yaml(readFile(file));
-      const auto description = model::parseRobotDescription(request.source().description_yaml(), file.parent_path(),
-                                                             file.string());
-      request.mutable_source()->set_urdf_xml(readFile(description.urdfPath));
-      (*problem.mutable_references())[ref] = client.loadRobot(request).robot_id();
+      (*problem.mutable_references())[ref] = client.loadRobot(robotUpload(resolve(ref))).robot_id();
     }
   }
   if (root.IsMap() && root["environment"] && root["environment"].IsMap() && root["environment"]["file"]) {

@@ -13,6 +13,11 @@ namespace m3plan::cli {
 /// \brief Loads what `scene` refers to into `client` and returns the problem to send.
 v1::InlineProblem uploadScene(PlannerClient& client, const std::filesystem::path& scene);
 
+/// \brief The request loading a robot description file: the description, its URDF and every
+/// mesh and SRDF they name (read as loading the model here reads them, which also checks it).
+/// Throws model::ModelError when the model does not load.
+v1::LoadRobotModelRequest robotUpload(const std::filesystem::path& description);
+
 /// \brief A file's content; throws std::runtime_error naming it when it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 

@@ -13,7 +13,9 @@ endfunction()
 m3plan_unit_test(m3plan_model_tests
   model/robot_model_loader_test.cpp
   model/robot_description_test.cpp
+  model/robot_mesh_test.cpp
 )
+target_link_libraries(m3plan_model_tests PRIVATE m3plan_test_meshes)
 m3plan_unit_test(m3plan_kinematics_tests
   kinematics/pose_test.cpp
   kinematics/forward_kinematics_test.cpp
@@ -33,8 +35,8 @@ m3plan_unit_test(m3plan_world_tests
 )
 target_link_libraries(m3plan_world_tests PRIVATE octomap)
 
-m3plan_unit_test(m3plan_collision_tests collision/collision_test.cpp)
-target_link_libraries(m3plan_collision_tests PRIVATE fcl octomap)
+m3plan_unit_test(m3plan_collision_tests collision/collision_test.cpp collision/mesh_collision_test.cpp)
+target_link_libraries(m3plan_collision_tests PRIVATE fcl octomap m3plan_test_meshes)
 
 m3plan_unit_test(m3plan_redundancy_tests
   redundancy/metric_test.cpp

@@ -4,23 +4,78 @@
 
 namespace m3plan::collision {
 
-std::shared_ptr<fcl::CollisionGeometry<double>> makeFclShape(const model::CollisionShape& shape, double& radius) {
-  switch (shape.type) {
-    case model::CollisionShape::Type::Box:
-      radius = 0.5 * shape.size.norm();
-      return std::make_shared<fcl::Box<double>>(shape.size.x(), shape.size.y(), shape.size.z());
-    case model::CollisionShape::Type::Cylinder:
-      radius = std::hypot(shape.size.x(), 0.5 * shape.size.y());
-      return std::make_shared<fcl::Cylinder<double>>(shape.size.x(), shape.size.y());
-    case model::CollisionShape::Type::Sphere:
-      radius = shape.size.x();
-      return std::make_shared<fcl::Sphere<double>>(shape.size.x());
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometry<double>> meshGeometry(const model::CollisionMesh& mesh) {
+  if (mesh.collision == model::MeshCollision::ConvexHull) {
+    auto vertices = std::make_shared<std::vector<fcl::Vector3<double>>>(mesh.vertices.begin(), mesh.vertices.end());
+    auto faces = std::make_shared<std::vector<int>>();
+    faces->reserve(4 * mesh.triangles.size());
+    for (const auto& t : mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    return std::make_shared<fcl::Convex<double>>(vertices, static_cast<int>(mesh.triangles.size()), faces);
   }
-  radius = 0.0;
-  return nullptr;
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSS<double>>>();
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+  }
+  const std::vector<fcl::Vector3<double>> vertices(mesh.vertices.begin(), mesh.vertices.end());
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  bvh->addSubModel(vertices, triangles);
+  bvh->endModel();
+  return bvh;
 }
 
-void coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius) {
+/// Axis-aligned half extents of a primitive whose orientation in some frame is `rotation`.
+Eigen::Vector3d primitiveHalfExtents(const model::CollisionShape& shape, const Eigen::Matrix3d& rotation) {
+  using Type = model::CollisionShape::Type;
+  if (shape.type == Type::Sphere) return Eigen::Vector3d::Constant(shape.size.x());
+  if (shape.type == Type::Box) return rotation.cwiseAbs() * (0.5 * shape.size);
+  const Eigen::Vector3d axis = rotation.col(2);  // cylinder: radius, length along its z
+  const double r = shape.size.x(), half = 0.5 * shape.size.y();
+  return (axis.cwiseAbs() * half).array() + r * (1.0 - axis.array().square()).max(0.0).sqrt();
+}
+
+}  // namespace
+
+FclShape makeFclShape(const model::CollisionShape& shape) {
+  FclShape out;
+  switch (shape.type) {
+    case model::CollisionShape::Type::Box:
+      out.radius = 0.5 * shape.size.norm();
+      out.geometry = std::make_shared<fcl::Box<double>>(shape.size.x(), shape.size.y(), shape.size.z());
+      break;
+    case model::CollisionShape::Type::Cylinder:
+      out.radius = std::hypot(shape.size.x(), 0.5 * shape.size.y());
+      out.geometry = std::make_shared<fcl::Cylinder<double>>(shape.size.x(), shape.size.y());
+      break;
+    case model::CollisionShape::Type::Sphere:
+      out.radius = shape.size.x();
+      out.geometry = std::make_shared<fcl::Sphere<double>>(shape.size.x());
+      break;
+    case model::CollisionShape::Type::Mesh: {
+      // Centred on the mesh's bounding box: a mesh's frame is often far from its geometry.
+      out.center = shapeBounds(shape, Pose::Identity()).center();
+      for (const auto& v : shape.mesh->vertices) out.radius = std::max(out.radius, (v - out.center).norm());
+      out.geometry = meshGeometry(*shape.mesh);
+      break;
+    }
+  }
+  return out;
+}
+
+Eigen::AlignedBox3d shapeBounds(const model::CollisionShape& shape, const Pose& pose) {
+  if (shape.type == model::CollisionShape::Type::Mesh) {
+    Eigen::AlignedBox3d box;
+    for (const auto& v : shape.mesh->vertices) box.extend(pose * v);
+    return box;
+  }
+  const Eigen::Vector3d half = primitiveHalfExtents(shape, pose.linear());
+  return {pose.translation() - half, pose.translation() + half};
+}
+
+Eigen::Vector3d coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius) {
   const Eigen::Vector3i cells = (extents / cell).array().ceil().max(1.0).cast<int>();
   const Eigen::Vector3d size = extents.cwiseQuotient(cells.cast<double>());
   radius = 0.5 * size.norm();
@@ -32,6 +87,7 @@ void coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Ve
       }
     }
   }
+  return size;
 }
 
 bool fclIntersect(const fcl::CollisionGeometry<double>& a, const Pose& pose, const fcl::CollisionGeometry<double>& b,

@@ -2,11 +2,15 @@
 // FCL types behind the collision layer's opaque holders. Only collision/ sources include this:
 // FCL's headers are heavy and nothing outside this module needs them.
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
+
+#include <Eigen/Geometry>
 
 #include <memory>
 #include <vector>
@@ -39,8 +43,9 @@ struct ShapeGeometry {
 };
 
 /// Centres (in the box frame, the box centred at the origin) and the common radius of spheres
-/// covering a box of `extents`, cut into cells of at most `cell` per side.
-void coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius);
+/// covering a box of `extents`, cut into cells of at most `cell` per side. Returns the size of a
+/// cell.
+Eigen::Vector3d coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius);
 
 /// FCL geometry of one robot and the pair lists derived from its model.
 struct RobotCollisionGeometry {
@@ -57,8 +62,17 @@ struct RobotCollisionGeometry {
   Eigen::Vector2d footprintHalfExtents = Eigen::Vector2d::Zero();  // of the rectangle tested
 };
 
-/// An FCL primitive for a model shape, with its bounding radius about the shape origin.
-std::shared_ptr<fcl::CollisionGeometry<double>> makeFclShape(const model::CollisionShape& shape, double& radius);
+/// The FCL geometry of a model shape (a primitive, a mesh's convex hull or its triangles' BVH)
+/// and a sphere containing it (centre in the shape frame).
+struct FclShape {
+  std::shared_ptr<fcl::CollisionGeometry<double>> geometry;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+FclShape makeFclShape(const model::CollisionShape& shape);
+
+/// An axis-aligned box containing the shape when the shape frame sits at `pose`.
+Eigen::AlignedBox3d shapeBounds(const model::CollisionShape& shape, const Pose& pose);
 
 /// Exact FCL test of one geometry at `pose` against another at `otherPose`.
 bool fclIntersect(const fcl::CollisionGeometry<double>& a, const Pose& pose, const fcl::CollisionGeometry<double>& b,

@@ -51,16 +51,6 @@ constexpr double kFootprintTestMargin = 0.02;
 /// Halvings of the footprint before groundRectangleProvenFree gives up (64 pieces at most).
 constexpr int kFootprintDepth = 6;
 
-/// Axis-aligned half extents of a shape whose orientation in some frame is `rotation`.
-Eigen::Vector3d shapeHalfExtents(const model::CollisionShape& shape, const Eigen::Matrix3d& rotation) {
-  using Type = model::CollisionShape::Type;
-  if (shape.type == Type::Sphere) return Eigen::Vector3d::Constant(shape.size.x());
-  if (shape.type == Type::Box) return rotation.cwiseAbs() * (0.5 * shape.size);
-  const Eigen::Vector3d axis = rotation.col(2);  // cylinder: radius, length along its z
-  const double r = shape.size.x(), half = 0.5 * shape.size.y();
-  return (axis.cwiseAbs() * half).array() + r * (1.0 - axis.array().square()).max(0.0).sqrt();
-}
-
 /// True when the 2-D ground field proves that no ground-obstacle cell meets the rectangle of
 /// half extents (a, b) along (u, u⟂) around `centre`. A cell meeting a piece of half-diagonal δ
 /// has its centre within δ + √2·h of the centre cell of the piece, so a nearest-obstacle
@@ -100,6 +90,36 @@ bool coverProvenFree(const CollisionWorld& world, const std::vector<Eigen::Vecto
   return coverFreeSlack(world, centres, radius, frame) > 0.0;
 }
 
+/// Sphere covers of long shapes (centres in the link frame). A primitive's cover fills its own
+/// bounding box (a cylinder's: 2r x 2r x length). A mesh's fills its bounding box, less the cells
+/// that do not meet the mesh (FCL decides; every point of the mesh lies in a kept cell), so a bent
+/// or hollow part is not covered where it has no material.
+void coverShape(const model::CollisionShape& shape, const fcl::CollisionGeometry<double>& geometry, ShapeGeometry& s) {
+  using Type = model::CollisionShape::Type;
+  Eigen::Vector3d extents, centre = Eigen::Vector3d::Zero();
+  if (shape.type == Type::Mesh) {
+    const Eigen::AlignedBox3d box = shapeBounds(shape, Pose::Identity());
+    extents = box.sizes();
+    centre = box.center();
+  } else {
+    extents = shape.type == Type::Box        ? shape.size
+              : shape.type == Type::Cylinder ? Eigen::Vector3d(2 * shape.size.x(), 2 * shape.size.x(), shape.size.y())
+                                             : Eigen::Vector3d::Constant(2 * shape.size.x());
+  }
+  if (extents.maxCoeff() <= kLinkCoverCell) return;
+  const Eigen::Vector3d cell = coverBox(extents, kLinkCoverCell, s.coverCentres, s.coverRadius).array() + 1e-6;
+  for (auto& c : s.coverCentres) c += centre;
+  if (shape.type == Type::Mesh) {
+    const fcl::Box<double> box(cell.x(), cell.y(), cell.z());
+    std::erase_if(s.coverCentres, [&](const Eigen::Vector3d& c) {
+      Pose at = Pose::Identity();
+      at.translation() = c;
+      return !fclIntersect(box, at, geometry, Pose::Identity());
+    });
+  }
+  for (auto& c : s.coverCentres) c = shape.origin * c;
+}
+
 std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotModel& robot, double groundHeight) {
   auto g = std::make_unique<RobotCollisionGeometry>();
   const auto& links = robot.links();
@@ -107,18 +127,12 @@ std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotMod
     for (const auto& shape : links[l].shapes) {
       ShapeGeometry s;
       s.link = static_cast<int>(l);
-      s.geometry = makeFclShape(shape, s.radius);
+      FclShape made = makeFclShape(shape);
+      s.geometry = std::move(made.geometry);
+      s.radius = made.radius;
       s.origin = shape.origin;
-      s.center = shape.origin.translation();
-      // Cover the shape's own bounding box (a cylinder's: 2r x 2r x length) when it is long.
-      const Eigen::Vector3d extents = shape.type == model::CollisionShape::Type::Box ? shape.size
-                                      : shape.type == model::CollisionShape::Type::Cylinder
-                                          ? Eigen::Vector3d(2 * shape.size.x(), 2 * shape.size.x(), shape.size.y())
-                                          : Eigen::Vector3d::Constant(2 * shape.size.x());
-      if (extents.maxCoeff() > kLinkCoverCell) {
-        coverBox(extents, kLinkCoverCell, s.coverCentres, s.coverRadius);
-        for (auto& c : s.coverCentres) c = shape.origin * c;
-      }
+      s.center = shape.origin * made.center;
+      coverShape(shape, *s.geometry, s);
       // Shapes the ground field can vouch for: fixed to the base frame (the footprint is centred
       // on the base's (x, y) only when the base offset has no planar part), within the footprint
       // and entirely below the ground-obstacle height, so that any obstacle they could touch is
@@ -126,12 +140,10 @@ std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotMod
       const Eigen::Vector2d footprintHalf(0.5 * robot.footprintLength(), 0.5 * robot.footprintWidth());
       if (links[l].frame == 0 && robot.baseOffset().translation().head<2>().isZero(0.0) &&
           footprintHalf.minCoeff() > 0.0) {
-        const Pose inBase = links[l].offset * shape.origin;
-        const Eigen::Vector3d half = shapeHalfExtents(shape, inBase.linear());
-        const Eigen::Vector3d c = inBase.translation();
-        s.underFootprint = ((c.head<2>().cwiseAbs() + half.head<2>()).array() <=
-                            footprintHalf.array() + kFootprintShapeMargin).all() &&
-                           robot.baseOffset().translation().z() + c.z() + half.z() < groundHeight;
+        const Eigen::AlignedBox3d box = shapeBounds(shape, links[l].offset * shape.origin);
+        const Eigen::Array2d limit = footprintHalf.array() + kFootprintShapeMargin;
+        s.underFootprint = (box.min().head<2>().array() >= -limit).all() && (box.max().head<2>().array() <= limit).all() &&
+                           robot.baseOffset().translation().z() + box.max().z() < groundHeight;
         if (s.underFootprint && g->footprintLink < 0) {
           g->footprintLink = static_cast<int>(l);
           g->footprintLinkToBase = links[l].offset.inverse();
@@ -269,6 +281,20 @@ std::optional<Contact> SceneCollisionChecker::selfContact(int robot, const std::
     if (shapesIntersect(sa, linkPoses, sb, linkPoses)) return Contact{sa.link, sb.link};
   }
   return std::nullopt;
+}
+
+std::vector<std::pair<int, int>> SceneCollisionChecker::intersectingLinkPairs(int robot,
+                                                                              const std::vector<Pose>& linkPoses) const {
+  const auto& shapes = robots_[static_cast<std::size_t>(robot)]->shapes;
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t a = 0; a < shapes.size(); ++a) {
+    for (std::size_t b = a + 1; b < shapes.size(); ++b) {
+      const int la = shapes[a].link, lb = shapes[b].link;
+      if (la == lb || pairs.count({std::min(la, lb), std::max(la, lb)})) continue;
+      if (shapesIntersect(shapes[a], linkPoses, shapes[b], linkPoses)) pairs.emplace(std::min(la, lb), std::max(la, lb));
+    }
+  }
+  return {pairs.begin(), pairs.end()};
 }
 
 std::optional<Contact> SceneCollisionChecker::robotRobotContact(int robotI, const std::vector<Pose>& posesI, int robotJ,

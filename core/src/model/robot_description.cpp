@@ -15,9 +15,11 @@ RobotDescription parseRobotDescription(const std::string& yamlText, const std::f
 
   RobotDescription d;
   d.sourcePath = sourceName;
+  d.baseDirectory = baseDirectory;
   try {
     reader.rejectUnknownKeys(root, "the description",
-                             {"name", "urdf", "base", "arm", "grasp_links", "allowed_collisions"});
+                             {"name", "urdf", "base", "arm", "grasp_links", "allowed_collisions", "srdf", "packages",
+                              "triangle_mesh_links"});
     d.name = reader.requireString(root, "name", "");
     const std::filesystem::path urdf = reader.requireString(root, "urdf", "");
     d.urdfPath = urdf.is_absolute() ? urdf : baseDirectory / urdf;
@@ -65,6 +67,19 @@ RobotDescription parseRobotDescription(const std::string& yamlText, const std::f
         if (pair.size() != 2) reader.fail("'" + what + "' must name exactly two links");
         d.allowedCollisions.emplace_back(pair[0], pair[1]);
       }
+    }
+    if (root["srdf"]) d.srdf = reader.requireString(root, "srdf", "");
+    if (const YAML::Node packages = root["packages"]) {
+      if (!packages.IsMap()) reader.fail("'packages' must be a mapping {NAME: directory}");
+      for (const auto& entry : packages) {
+        const std::string name = reader.asString(entry.first, "a key of 'packages'");
+        const std::filesystem::path dir = reader.asString(entry.second, "packages." + name);
+        if (name.empty() || dir.empty()) reader.fail("'packages' needs non-empty names and directories");
+        d.packages[name] = dir.is_absolute() ? dir : baseDirectory / dir;
+      }
+    }
+    if (const YAML::Node links = root["triangle_mesh_links"]) {
+      d.triangleMeshLinks = reader.strings(links, "triangle_mesh_links");
     }
   } catch (const YAML::Exception& e) {
     reader.fail("malformed value at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);

@@ -13,10 +13,14 @@
 #include <mutex>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include "../io/text_file.hpp"
 #include "m3plan/model/model_error.hpp"
 #include "m3plan/model/robot_model.hpp"
+#include "m3plan/model/robot_resources.hpp"
+#include "m3plan/model/srdf.hpp"
+#include "mesh_import.hpp"
 
 namespace m3plan::model {
 namespace {
@@ -54,8 +58,9 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& text, const std::stri
 
 class Builder {
  public:
-  Builder(const RobotDescription& d, const urdf::ModelInterface& urdf, std::string source)
-      : d_(d), urdf_(urdf), source_(std::move(source)) {}
+  Builder(const RobotDescription& d, const urdf::ModelInterface& urdf, std::string source,
+          const RobotResources& resources)
+      : d_(d), urdf_(urdf), source_(std::move(source)), resources_(resources) {}
 
   RobotModel::Parts build() {
     parts_.name = d_.name;
@@ -71,6 +76,7 @@ class Builder {
     checkNothingOutsideRobot();
     finishArm();
     resolveLinkLists();
+    applySrdf();
     return std::move(parts_);
   }
 
@@ -307,7 +313,7 @@ class Builder {
     return a;
   }
 
-  std::vector<CollisionShape> shapesOf(const urdf::Link& l) const {
+  std::vector<CollisionShape> shapesOf(const urdf::Link& l) {
     std::vector<CollisionShape> shapes;
     for (const auto& c : l.collision_array) {
       if (!c || !c->geometry) continue;
@@ -344,12 +350,87 @@ class Builder {
           s.size = Eigen::Vector3d(sph.radius, 0.0, 0.0);
           break;
         }
-        case urdf::Geometry::MESH:
-          fail("link '" + l.name + "' has mesh collision geometry; use box, cylinder or sphere primitives");
+        case urdf::Geometry::MESH: {
+          const auto& mesh = static_cast<const urdf::Mesh&>(g);
+          s.type = CollisionShape::Type::Mesh;
+          s.mesh = meshOf(l.name, mesh);
+          break;
+        }
       }
       shapes.push_back(s);
     }
     return shapes;
+  }
+
+  /// Meshes are loaded (and their hulls built) once per file, scale and representation.
+  std::shared_ptr<const CollisionMesh> meshOf(const std::string& linkName, const urdf::Mesh& m) {
+    const std::string uri = m.filename;
+    const std::string where = "link '" + linkName + "' mesh '" + uri + "': ";
+    if (uri.empty()) fail("link '" + linkName + "' has a mesh without a filename");
+    const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+    if (!scale.allFinite() || (scale.array() == 0.0).any()) {
+      fail(where + "scale must be finite and non-zero in every axis");
+    }
+    const bool triangles = std::find(d_.triangleMeshLinks.begin(), d_.triangleMeshLinks.end(), linkName) !=
+                           d_.triangleMeshLinks.end();
+    std::ostringstream key;
+    key.precision(17);
+    key << uri << '|' << scale.x() << ',' << scale.y() << ',' << scale.z() << '|' << triangles;
+    if (const auto it = meshes_.find(key.str()); it != meshes_.end()) return it->second;
+    try {
+      CollisionMesh mesh = importMesh(resources_.read(uri), uri, scale);
+      auto shared = std::make_shared<const CollisionMesh>(triangles ? std::move(mesh) : convexHullOf(mesh));
+      meshes_.emplace(key.str(), shared);
+      return shared;
+    } catch (const ModelError& e) {
+      fail(where + e.what());
+    }
+  }
+
+  /// Pairs the SRDF disables (MoveIt's semantics: disable_collisions and
+  /// disable_default_collisions, then enable_collisions takes pairs back). Links of the URDF
+  /// outside the robot's body carry no geometry and are skipped; unknown links are errors.
+  void applySrdf() {
+    for (const auto& name : d_.triangleMeshLinks) linkIndexOrFail(name, "triangle_mesh_links");
+    if (!d_.srdf) return;
+    std::string text;
+    try {
+      text = resources_.read(*d_.srdf);
+    } catch (const ModelError& e) {
+      throw ModelError(d_.sourcePath.string() + ": srdf: " + e.what());
+    }
+    const SrdfCollisionRules rules = parseSrdf(text, *d_.srdf);
+    const auto index = [&](const std::string& name) {
+      const int i = indexOfLink(name);
+      if (i < 0 && !urdf_.getLink(name)) {
+        throw ModelError(*d_.srdf + ": link '" + name + "' is not a link of the URDF " + source_);
+      }
+      return i;
+    };
+    std::set<std::pair<int, int>> allowed(parts_.allowedCollisions.begin(), parts_.allowedCollisions.end());
+    std::set<std::pair<int, int>> enabled;
+    for (const auto& [a, b] : rules.enabled) {
+      const int i = index(a), j = index(b);
+      if (i >= 0 && j >= 0) enabled.emplace(std::min(i, j), std::max(i, j));
+    }
+    const auto allow = [&](int i, int j) {
+      if (i < 0 || j < 0 || i == j) return;
+      const std::pair<int, int> pair(std::min(i, j), std::max(i, j));
+      if (!enabled.count(pair)) allowed.insert(pair);
+    };
+    for (const auto& pair : rules.disabled) allow(index(pair.link1), index(pair.link2));
+    for (const auto& name : rules.disabledDefaultLinks) {
+      const int i = index(name);
+      for (int j = 0; j < static_cast<int>(parts_.links.size()); ++j) allow(i, j);
+    }
+    parts_.allowedCollisions.assign(allowed.begin(), allowed.end());
+  }
+
+  int indexOfLink(const std::string& name) const {
+    for (std::size_t i = 0; i < parts_.links.size(); ++i) {
+      if (parts_.links[i].name == name) return static_cast<int>(i);
+    }
+    return -1;
   }
 
   void checkNothingOutsideRobot() const {
@@ -395,10 +476,9 @@ class Builder {
   }
 
   int linkIndexOrFail(const std::string& name, const std::string& what) const {
-    for (std::size_t i = 0; i < parts_.links.size(); ++i) {
-      if (parts_.links[i].name == name) return static_cast<int>(i);
-    }
-    fail(what + " names link '" + name + "', which is not part of the robot (links: " + linkList() + ")");
+    const int i = indexOfLink(name);
+    if (i < 0) fail(what + " names link '" + name + "', which is not part of the robot (links: " + linkList() + ")");
+    return i;
   }
 
   void resolveLinkLists() {
@@ -413,6 +493,8 @@ class Builder {
   const RobotDescription& d_;
   const urdf::ModelInterface& urdf_;
   std::string source_;
+  const RobotResources& resources_;
+  std::map<std::string, std::shared_ptr<const CollisionMesh>> meshes_;
   RobotModel::Parts parts_;
   std::set<std::string> baseJoints_;
   std::map<std::string, int> chainIndex_;
@@ -422,19 +504,25 @@ class Builder {
 }  // namespace
 
 std::shared_ptr<const RobotModel> buildRobotModel(const RobotDescription& description, const std::string& urdfText,
-                                                  const std::string& urdfSourceName) {
+                                                  const std::string& urdfSourceName, const RobotResources& resources) {
   const auto urdf = parseUrdf(urdfText, urdfSourceName);
-  Builder builder(description, *urdf, urdfSourceName);
+  Builder builder(description, *urdf, urdfSourceName, resources);
   return std::make_shared<const RobotModel>(builder.build());
 }
 
-std::shared_ptr<const RobotModel> loadRobotModel(const std::filesystem::path& descriptionPath) {
-  const RobotDescription description = loadRobotDescription(descriptionPath);
+std::shared_ptr<const RobotModel> loadRobotModel(const std::filesystem::path& descriptionPath, RobotFiles* files) {
+  const auto yaml = io::readTextFile(descriptionPath);
+  if (!yaml) throw ModelError(descriptionPath.string() + ": cannot open robot description");
+  const RobotDescription description = parseRobotDescription(*yaml, descriptionPath.parent_path(), descriptionPath.string());
   const auto text = io::readTextFile(description.urdfPath);
   if (!text) {
     throw ModelError(descriptionPath.string() + ": cannot open URDF '" + description.urdfPath.string() + "'");
   }
-  return buildRobotModel(description, *text, description.urdfPath.string());
+  const FileRobotResources onDisk(description.baseDirectory, description.packages);
+  const RecordingRobotResources recording(onDisk);
+  auto model = buildRobotModel(description, *text, description.urdfPath.string(), recording);
+  if (files) *files = RobotFiles{*yaml, *text, recording.files()};
+  return model;
 }
 
 }  // namespace m3plan::model

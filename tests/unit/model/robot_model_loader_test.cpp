@@ -8,6 +8,7 @@
 #include "common/test_robots.hpp"
 #include "m3plan/model/model_error.hpp"
 #include "m3plan/model/robot_model.hpp"
+#include "m3plan/model/robot_resources.hpp"
 
 namespace m3plan::model {
 namespace {
@@ -116,7 +117,7 @@ RobotDescription tinyDescription() {
 
 std::string loadError(const RobotDescription& d, const std::string& urdf) {
   try {
-    buildRobotModel(d, urdf, "tiny.urdf");
+    buildRobotModel(d, urdf, "tiny.urdf", FileRobotResources(".", {}));
   } catch (const ModelError& e) {
     return e.what();
   }
@@ -124,7 +125,7 @@ std::string loadError(const RobotDescription& d, const std::string& urdf) {
 }
 
 TEST(RobotModelErrors, TinyRobotIsValid) {
-  const auto m = buildRobotModel(tinyDescription(), TinyRobot{}.urdf(), "tiny.urdf");
+  const auto m = buildRobotModel(tinyDescription(), TinyRobot{}.urdf(), "tiny.urdf", FileRobotResources(".", {}));
   EXPECT_EQ(m->armDof(), 2);
   EXPECT_NEAR(m->tipOffset().translation().z(), 0.3, 1e-12);
   EXPECT_NEAR(m->nominalReach(), 0.5, 1e-12);  // 0.2 + 0.3 from the chain
@@ -184,10 +185,11 @@ TEST(RobotModelErrors, ZeroSizeGeometry) {
               HasSubstr("link 'base_link' has a collision box size y of 0"));
 }
 
-TEST(RobotModelErrors, MeshGeometryIsRefused) {
+TEST(RobotModelErrors, AnUnresolvedMeshNamesTheLinkAndTheUri) {
   TinyRobot r;
   r.base = R"(<mesh filename="package://tiny/base.stl"/>)";
-  EXPECT_THAT(loadError(tinyDescription(), r.urdf()), HasSubstr("link 'base_link' has mesh collision geometry"));
+  EXPECT_THAT(loadError(tinyDescription(), r.urdf()),
+              HasSubstr("link 'base_link' mesh 'package://tiny/base.stl': cannot resolve 'package://tiny/base.stl': no package 'tiny'"));
 }
 
 TEST(RobotModelErrors, MalformedXml) {

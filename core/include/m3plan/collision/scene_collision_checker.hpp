@@ -51,6 +51,9 @@ class SceneCollisionChecker {
   std::optional<Contact> robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const;
   /// \brief First pair of non-adjacent, not-allowed links of robot i that intersect.
   std::optional<Contact> selfContact(int robot, const std::vector<Pose>& linkPoses) const;
+  /// \brief Every pair of distinct links (i < j) of robot i whose geometry intersects, adjacent
+  /// and allowed pairs included: what a model check counts to suggest which pairs to exclude.
+  std::vector<std::pair<int, int>> intersectingLinkPairs(int robot, const std::vector<Pose>& linkPoses) const;
   /// \brief First pair (link of i, link of j) that intersects.
   std::optional<Contact> robotRobotContact(int robotI, const std::vector<Pose>& posesI, int robotJ,
                                            const std::vector<Pose>& posesJ) const;

@@ -19,10 +19,14 @@
 ///   neutral: [0, -1.57, 1.57, -1.57, -1.57, 0]   # [rad], optional IK seed
 /// grasp_links: [tool0, wrist_3_link]
 /// allowed_collisions: [[base_link, ur5_base_link]]
+/// srdf: ur5_omni.srdf            # optional: MoveIt's disabled collision pairs
+/// packages: {ur_description: ../ur_description}   # optional: package:// roots
+/// triangle_mesh_links: [gripper] # optional: meshes checked triangle by triangle, not as hulls
 /// \endcode
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -46,6 +50,8 @@ struct RobotDescription {
   std::filesystem::path urdfPath;
   /// \brief The description file itself (for messages).
   std::filesystem::path sourcePath;
+  /// \brief Directory relative references (meshes, the SRDF, packages) are resolved against.
+  std::filesystem::path baseDirectory;
   /// \brief A URDF `planar` joint driving the base (exclusive with baseJoints).
   std::optional<std::string> planarJoint;
   /// \brief Three URDF joints driving the base (exclusive with planarJoint).
@@ -71,6 +77,13 @@ struct RobotDescription {
   /// \brief Link pairs of this robot excluded from self-collision checks (adjacent links are
   /// always excluded).
   std::vector<std::pair<std::string, std::string>> allowedCollisions;
+  /// \brief SRDF whose disabled collision pairs add to allowedCollisions (reference as written,
+  /// resolved like a mesh URI).
+  std::optional<std::string> srdf;
+  /// \brief `package://NAME/…` roots: NAME → directory (resolved against baseDirectory).
+  std::map<std::string, std::filesystem::path> packages;
+  /// \brief Links whose meshes are checked as triangle meshes instead of convex hulls.
+  std::vector<std::string> triangleMeshLinks;
 };
 
 /// \brief Reads and checks a description file (syntax, required keys, types, ranges, unknown

@@ -116,14 +116,22 @@ class RobotModel {
   std::vector<std::string> coordinateNames_;
 };
 
-/// \brief Loads a robot from its description YAML and the URDF it names. Throws ModelError with a
-/// message naming the file and the link, joint or key at fault.
-std::shared_ptr<const RobotModel> loadRobotModel(const std::filesystem::path& descriptionPath);
+class RobotResources;
+struct RobotFiles;
 
-/// \brief Builds a model from a parsed description and URDF text (used by tests and by requests
-/// that carry a URDF inline). `urdfSourceName` labels the URDF in messages.
+/// \brief Loads a robot from its description YAML, the URDF it names and the files those name
+/// (meshes, the SRDF; see FileRobotResources). Throws ModelError with a message naming the file
+/// and the link, joint or key at fault. `files`, when given, receives everything read (what a
+/// client uploads to the server for this model).
+std::shared_ptr<const RobotModel> loadRobotModel(const std::filesystem::path& descriptionPath,
+                                                 RobotFiles* files = nullptr);
+
+/// \brief Builds a model from a parsed description and URDF text, reading meshes and the SRDF
+/// through `resources` (UploadedRobotResources for a request's files). `urdfSourceName` labels
+/// the URDF in messages.
 std::shared_ptr<const RobotModel> buildRobotModel(const RobotDescription& description,
                                                   const std::string& urdfText,
-                                                  const std::string& urdfSourceName);
+                                                  const std::string& urdfSourceName,
+                                                  const RobotResources& resources);
 
 }  // namespace m3plan::model

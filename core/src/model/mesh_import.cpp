@@ -1,0 +1,133 @@
+#include "mesh_import.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "m3plan/model/model_error.hpp"
+
+namespace m3plan::model {
+namespace {
+
+std::string extensionOf(const std::string& reference) {
+  const auto dot = reference.find_last_of('.');
+  if (dot == std::string::npos || reference.find('/', dot) != std::string::npos) return {};
+  std::string ext = reference.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& transform, const Eigen::Vector3d& scale,
+             CollisionMesh& out) {
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;  // points and lines have no volume
+    const int first = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.vertices.emplace_back(scale.x() * static_cast<double>(p.x), scale.y() * static_cast<double>(p.y),
+                                scale.z() * static_cast<double>(p.z));
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out.triangles.push_back({first + static_cast<int>(face.mIndices[0]), first + static_cast<int>(face.mIndices[1]),
+                               first + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    const aiNode& child = *node.mChildren[c];
+    collect(scene, child, transform * child.mTransformation, scale, out);
+  }
+}
+
+}  // namespace
+
+CollisionMesh importMesh(const std::string& content, const std::string& reference, const Eigen::Vector3d& scale) {
+  const std::string ext = extensionOf(reference);
+  if (ext.empty()) throw ModelError("the mesh reference has no file extension to tell its format (.stl, .dae, .obj)");
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFileFromMemory(
+      content.data(), content.size(),
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType, ext.c_str());
+  if (!scene || !scene->mRootNode) {
+    throw ModelError(std::string("cannot read the mesh as ") + ext + ": " + importer.GetErrorString());
+  }
+  CollisionMesh mesh;
+  mesh.uri = reference;
+  mesh.collision = MeshCollision::TriangleMesh;
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh);
+  if (mesh.triangles.empty()) throw ModelError("the mesh has no triangles");
+  for (const auto& v : mesh.vertices) {
+    if (!v.allFinite()) throw ModelError("the mesh has a vertex that is not finite");
+  }
+  mesh.fileTriangles = mesh.triangles.size();
+  return mesh;
+}
+
+CollisionMesh convexHullOf(const CollisionMesh& mesh) {
+  std::vector<coordT> points;
+  points.reserve(3 * mesh.vertices.size());
+  for (const auto& v : mesh.vertices) points.insert(points.end(), {v.x(), v.y(), v.z()});
+  const int count = static_cast<int>(mesh.vertices.size());
+
+  CollisionMesh hull;
+  hull.uri = mesh.uri;
+  hull.collision = MeshCollision::ConvexHull;
+  hull.fileTriangles = mesh.fileTriangles;
+  std::string lastError;
+  // Qt: triangulated facets. QJ (second try): joggle the input so a flat mesh gets a thin hull.
+  for (const char* options : {"qhull Qt", "qhull QJ"}) {
+    char* errorText = nullptr;
+    std::size_t errorSize = 0;
+    FILE* errors = open_memstream(&errorText, &errorSize);
+    qhT context;
+    qhT* qh = &context;
+    qh_zero(qh, errors);
+    const int exitCode = qh_new_qhull(qh, 3, count, points.data(), False, const_cast<char*>(options), nullptr, errors);
+    if (exitCode == 0) {
+      std::map<int, int> index;  // input point → hull vertex
+      facetT* facet;
+      FORALLfacets {
+        std::array<int, 3> triangle{};
+        int k = 0;
+        vertexT *vertex, **vertexp;
+        FOREACHvertex_(facet->vertices) {
+          if (k == 3) break;
+          const int id = qh_pointid(qh, vertex->point);
+          const auto [it, inserted] = index.emplace(id, static_cast<int>(hull.vertices.size()));
+          if (inserted) hull.vertices.push_back(mesh.vertices[static_cast<std::size_t>(id)]);
+          triangle[static_cast<std::size_t>(k++)] = it->second;
+        }
+        if (k != 3) continue;
+        if (!facet->toporient) std::swap(triangle[1], triangle[2]);
+        hull.triangles.push_back(triangle);
+      }
+    }
+    qh_freeqhull(qh, !qh_ALL);
+    int longMemory = 0, totalMemory = 0;
+    qh_memfreeshort(qh, &longMemory, &totalMemory);
+    std::fclose(errors);
+    lastError.assign(errorText ? errorText : "", errorSize);
+    std::free(errorText);
+    if (exitCode == 0 && !hull.triangles.empty()) return hull;
+    hull.vertices.clear();
+    hull.triangles.clear();
+  }
+  const auto newline = lastError.find('\n');
+  throw ModelError("no convex hull of its " + std::to_string(count) + " vertices (qhull: " +
+                   lastError.substr(0, newline) + "); use the triangle mesh for this link (triangle_mesh_links)");
+}
+
+}  // namespace m3plan::model
