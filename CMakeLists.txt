@@ -35,9 +35,10 @@ find_package(console_bridge REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
-# Robot meshes: assimp reads them, qhull (reentrant C API) makes their convex hulls, tinyxml2
-# reads SRDFs.
+# Robot meshes: assimp reads them (tinyobjloader OBJ files: assimp's OBJ reader clears a 16 MiB
+# buffer per file), qhull (reentrant C API) makes their convex hulls, tinyxml2 reads SRDFs.
 find_package(assimp CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
 find_package(Qhull CONFIG REQUIRED)
 find_package(tinyxml2 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -4,9 +4,10 @@ add_executable(m3plan-bench
   ik_benchmark.cpp
   collision_benchmark.cpp
   plan_benchmark.cpp
+  robot_load_benchmark.cpp
   timing_statistics.cpp
 )
-target_link_libraries(m3plan-bench PRIVATE m3plan::core m3plan::build_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(m3plan-bench PRIVATE m3plan::core m3plan_test_meshes m3plan::build_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(M3PLAN_BUILD_SERVER)
   # resolve and serve: the planning service in process and over gRPC.
   target_sources(m3plan-bench PRIVATE service_benchmark.cpp)

@@ -7,6 +7,7 @@
 #include "collision_benchmark.hpp"
 #include "ik_benchmark.hpp"
 #include "plan_benchmark.hpp"
+#include "robot_load_benchmark.hpp"
 #ifdef M3PLAN_BENCH_SERVICE
 #include "service_benchmark.hpp"
 #endif
@@ -52,6 +53,13 @@ int main(int argc, char** argv) {
   collisionCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
   m3plan::bench::PlanBenchmarkOptions plan;
+  m3plan::bench::RobotLoadBenchmarkOptions load;
+  auto* loadCommand = app.add_subcommand("load-robot", "load a mesh robot: a generated one of --links links, or --robot");
+  loadCommand->add_option("--robot", load.robotPath, "robot description YAML (default: generate one)")->check(CLI::ExistingFile);
+  loadCommand->add_option("--links", load.links, "generated robot: links with a mesh (at least 11)")->check(CLI::Range(11, 200));
+  loadCommand->add_option("--segments", load.segments, "generated robot: segments of its round meshes")->check(CLI::Range(8, 256));
+  loadCommand->add_option("--repeats", load.repeats, "loads timed after the first")->check(CLI::PositiveNumber);
+
   auto* planCommand = app.add_subcommand("plan", "repeated planning runs on a scene");
   planCommand->add_option("--scene", plan.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
   planCommand->add_option("--framework", plan.framework, "schf, decoupled or centralized")
@@ -106,6 +114,8 @@ int main(int argc, char** argv) {
       report = m3plan::bench::runIkBenchmark(ik);
     } else if (*collisionCommand) {
       report = m3plan::bench::runCollisionBenchmark(collision);
+    } else if (*loadCommand) {
+      report = m3plan::bench::runRobotLoadBenchmark(load);
     } else if (*planCommand) {
       report = m3plan::bench::runPlanBenchmark(plan);
     }

@@ -15,7 +15,7 @@ packages=(
   libnlopt-dev libnlopt-cxx-dev
   # world, collision, robot models
   libfcl-dev liboctomap-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
-  libassimp-dev libqhull-dev
+  libassimp-dev libtinyobjloader-dev libqhull-dev
   # configuration, logging, command line, pictures
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev fonts-dejavu-core

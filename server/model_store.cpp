@@ -241,10 +241,11 @@ Loaded<StoredRobot> ModelStore::loadRobotFile(const std::filesystem::path& descr
   } catch (const model::ModelError& e) {
     throw ServiceError(ErrorCode::InvalidArgument, e.what());
   }
-  stored->id = robotId(files);
+  const std::string id = robotId(files);
+  stored->id = id;
   stored->source = description.string();
-  if (auto loaded = existing(robots_, stored->id, preloaded); loaded.entry) return loaded;
-  return insert(robots_, stored->id, std::shared_ptr<const StoredRobot>(std::move(stored)), preloaded);
+  if (auto loaded = existing(robots_, id, preloaded); loaded.entry) return loaded;
+  return insert(robots_, id, std::shared_ptr<const StoredRobot>(std::move(stored)), preloaded);
 }
 
 Loaded<StoredEnvironment> ModelStore::loadEnvironment(const std::string& contentKey, const std::string& name,

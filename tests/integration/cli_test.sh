@@ -42,6 +42,24 @@ expect 0 "plan --local" "$cli" plan --local --scene "$src/configs/scenes/b.yaml"
 expect 0 "the uploaded problem is listed once" "$cli" problems
 [ "$(grep -c ' b ' "$scratch/out.txt")" -eq 1 ] || { echo "FAIL: problem b listed $(grep -c ' b ' "$scratch/out.txt") times"; failures=$((failures + 1)); }
 expect 0 "offline check" "$cli" check "$src/configs/scenes/b.yaml"
+# Robot descriptions: the shipped mesh robot checks, uploads with its meshes and SRDF, and plans.
+expect 0 "check-robot on the mesh robot" "$cli" check-robot "$src/configs/robots/ur5_omni_mesh.yaml" --samples 200
+grep -q "13 mesh (convex hull)" "$scratch/out.txt" && grep -q "usable: yes" "$scratch/out.txt" ||
+  { echo "FAIL: check-robot report"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+sed "s|neutral: \[.*\]|neutral: [0.0, -1.5708, 3.14, 0.0, 0.0, 0.0]|; s|urdf: ur5_omni.urdf|urdf: $src/configs/robots/ur5_omni.urdf|" \
+  "$src/configs/robots/ur5_omni.yaml" > "$scratch/folded.yaml"
+expect 3 "check-robot: the neutral configuration collides with itself" "$cli" check-robot "$scratch/folded.yaml" --samples 50
+grep -q "self-collision at the neutral configuration (shoulder_link - forearm_link)" "$scratch/out.txt" ||
+  { echo "FAIL: check-robot names the pair"; failures=$((failures + 1)); }
+sed "s|package://ur5_omni_mesh/meshes/forearm_link_0.stl|package://ur5_omni_mesh/meshes/none.stl|" \
+  "$src/configs/robots/ur5_omni_mesh/urdf/ur5_omni_mesh.urdf" > "$scratch/broken.urdf"
+sed "s|urdf: .*|urdf: $scratch/broken.urdf|; s|{ur5_omni_mesh: ur5_omni_mesh}|{ur5_omni_mesh: $src/configs/robots/ur5_omni_mesh}|" \
+  "$src/configs/robots/ur5_omni_mesh.yaml" > "$scratch/broken.yaml"
+expect 1 "check-robot: a mesh that is not there" "$cli" check-robot "$scratch/broken.yaml"
+grep -q "link 'forearm_link' mesh 'package://ur5_omni_mesh/meshes/none.stl'" "$scratch/out.txt" ||
+  { echo "FAIL: the missing mesh is named"; failures=$((failures + 1)); }
+expect 0 "load-robot uploads the mesh robot's files" "$cli" load-robot "$src/configs/robots/ur5_omni_mesh.yaml"
+expect 0 "plan scene (c) with mesh robots, uploaded from the scene file" "$cli" plan --scene "$src/configs/scenes/c-mesh.yaml" --time 30
 kill -TERM $pid
 wait $pid
 code=$?

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <iostream>
@@ -685,6 +686,54 @@ TEST_F(ServerTest, LoadingTheSameBytesTwiceIsANoOp) {
   EXPECT_EQ(e1.environment_id(), e2.environment_id());
   EXPECT_TRUE(e2.already_loaded());
   EXPECT_GT(e1.environment().occupied_voxels(), 0);
+}
+
+/// The shipped mesh robot as a remote client uploads it: description, URDF, and every mesh and the
+/// SRDF by the reference the URDF and description write.
+v1::LoadRobotModelRequest meshRobotUpload() {
+  v1::LoadRobotModelRequest robot;
+  auto* source = robot.mutable_source();
+  source->set_description_yaml(readFile(sourcePath("configs/robots/ur5_omni_mesh.yaml")));
+  source->set_urdf_xml(readFile(sourcePath("configs/robots/ur5_omni_mesh/urdf/ur5_omni_mesh.urdf")));
+  for (const auto& entry : std::filesystem::directory_iterator(sourcePath("configs/robots/ur5_omni_mesh/meshes"))) {
+    (*source->mutable_files())["package://ur5_omni_mesh/meshes/" + entry.path().filename().string()] =
+        readFile(entry.path().string());
+  }
+  (*source->mutable_files())["package://ur5_omni_mesh/config/ur5_omni_mesh.srdf"] =
+      readFile(sourcePath("configs/robots/ur5_omni_mesh/config/ur5_omni_mesh.srdf"));
+  return robot;
+}
+
+TEST_F(ServerTest, AMeshRobotUploadedWithItsFilesLoadsAndPlans) {
+  auto robot = meshRobotUpload();
+  ASSERT_EQ(robot.source().files_size(), 14);
+  grpc::ClientContext c1;
+  v1::LoadRobotModelResponse loaded;
+  const auto status = client().planner().LoadRobotModel(&c1, robot, &loaded);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_EQ(loaded.robot().name(), "ur5_omni_mesh");
+  // Scene (b) carried by two of them: the problem's robot references name the uploaded model.
+  v1::PlanObjectPathRequest request = planRequest("");
+  auto* problem = request.mutable_inline_problem();
+  problem->set_problem_yaml(readFile(sourcePath("configs/scenes/b.yaml")));
+  (*problem->mutable_references())["../robots/ur5_omni.yaml"] = loaded.robot_id();
+  v1::PlanObjectPathResponse plan;
+  ASSERT_TRUE(client().plan(request, plan).ok());
+  EXPECT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED) << plan.message();
+  EXPECT_GT(plan.object_path_size(), 1);
+
+  // A mesh left out: refused, naming the link and the reference; the server reads no file itself.
+  robot.mutable_source()->mutable_files()->erase("package://ur5_omni_mesh/meshes/forearm_link_0.stl");
+  grpc::ClientContext c2;
+  expectError(client().planner().LoadRobotModel(&c2, robot, &loaded), grpc::StatusCode::INVALID_ARGUMENT,
+              "link 'forearm_link' mesh 'package://ur5_omni_mesh/meshes/forearm_link_0.stl': "
+              "'package://ur5_omni_mesh/meshes/forearm_link_0.stl' is not among the files uploaded");
+  // A file that is not a mesh.
+  robot = meshRobotUpload();
+  (*robot.mutable_source()->mutable_files())["package://ur5_omni_mesh/meshes/gripper_0.stl"] = "solid nothing";
+  grpc::ClientContext c3;
+  expectError(client().planner().LoadRobotModel(&c3, robot, &loaded), grpc::StatusCode::INVALID_ARGUMENT,
+              "link 'gripper' mesh 'package://ur5_omni_mesh/meshes/gripper_0.stl'");
 }
 
 TEST_F(ServerTest, APlanThatRanLogsItsRequestId) {

@@ -12,6 +12,7 @@ import queue
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
+from xml.etree import ElementTree
 
 import grpc
 import yaml
@@ -30,6 +31,8 @@ SceneLike = str | os.PathLike[str] | planner_pb2.InlineProblem
 
 # Plans and octrees can be large: no client-side message limit (the server has its own).
 _CHANNEL_OPTIONS = [("grpc.max_receive_message_length", -1), ("grpc.max_send_message_length", -1)]
+# Where a package:// reference's package is looked for after the description's `packages:`, in order.
+_PACKAGE_PATHS = ("M3PLAN_PACKAGE_PATH", "ROS_PACKAGE_PATH")
 
 
 def resolve_query(
@@ -122,7 +125,8 @@ class PlannerClient:
     # -- models ----------------------------------------------------------------------------------
 
     def load_robot(self, description: str | os.PathLike[str]) -> planner_pb2.LoadRobotModelResponse:
-        """Uploads a robot description YAML and the URDF its `urdf:` key names (relative to it)."""
+        """Uploads a robot description YAML, the URDF its `urdf:` key names (relative to it) and the
+        collision meshes and SRDF they name (see read_robot_model)."""
         source = read_robot_model(description)
         return self._planner.LoadRobotModel(planner_pb2.LoadRobotModelRequest(source=source), timeout=self.timeout)
 
@@ -138,9 +142,10 @@ class PlannerClient:
         """Uploads what a problem file refers to and returns the problem to send with a request.
 
         Every distinct `team[].robot` (a robot description, relative to the problem file) is
-        loaded with its URDF, and `environment.file` (an octree) when set; each is loaded by
-        content, so a model the server has already costs nothing. The returned InlineProblem has
-        the file's YAML and `references` from each reference as written to the loaded ID.
+        loaded with its URDF, collision meshes and SRDF (load_robot), and `environment.file` (an
+        octree) when set; each is loaded by content, so a model the server has already costs
+        nothing. The returned InlineProblem has the file's YAML and `references` from each
+        reference as written to the loaded ID.
         """
         scene = Path(path)
         problem = planner_pb2.InlineProblem(problem_yaml=scene.read_text(encoding="utf-8"))
@@ -393,15 +398,89 @@ def _assign(target: Message, value: Any, field: str) -> None:
 
 
 def read_robot_model(description: str | os.PathLike[str]) -> types_pb2.RobotModelSource:
-    """A robot description YAML and the URDF its `urdf:` key names (relative to the description)."""
+    """A robot description YAML with the URDF its `urdf:` key names and the files they name.
+
+    `files` holds the content of every collision mesh of the URDF (visual meshes are not needed)
+    and of the description's `srdf:`, keyed by the reference as written there. They are found as
+    the server finds them on disk (_find_file). Raises ValueError naming what refers to a file
+    that cannot be found and where it was looked for.
+    """
     path = Path(description)
     text = path.read_text(encoding="utf-8")
     root = yaml.safe_load(text)
     urdf = root.get("urdf") if isinstance(root, Mapping) else None
     if not urdf:
         raise ValueError(f"{path}: missing required key 'urdf'")
-    return types_pb2.RobotModelSource(
-        description_yaml=text, urdf_xml=_relative_to(path, str(urdf)).read_text(encoding="utf-8")
+    urdf_path = _relative_to(path, str(urdf))
+    urdf_xml = urdf_path.read_text(encoding="utf-8")
+    packages = root.get("packages") or {}
+    if not isinstance(packages, Mapping):
+        raise ValueError(f"{path}: 'packages' must be a mapping {{NAME: directory}}")
+    packages = {str(name): _relative_to(path, str(directory)) for name, directory in packages.items()}
+    files: dict[str, bytes] = {}
+    for reference, user in _model_files(urdf_path, urdf_xml, root.get("srdf")):
+        if reference not in files:
+            try:
+                files[reference] = _find_file(reference, path.parent, packages).read_bytes()
+            except FileNotFoundError as error:
+                raise ValueError(f"{path}: {user} '{reference}': {error}") from None
+    return types_pb2.RobotModelSource(description_yaml=text, urdf_xml=urdf_xml, files=files)
+
+
+def _model_files(urdf_path: Path, urdf_xml: str, srdf: Any) -> Iterator[tuple[str, str]]:
+    """(reference, what names it) of each file a model is built from: the URDF's collision meshes
+    and the SRDF, if any."""
+    try:
+        robot = ElementTree.fromstring(urdf_xml)
+    except ElementTree.ParseError as error:
+        raise ValueError(f"{urdf_path}: not XML: {error}") from None
+    for link in robot.iter("link"):
+        for mesh in link.iterfind("collision/geometry/mesh"):
+            yield mesh.get("filename", ""), f"link '{link.get('name')}' mesh"
+    if srdf is not None:
+        yield str(srdf), "srdf"
+
+
+def _find_file(reference: str, base: Path, packages: Mapping[str, Path]) -> Path:
+    """The file a model file reference names, by the rules of the C++ FileRobotResources:
+    package://NAME/rest is rest in package NAME (_find_package); file:///abs is absolute; file://rel
+    and plain paths are relative to `base`, the description's directory. Raises FileNotFoundError."""
+    if reference.startswith("package://"):
+        name, _, rest = reference.removeprefix("package://").partition("/")
+        if not name or not rest:
+            raise FileNotFoundError("not a package URI: package://NAME/path/to/file")
+        root = _find_package(name, packages)
+        file = root / rest
+        if not file.is_file():
+            raise FileNotFoundError(f"package '{name}' is at {root} but has no file {file}")
+        return file
+    relative = reference.removeprefix("file://")
+    if not relative:
+        raise FileNotFoundError("empty file reference")
+    file = base / relative
+    if not file.is_file():
+        raise FileNotFoundError(f"no file {file}")
+    return file
+
+
+def _find_package(name: str, packages: Mapping[str, Path]) -> Path:
+    """The root of package `name`: the description's `packages`, else the first directory D of
+    M3PLAN_PACKAGE_PATH, then ROS_PACKAGE_PATH, with D/name/package.xml (or D named `name` with
+    D/package.xml)."""
+    if name in packages:
+        return packages[name]
+    search = {var: [Path(d) for d in os.environ.get(var, "").split(":") if d] for var in _PACKAGE_PATHS}
+    for directories in search.values():
+        for directory in directories:
+            if (directory / name / "package.xml").is_file():
+                return directory / name
+            if directory.name == name and (directory / "package.xml").is_file():
+                return directory
+    known = ", ".join(f"{package} → {directory}" for package, directory in packages.items()) or "none"
+    paths = " or ".join(f"{var} ({':'.join(map(str, dirs)) or 'unset'})" for var, dirs in search.items())
+    raise FileNotFoundError(
+        f"no package '{name}' in the description's packages ({known}), {paths}; "
+        f"a directory there must hold {name}/package.xml"
     )
 
 

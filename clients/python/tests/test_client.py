@@ -219,6 +219,24 @@ class PlannerServerTest(unittest.TestCase):
         self.assertEqual(plan.status, planner_pb2.PLAN_STATUS_SOLVED, plan.message)
         self.assertTrue(plan.validation.valid)
 
+    def test_upload_a_mesh_robot(self) -> None:
+        # The server builds it from the uploaded meshes and SRDF alone (configs/robots/ur5_omni_mesh/).
+        description = self.configs / "robots" / "ur5_omni_mesh.yaml"
+        loaded = self.client.load_robot(description)
+        self.assertEqual(loaded.robot.name, "ur5_omni_mesh")
+        self.assertEqual(loaded.robot.dof, 9)
+        self.assertIn(loaded.robot_id, {r.id for r in self.client.list_robots()})
+        self.assertTrue(self.client.load_robot(description).already_loaded)
+
+    def test_load_an_uploaded_mesh_scene(self) -> None:
+        inline = self.client.upload_scene(self.configs / "scenes" / "c-mesh.yaml")
+        robots = {r.name: r.id for r in self.client.list_robots()}
+        expected = {f"../robots/{name}.yaml": robots[name] for name in ("ur5_omni_mesh", "iiwa14_omni")}
+        self.assertEqual(dict(inline.references), expected)
+        problem = self.client.load_problem(inline).problem
+        self.assertEqual(problem.name, "c-mesh")
+        self.assertEqual([m.name for m in problem.team], ["r1", "r2", "r3"])
+
     def test_unknown_problem_is_not_found(self) -> None:
         with self.assertRaises(grpc.RpcError) as caught:
             self.client.plan("no-such-problem", time_limit_s=1.0)

@@ -4,6 +4,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <tiny_obj_loader.h>
+
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
@@ -51,11 +53,52 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& transf
   }
 }
 
+/// The mesh, once it is known to have triangles and finite vertices.
+CollisionMesh checked(CollisionMesh mesh) {
+  if (mesh.triangles.empty()) throw ModelError("the mesh has no triangles");
+  for (const auto& v : mesh.vertices) {
+    if (!v.allFinite()) throw ModelError("the mesh has a vertex that is not finite");
+  }
+  mesh.fileTriangles = mesh.triangles.size();
+  return mesh;
+}
+
+/// OBJ through tinyobjloader: assimp's OBJ importer allocates and clears a 16 MiB stream buffer
+/// per file (about 45 ms each, whatever the file's size).
+CollisionMesh importObj(const std::string& content, const std::string& reference, const Eigen::Vector3d& scale) {
+  tinyobj::ObjReader reader;
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  if (!reader.ParseFromString(content, "", config)) throw ModelError("cannot read the mesh as obj: " + reader.Error());
+  CollisionMesh mesh;
+  mesh.uri = reference;
+  mesh.collision = MeshCollision::TriangleMesh;
+  const auto& v = reader.GetAttrib().vertices;
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3) mesh.vertices.emplace_back(scale.cwiseProduct(Eigen::Vector3d(v[i], v[i + 1], v[i + 2])));
+  const int count = static_cast<int>(mesh.vertices.size());
+  for (const auto& shape : reader.GetShapes()) {
+    std::size_t offset = 0;
+    for (const auto corners : shape.mesh.num_face_vertices) {
+      if (corners == 3) {
+        std::array<int, 3> t{};
+        for (std::size_t k = 0; k < 3; ++k) t[k] = shape.mesh.indices[offset + k].vertex_index;
+        if (std::any_of(t.begin(), t.end(), [&](int i) { return i < 0 || i >= count; })) {
+          throw ModelError("the mesh has a face with a vertex index out of range");
+        }
+        mesh.triangles.push_back(t);
+      }
+      offset += corners;
+    }
+  }
+  return mesh;
+}
+
 }  // namespace
 
 CollisionMesh importMesh(const std::string& content, const std::string& reference, const Eigen::Vector3d& scale) {
   const std::string ext = extensionOf(reference);
   if (ext.empty()) throw ModelError("the mesh reference has no file extension to tell its format (.stl, .dae, .obj)");
+  if (ext == "obj") return checked(importObj(content, reference, scale));
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFileFromMemory(
@@ -68,12 +111,7 @@ CollisionMesh importMesh(const std::string& content, const std::string& referenc
   mesh.uri = reference;
   mesh.collision = MeshCollision::TriangleMesh;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh);
-  if (mesh.triangles.empty()) throw ModelError("the mesh has no triangles");
-  for (const auto& v : mesh.vertices) {
-    if (!v.allFinite()) throw ModelError("the mesh has a vertex that is not finite");
-  }
-  mesh.fileTriangles = mesh.triangles.size();
-  return mesh;
+  return checked(std::move(mesh));
 }
 
 CollisionMesh convexHullOf(const CollisionMesh& mesh) {

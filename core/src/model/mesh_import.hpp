@@ -1,5 +1,5 @@
 #pragma once
-// Mesh files (STL, DAE, OBJ and whatever else assimp reads) to triangles, and triangles to the
+// Mesh files (STL, DAE and whatever else assimp reads; OBJ through tinyobjloader) to triangles, and triangles to the
 // convex hull the collision checker uses. Internal to core: the model builder calls these once per
 // distinct mesh, so no planning query ever touches assimp or qhull.
 
