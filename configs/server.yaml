@@ -1,8 +1,9 @@
 # m3plan-server's default configuration (docs/server.md). Paths are relative to this file.
 listen: 127.0.0.1:50051          # loopback only; 0.0.0.0:50051 to serve a network
 preload:                         # loaded at start-up; their IDs are content hashes
-  robots: [robots/ur5_omni.yaml, robots/iiwa14_omni.yaml]
-  problems: [scenes/a.yaml, scenes/b.yaml, scenes/c.yaml, scenes/d.yaml, scenes/e.yaml, scenes/f.yaml]
+  robots: [robots/ur5_omni.yaml, robots/iiwa14_omni.yaml, robots/ur5_omni_mesh.yaml]
+  problems: [scenes/a.yaml, scenes/b.yaml, scenes/c.yaml, scenes/d.yaml, scenes/e.yaml, scenes/f.yaml,
+             scenes/c-mesh.yaml]
 plugins:
   directories: []                # searched after the built-ins, before M3PLAN_PLUGIN_PATH
 workers:

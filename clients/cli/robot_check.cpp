@@ -209,13 +209,19 @@ int checkRobot(const RobotCheckOptions& options) {
       if (links[static_cast<std::size_t>(b)].shapes.empty()) continue;
       const std::pair<int, int> p(a, b);
       const auto count = collisionCounts.count(p) ? collisionCounts.at(p) : 0;
-      const char* reason = adjacent(a, b)                         ? "Adjacent"
-                           : neutralSet.count(p)                  ? "Default"
-                           : count >= kAlwaysShare * n            ? "Always"
-                           : count == 0                           ? "Never"
-                                                                  : nullptr;
-      if (!reason) continue;
-      never += count == 0 && !adjacent(a, b) && !neutralSet.count(p);
+      const char* reason = nullptr;
+      if (adjacent(a, b)) {
+        reason = "Adjacent";
+      } else if (neutralSet.count(p)) {
+        reason = "Default";
+      } else if (count >= kAlwaysShare * n) {
+        reason = "Always";
+      } else if (count == 0) {
+        reason = "Never";
+        ++never;
+      } else {
+        continue;
+      }
       srdf.disabled.push_back({links[static_cast<std::size_t>(a)].name, links[static_cast<std::size_t>(b)].name, reason});
     }
   }

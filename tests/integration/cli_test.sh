@@ -43,9 +43,12 @@ expect 0 "the uploaded problem is listed once" "$cli" problems
 [ "$(grep -c ' b ' "$scratch/out.txt")" -eq 1 ] || { echo "FAIL: problem b listed $(grep -c ' b ' "$scratch/out.txt") times"; failures=$((failures + 1)); }
 expect 0 "offline check" "$cli" check "$src/configs/scenes/b.yaml"
 # Robot descriptions: the shipped mesh robot checks, uploads with its meshes and SRDF, and plans.
-expect 0 "check-robot on the mesh robot" "$cli" check-robot "$src/configs/robots/ur5_omni_mesh.yaml" --samples 200
+expect 0 "check-robot on the mesh robot" "$cli" check-robot "$src/configs/robots/ur5_omni_mesh.yaml" --samples 200 \
+  --srdf-out "$scratch/written.srdf"
 grep -q "13 mesh (convex hull)" "$scratch/out.txt" && grep -q "usable: yes" "$scratch/out.txt" ||
   { echo "FAIL: check-robot report"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+grep -q '<disable_collisions link1="base_link" link2="wheel_fl" reason="Adjacent"/>' "$scratch/written.srdf" ||
+  { echo "FAIL: check-robot --srdf-out"; failures=$((failures + 1)); }
 sed "s|neutral: \[.*\]|neutral: [0.0, -1.5708, 3.14, 0.0, 0.0, 0.0]|; s|urdf: ur5_omni.urdf|urdf: $src/configs/robots/ur5_omni.urdf|" \
   "$src/configs/robots/ur5_omni.yaml" > "$scratch/folded.yaml"
 expect 3 "check-robot: the neutral configuration collides with itself" "$cli" check-robot "$scratch/folded.yaml" --samples 50

@@ -13,6 +13,7 @@
 #include "m3plan/model/model_error.hpp"
 #include "m3plan/model/robot_model.hpp"
 #include "m3plan/model/robot_resources.hpp"
+#include "m3plan/model/srdf.hpp"
 #include "mesh_files.hpp"
 #include "mesh_robot.hpp"
 
@@ -214,6 +215,17 @@ TEST(Srdf, DisabledPairsAreAllowedAndEnabledPairsTakeThemBack) {
   dir.write("noattr.srdf", "<robot>\n<disable_collisions link1=\"base_link\"/></robot>");
   EXPECT_THAT(loadError(dir, urdf, "srdf: noattr.srdf\n"), HasSubstr("line 2: <disable_collisions> needs a 'link2'"));
   EXPECT_THAT(loadError(dir, urdf, "srdf: none.srdf\n"), HasSubstr("meshy.yaml: srdf: cannot resolve 'none.srdf'"));
+}
+
+TEST(Srdf, WhatCheckRobotWritesReadsBack) {
+  SrdfCollisionRules rules;
+  rules.robotName = "meshy";
+  rules.disabled = {{"base_link", "link1", "Adjacent"}, {"base_link", "link2", "Never"}};
+  const auto read = parseSrdf(writeSrdf(rules), "written.srdf");
+  EXPECT_EQ(read.robotName, "meshy");
+  ASSERT_EQ(read.disabled.size(), 2u);
+  EXPECT_EQ(read.disabled[1].link2, "link2");
+  EXPECT_EQ(read.disabled[1].reason, "Never");
 }
 
 TEST(ShippedMeshRobot, IsWhatTheGeneratorWritesAndMatchesThePrimitiveRobot) {
