@@ -90,26 +90,16 @@ bool coverProvenFree(const CollisionWorld& world, const std::vector<Eigen::Vecto
   return coverFreeSlack(world, centres, radius, frame) > 0.0;
 }
 
-/// Sphere covers of long shapes (centres in the link frame). A primitive's cover fills its own
-/// bounding box (a cylinder's: 2r x 2r x length). A mesh's fills its bounding box, less the cells
-/// that do not meet the mesh (FCL decides; every point of the mesh lies in a kept cell), so a bent
-/// or hollow part is not covered where it has no material.
+/// Sphere covers of long shapes (centres in the link frame): cells filling the shape's own
+/// bounding box (a cylinder's: 2r x 2r x length). A mesh keeps only the cells that meet it (FCL
+/// decides; every point of the mesh lies in a kept cell), so a bent or hollow part is not
+/// covered where it has no material.
 void coverShape(const model::CollisionShape& shape, const fcl::CollisionGeometry<double>& geometry, ShapeGeometry& s) {
-  using Type = model::CollisionShape::Type;
-  Eigen::Vector3d extents, centre = Eigen::Vector3d::Zero();
-  if (shape.type == Type::Mesh) {
-    const Eigen::AlignedBox3d box = shapeBounds(shape, Pose::Identity());
-    extents = box.sizes();
-    centre = box.center();
-  } else {
-    extents = shape.type == Type::Box        ? shape.size
-              : shape.type == Type::Cylinder ? Eigen::Vector3d(2 * shape.size.x(), 2 * shape.size.x(), shape.size.y())
-                                             : Eigen::Vector3d::Constant(2 * shape.size.x());
-  }
-  if (extents.maxCoeff() <= kLinkCoverCell) return;
-  const Eigen::Vector3d cell = coverBox(extents, kLinkCoverCell, s.coverCentres, s.coverRadius).array() + 1e-6;
-  for (auto& c : s.coverCentres) c += centre;
-  if (shape.type == Type::Mesh) {
+  const Eigen::AlignedBox3d bounds = shapeBounds(shape, Pose::Identity());
+  if (bounds.sizes().maxCoeff() <= kLinkCoverCell) return;
+  const Eigen::Vector3d cell = coverBox(bounds.sizes(), kLinkCoverCell, s.coverCentres, s.coverRadius).array() + 1e-6;
+  for (auto& c : s.coverCentres) c += bounds.center();
+  if (shape.type == model::CollisionShape::Type::Mesh) {
     const fcl::Box<double> box(cell.x(), cell.y(), cell.z());
     std::erase_if(s.coverCentres, [&](const Eigen::Vector3d& c) {
       Pose at = Pose::Identity();

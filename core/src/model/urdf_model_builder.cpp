@@ -391,7 +391,6 @@ class Builder {
   /// disable_default_collisions, then enable_collisions takes pairs back). Links of the URDF
   /// outside the robot's body carry no geometry and are skipped; unknown links are errors.
   void applySrdf() {
-    for (const auto& name : d_.triangleMeshLinks) linkIndexOrFail(name, "triangle_mesh_links");
     if (!d_.srdf) return;
     std::string text;
     try {
@@ -483,6 +482,7 @@ class Builder {
 
   void resolveLinkLists() {
     for (const auto& g : d_.graspLinks) parts_.graspLinks.push_back(linkIndexOrFail(g, "grasp_links"));
+    for (const auto& name : d_.triangleMeshLinks) linkIndexOrFail(name, "triangle_mesh_links");
     for (const auto& [a, b] : d_.allowedCollisions) {
       const int i = linkIndexOrFail(a, "allowed_collisions");
       const int j = linkIndexOrFail(b, "allowed_collisions");
