@@ -61,6 +61,10 @@ configure_package_config_file(cmake/m3planConfig.cmake.in ${PROJECT_BINARY_DIR}/
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/m3plan
   PATH_VARS M3PLAN_INSTALL_PLUGINDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/m3planConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+# The shipped robots, scenes and configurations; the Docker image's config beside them
+# (docker/Dockerfile, docs/deploy.md).
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/m3plan/configs)
+install(FILES docker/server.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/m3plan/configs RENAME server-docker.yaml)
 install(EXPORT m3planTargets NAMESPACE m3plan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/m3plan)
 install(FILES ${PROJECT_BINARY_DIR}/m3planConfig.cmake ${PROJECT_BINARY_DIR}/m3planConfigVersion.cmake
               cmake/M3planPlugin.cmake

@@ -67,7 +67,7 @@ int plan(PlannerClient& client, const PlanOptions& o) {
   const bool terminal = isatty(STDERR_FILENO) != 0;
   int lastSecond = -1;
   v1::PlanPhase lastPhase = v1::PLAN_PHASE_UNSPECIFIED;
-  const auto response = client.plan(request, [&](const v1::PlanProgress& p) {
+  const auto showProgress = [&](const v1::PlanProgress& p) {
     if (terminal && !o.progressLines) {
       std::fprintf(stderr, "\r%s\033[K", progressLine(p).c_str());
     } else if (o.progressLines && (static_cast<int>(p.elapsed_s()) != lastSecond || p.phase() != lastPhase)) {
@@ -76,7 +76,18 @@ int plan(PlannerClient& client, const PlanOptions& o) {
       lastPhase = p.phase();
       std::fprintf(stderr, "%s\n", progressLine(p).c_str());
     }
-  });
+  };
+  v1::PlanObjectPathResponse response;
+  try {
+    response = client.plan(request, showProgress);
+  } catch (const CallError& e) {
+    // Behind a load balancer the uploads may have gone to another replica: send the models with
+    // the plan itself, once.
+    if (o.scene.empty() || !lacksUploadedModel(e, request.inline_problem())) throw;
+    std::cerr << "m3plan: " << e.what() << "\nm3plan: sending the scene's models with the plan\n";
+    *request.mutable_inline_problem() = selfContainedScene(o.scene);
+    response = client.plan(request, showProgress);
+  }
   if (terminal && !o.progressLines) std::fprintf(stderr, "\r\033[K");
   std::cout << (o.scene.empty() ? "problem " + o.problem : "scene " + o.scene) << " (" << response.problem_id() << ")\n";
   printPlanSummary(response, std::cout);

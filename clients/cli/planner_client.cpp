@@ -19,12 +19,34 @@ void check(const grpc::Status& status) {
   if (!status.ok()) throw CallError(server::codeName(status.error_code()), status.error_message());
 }
 
+}  // namespace
+
+const std::string& channelServiceConfig() {
+  static const std::string config = R"({
+  "loadBalancingConfig": [{"round_robin": {}}],
+  "methodConfig": [{
+    "name": [{"service": "m3plan.v1.Planner"}],
+    "retryPolicy": {
+      "maxAttempts": 4,
+      "initialBackoff": "0.1s",
+      "maxBackoff": "1s",
+      "backoffMultiplier": 2,
+      "retryableStatusCodes": ["UNAVAILABLE"]
+    }
+  }]
+})";
+  return config;
+}
+
+namespace {
+
 class RemotePlanner final : public PlannerClient {
  public:
   RemotePlanner(const std::string& address, double deadline) : deadline_(deadline) {
     grpc::ChannelArguments args;
     args.SetMaxReceiveMessageSize(-1);
     args.SetMaxSendMessageSize(-1);
+    args.SetServiceConfigJSON(channelServiceConfig());
     stub_ = v1::Planner::NewStub(grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args));
   }
 

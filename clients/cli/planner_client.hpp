@@ -42,7 +42,15 @@ class PlannerClient {
   virtual v1::GetServerInfoResponse serverInfo() = 0;
 };
 
-/// \brief A client of the server at `address` (host:port); `deadlineSeconds` > 0 bounds each call.
+/// \brief The gRPC service config of the CLI's channel: calls spread `round_robin` over every
+/// address the target resolves to (a headless Kubernetes Service, or a list such as
+/// "ipv4:127.0.0.1:50051,127.0.0.1:50052"), and a call a replica refused as UNAVAILABLE (down or
+/// draining) is retried on another, up to 4 attempts. Planning calls are stateless, so a retry
+/// is safe. docs/deploy.md.
+const std::string& channelServiceConfig();
+
+/// \brief A client of the server at `address` (host:port, or any gRPC target with the service
+/// config above); `deadlineSeconds` > 0 bounds each call.
 std::unique_ptr<PlannerClient> connectRemote(const std::string& address, double deadlineSeconds);
 
 /// \brief The service in this process, with the built-in plugins and `pluginDirectories`.

@@ -18,6 +18,14 @@ v1::InlineProblem uploadScene(PlannerClient& client, const std::filesystem::path
 /// Throws model::ModelError when the model does not load.
 v1::LoadRobotModelRequest robotUpload(const std::filesystem::path& description);
 
+/// \brief The problem with every model it names carried in the message (robots with their files,
+/// the octree's bytes): a request any replica can serve without uploads.
+v1::InlineProblem selfContainedScene(const std::filesystem::path& scene);
+
+/// \brief True when `error` is the NOT_FOUND of a server that lacks one of the models
+/// `problem`'s references name (a replica other than the one the upload went to).
+bool lacksUploadedModel(const CallError& error, const v1::InlineProblem& problem);
+
 /// \brief A file's content; throws std::runtime_error naming it when it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 
