@@ -26,7 +26,7 @@ class LoopbackServer {
  public:
   explicit LoopbackServer(int maxConcurrentPlans)
       : service_(config(maxConcurrentPlans), plugin_host::PluginRegistry::load(plugin_host::pluginSearchPath())),
-        log_("text", "off"), grpcService_(service_, log_) {
+        log_("text", "off"), grpcService_(service_, log_, noTokens_) {
     grpc::ServerBuilder builder;
     builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port_);
     builder.RegisterService(&grpcService_);
@@ -45,6 +45,7 @@ class LoopbackServer {
   }
   server::PlannerService service_;
   server::CallLog log_;
+  server::TokenCheck noTokens_;  // no tokens: the benchmark measures the service
   server::GrpcPlannerService grpcService_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;

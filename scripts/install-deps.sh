@@ -20,7 +20,7 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev fonts-dejavu-core
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev openssl
   # python client (Debian's interpreter, not a pyenv build)
   python3 python3-grpcio python3-grpc-tools python3-protobuf python3-yaml
 )

@@ -7,6 +7,7 @@ if(NOT M3PLAN_GIT_COMMIT)
 endif()
 
 add_library(m3plan_service STATIC
+  access_control.cpp
   call_log.cpp
   content_id.cpp
   grpc_planner_service.cpp

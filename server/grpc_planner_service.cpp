@@ -66,7 +66,11 @@ grpc::Status GrpcPlannerService::serve(const char* rpc, grpc::ServerContext* con
   record.peer = context->peer();
   grpc::Status status;
   try {
-    record.planStatus = body();
+    if (const auto refused = tokens_.refusal(*context)) {
+      status = grpc::Status(grpc::StatusCode::UNAUTHENTICATED, *refused);
+    } else {
+      record.planStatus = body();
+    }
   } catch (const ServiceError& e) {
     status = grpc::Status(toGrpc(e.code()), e.what());
   } catch (const std::exception& e) {

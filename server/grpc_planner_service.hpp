@@ -5,6 +5,7 @@
 /// logs one line per call.
 
 #include "m3plan/v1/planner.grpc.pb.h"
+#include "access_control.hpp"
 #include "call_log.hpp"
 #include "planner_service.hpp"
 #include "service_error.hpp"
@@ -13,7 +14,9 @@ namespace m3plan::server {
 
 class GrpcPlannerService final : public v1::Planner::Service {
  public:
-  GrpcPlannerService(PlannerService& service, const CallLog& log) : service_(service), log_(log) {}
+  /// \brief `tokens` (may be disabled) decides which calls get through; all three outlive this.
+  GrpcPlannerService(PlannerService& service, const CallLog& log, const TokenCheck& tokens)
+      : service_(service), log_(log), tokens_(tokens) {}
 
   grpc::Status PlanObjectPath(grpc::ServerContext* context, const v1::PlanObjectPathRequest* request,
                               v1::PlanObjectPathResponse* response) override;
@@ -50,6 +53,7 @@ class GrpcPlannerService final : public v1::Planner::Service {
 
   PlannerService& service_;
   const CallLog& log_;
+  const TokenCheck& tokens_;
 };
 
 /// \brief The service's context of a gRPC call: its cancellation and deadline.

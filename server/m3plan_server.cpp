@@ -80,12 +80,30 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  std::shared_ptr<grpc::ServerCredentials> credentials;
+  TokenCheck tokens;
+  try {
+    credentials = serverCredentials(config.tls);
+    tokens = TokenCheck::load(config.auth);
+  } catch (const std::exception& e) {
+    log.error(e.what());
+    return 1;
+  }
+  log.info(std::string("transport: ") +
+           (config.tls.certificate.empty() ? "plaintext"
+            : config.tls.clientCa.empty()  ? "TLS"
+                                           : "mutual TLS (client certificates required)") +
+           "; " + (tokens.enabled() ? std::to_string(tokens.size()) + " bearer token(s) accepted" : "no tokens required"));
+  if (tokens.enabled() && config.tls.certificate.empty()) {
+    log.warn("bearer tokens over plaintext can be read on the network: configure tls");
+  }
+
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
-  GrpcPlannerService grpcService(service, log);
+  GrpcPlannerService grpcService(service, log, tokens);
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(config.listen, grpc::InsecureServerCredentials(), &port);
+  builder.AddListeningPort(config.listen, credentials, &port);
   builder.SetMaxReceiveMessageSize(static_cast<int>(config.limits.maxMessageBytes));
   builder.SetMaxSendMessageSize(static_cast<int>(config.limits.maxMessageBytes));
   grpc::ResourceQuota quota("m3plan-server");

@@ -42,10 +42,18 @@ class ConfigReader {
                  const std::filesystem::path& base, std::vector<std::filesystem::path>& out) const {
     std::vector<std::string> items;
     read(node, key, where, items);
-    for (const auto& item : items) {
-      std::filesystem::path p = item;
-      out.push_back(p.is_relative() ? (base / p).lexically_normal() : p);
-    }
+    for (const auto& item : items) out.push_back(resolved(base, item));
+  }
+
+  void readPath(const YAML::Node& node, const std::string& key, const std::string& where,
+                const std::filesystem::path& base, std::filesystem::path& out) const {
+    std::string item;
+    read(node, key, where, item);
+    if (!item.empty()) out = resolved(base, item);
+  }
+
+  static std::filesystem::path resolved(const std::filesystem::path& base, const std::filesystem::path& p) {
+    return p.is_relative() ? (base / p).lexically_normal() : p;
   }
 
  private:
@@ -80,6 +88,8 @@ std::string ServerConfig::validate() const {
   if (l.maxThreadsPerPlan < 0 || l.maxThreadsPerPlan > 256) return "limits.max_threads_per_plan must be in [0, 256]";
   if (l.maxLoadedModels < 1) return "limits.max_loaded_models must be ≥ 1";
   if (l.sceneCacheSize < 1) return "limits.scene_cache_size must be ≥ 1";
+  if (tls.certificate.empty() != tls.privateKey.empty()) return "tls needs both certificate and private_key";
+  if (!tls.clientCa.empty() && tls.certificate.empty()) return "tls.client_ca needs tls.certificate and tls.private_key";
   return {};
 }
 
@@ -97,7 +107,7 @@ ServerConfig loadServerConfig(const std::filesystem::path& path) {
   if (root.IsNull()) return c;
   const auto base = path.parent_path();
   try {
-    r.onlyKeys(root, "", {"listen", "preload", "plugins", "workers", "drain_grace_s", "log", "limits"});
+    r.onlyKeys(root, "", {"listen", "preload", "plugins", "workers", "drain_grace_s", "log", "limits", "tls", "auth"});
     r.read(root, "listen", "", c.listen);
     r.read(root, "drain_grace_s", "", c.drainGraceSeconds);
     if (const auto preload = root["preload"]) {
@@ -113,6 +123,17 @@ ServerConfig loadServerConfig(const std::filesystem::path& path) {
       r.onlyKeys(workers, "workers", {"grpc_threads", "plan_threads"});
       r.read(workers, "grpc_threads", "workers", c.workerThreads);
       r.read(workers, "plan_threads", "workers", c.defaultPlanThreads);
+    }
+    if (const auto tls = root["tls"]) {
+      r.onlyKeys(tls, "tls", {"certificate", "private_key", "client_ca"});
+      r.readPath(tls, "certificate", "tls", base, c.tls.certificate);
+      r.readPath(tls, "private_key", "tls", base, c.tls.privateKey);
+      r.readPath(tls, "client_ca", "tls", base, c.tls.clientCa);
+    }
+    if (const auto auth = root["auth"]) {
+      r.onlyKeys(auth, "auth", {"tokens_file", "tokens_env"});
+      r.readPath(auth, "tokens_file", "auth", base, c.auth.tokensFile);
+      r.read(auth, "tokens_env", "auth", c.auth.tokensEnv);
     }
     if (const auto log = root["log"]) {
       r.onlyKeys(log, "log", {"level", "format"});

@@ -37,6 +37,26 @@ struct ServerLimits {
   int sceneCacheSize = 16;
 };
 
+/// \brief Transport security: TLS when `certificate` is set (PEM files; relative paths are
+/// relative to the config file), mutual TLS when `clientCa` is also set.
+struct TlsConfig {
+  /// \brief Server certificate chain (PEM). Empty: plaintext.
+  std::filesystem::path certificate;
+  /// \brief Its private key (PEM).
+  std::filesystem::path privateKey;
+  /// \brief CA whose certificates clients must present. Empty: no client certificates.
+  std::filesystem::path clientCa;
+};
+
+/// \brief Bearer tokens: when any is configured, every Planner call needs the metadata
+/// `authorization: Bearer <token>` with one of them (the health service stays open for probes).
+struct AuthConfig {
+  /// \brief A file of tokens, one per line ('#' starts a comment). Empty: none.
+  std::filesystem::path tokensFile;
+  /// \brief An environment variable holding comma-separated tokens. Empty: none.
+  std::string tokensEnv;
+};
+
 /// \brief The server's configuration.
 struct ServerConfig {
   /// \brief gRPC listen address. Default "127.0.0.1:50051" (loopback only).
@@ -59,6 +79,8 @@ struct ServerConfig {
   /// \brief Log format: "text" or "json" (one JSON object per line). Default "text".
   std::string logFormat = "text";
   ServerLimits limits;
+  TlsConfig tls;
+  AuthConfig auth;
 
   /// \brief Empty when valid, else a message naming the bad key.
   std::string validate() const;

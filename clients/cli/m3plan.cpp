@@ -122,6 +122,12 @@ int main(int argc, char** argv) {
   double deadline = 0.0;
   app.add_option("--server", server, "planning server address (default $M3PLAN_SERVER or 127.0.0.1:50051)");
   app.add_option("--deadline", deadline, "deadline of each call to the server [s]; 0 = none");
+  Connection connection;
+  std::string tokenFile;
+  app.add_option("--tls-ca", connection.tlsCa, "use TLS, trusting this CA (PEM) for the server's certificate");
+  app.add_option("--tls-cert", connection.tlsCertificate, "client certificate (PEM) for mutual TLS")->needs("--tls-ca");
+  app.add_option("--tls-key", connection.tlsKey, "client private key (PEM) for mutual TLS")->needs("--tls-cert");
+  app.add_option("--token-file", tokenFile, "bearer token for the server, from this file (default $M3PLAN_TOKEN)");
   std::string scene, out, planFile;
   std::vector<std::string> pluginDirs;
 
@@ -212,13 +218,21 @@ int main(int argc, char** argv) {
     if (*plugins) return listPlugins(pluginDirs);
     if (*planners) return listPlanners();
     if (*validate) return validatePlan(planFile, scene);
+    connection.address = server;
+    connection.deadlineSeconds = deadline;
+    if (!tokenFile.empty()) {
+      std::istringstream in(readFile(tokenFile));
+      in >> connection.token;
+    } else if (const char* token = std::getenv("M3PLAN_TOKEN")) {
+      connection.token = token;
+    }
     if (*health) {
       std::string state;
-      const bool serving = checkHealth(server, deadline > 0 ? deadline : 5.0, state);
+      const bool serving = checkHealth(connection, state);
       std::cout << server << ": " << state << '\n';
       return serving ? 0 : 1;
     }
-    auto client = *planCmd && o.local ? makeLocal(o.pluginDirs) : connectRemote(server, deadline);
+    auto client = *planCmd && o.local ? makeLocal(o.pluginDirs) : connectRemote(connection);
     if (*planCmd) return plan(*client, o);
     if (*resolve) {
       v1::ResolveRedundancyRequest request;

@@ -3,6 +3,7 @@
 #include <grpcpp/grpcpp.h>
 
 #include <chrono>
+#include <fstream>
 #include <sstream>
 
 #include "grpc/health/v1/health.grpc.pb.h"
@@ -40,15 +41,37 @@ const std::string& channelServiceConfig() {
 
 namespace {
 
+std::string readPem(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in || text.str().empty()) throw std::runtime_error(std::string(what) + " " + path + ": cannot read");
+  return text.str();
+}
+
+std::shared_ptr<grpc::Channel> channelTo(const Connection& c) {
+  std::shared_ptr<grpc::ChannelCredentials> credentials = grpc::InsecureChannelCredentials();
+  if (!c.tlsCa.empty()) {
+    grpc::SslCredentialsOptions options;
+    options.pem_root_certs = readPem(c.tlsCa, "--tls-ca");
+    if (!c.tlsCertificate.empty()) {
+      options.pem_cert_chain = readPem(c.tlsCertificate, "--tls-cert");
+      options.pem_private_key = readPem(c.tlsKey, "--tls-key");
+    }
+    credentials = grpc::SslCredentials(options);
+  }
+  grpc::ChannelArguments args;
+  args.SetMaxReceiveMessageSize(-1);
+  args.SetMaxSendMessageSize(-1);
+  args.SetServiceConfigJSON(channelServiceConfig());
+  return grpc::CreateCustomChannel(c.address, credentials, args);
+}
+
 class RemotePlanner final : public PlannerClient {
  public:
-  RemotePlanner(const std::string& address, double deadline) : deadline_(deadline) {
-    grpc::ChannelArguments args;
-    args.SetMaxReceiveMessageSize(-1);
-    args.SetMaxSendMessageSize(-1);
-    args.SetServiceConfigJSON(channelServiceConfig());
-    stub_ = v1::Planner::NewStub(grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args));
-  }
+  explicit RemotePlanner(const Connection& connection)
+      : deadline_(connection.deadlineSeconds), token_(connection.token),
+        stub_(v1::Planner::NewStub(channelTo(connection))) {}
 
   template <typename Response, typename Request, typename Call>
   Response unary(const Request& request, Call call) {
@@ -111,12 +134,14 @@ class RemotePlanner final : public PlannerClient {
 
  private:
   void prepare(grpc::ClientContext& context) const {
+    if (!token_.empty()) context.AddMetadata("authorization", "Bearer " + token_);
     if (deadline_ > 0) {
       context.set_deadline(std::chrono::system_clock::now() +
                            std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(deadline_)));
     }
   }
   double deadline_;
+  std::string token_;
   std::unique_ptr<v1::Planner::Stub> stub_;
 };
 
@@ -167,19 +192,27 @@ class LocalPlanner final : public PlannerClient {
 
 }  // namespace
 
+std::unique_ptr<PlannerClient> connectRemote(const Connection& connection) {
+  return std::make_unique<RemotePlanner>(connection);
+}
+
 std::unique_ptr<PlannerClient> connectRemote(const std::string& address, double deadlineSeconds) {
-  return std::make_unique<RemotePlanner>(address, deadlineSeconds);
+  Connection connection;
+  connection.address = address;
+  connection.deadlineSeconds = deadlineSeconds;
+  return connectRemote(connection);
 }
 
 std::unique_ptr<PlannerClient> makeLocal(const std::vector<std::string>& pluginDirectories) {
   return std::make_unique<LocalPlanner>(pluginDirectories);
 }
 
-bool checkHealth(const std::string& address, double deadlineSeconds, std::string& state) {
-  auto stub = grpc::health::v1::Health::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()));
+bool checkHealth(const Connection& connection, std::string& state) {
+  auto stub = grpc::health::v1::Health::NewStub(channelTo(connection));
   grpc::ClientContext context;
+  const double deadline = connection.deadlineSeconds > 0 ? connection.deadlineSeconds : 5.0;
   context.set_deadline(std::chrono::system_clock::now() +
-                       std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(deadlineSeconds)));
+                       std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(deadline)));
   grpc::health::v1::HealthCheckResponse response;
   const grpc::Status status = stub->Check(&context, grpc::health::v1::HealthCheckRequest{}, &response);
   if (!status.ok()) {

@@ -49,8 +49,25 @@ class PlannerClient {
 /// is safe. docs/deploy.md.
 const std::string& channelServiceConfig();
 
-/// \brief A client of the server at `address` (host:port, or any gRPC target with the service
-/// config above); `deadlineSeconds` > 0 bounds each call.
+/// \brief How to reach a server: its address and, when the server asks for them, TLS and a token.
+struct Connection {
+  /// \brief host:port, or any gRPC target (several replicas: see channelServiceConfig).
+  std::string address;
+  /// \brief > 0: each call's deadline [s].
+  double deadlineSeconds = 0.0;
+  /// \brief PEM file of the CA that signed the server's certificate; set: TLS.
+  std::string tlsCa;
+  /// \brief PEM client certificate and key, for a server that requires them (mutual TLS).
+  std::string tlsCertificate;
+  std::string tlsKey;
+  /// \brief Sent with every Planner call as `authorization: Bearer <token>` when not empty.
+  std::string token;
+};
+
+/// \brief A client of the server `connection` names. Throws std::runtime_error when a TLS file
+/// cannot be read.
+std::unique_ptr<PlannerClient> connectRemote(const Connection& connection);
+/// \brief A plaintext client of `address`; `deadlineSeconds` > 0 bounds each call.
 std::unique_ptr<PlannerClient> connectRemote(const std::string& address, double deadlineSeconds);
 
 /// \brief The service in this process, with the built-in plugins and `pluginDirectories`.
@@ -58,6 +75,6 @@ std::unique_ptr<PlannerClient> makeLocal(const std::vector<std::string>& pluginD
 
 /// \brief grpc.health.v1 Check of the server at `address`: "SERVING", "NOT_SERVING", … or the
 /// call's error. Returns true when serving.
-bool checkHealth(const std::string& address, double deadlineSeconds, std::string& state);
+bool checkHealth(const Connection& connection, std::string& state);
 
 }  // namespace m3plan::cli

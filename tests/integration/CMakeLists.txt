@@ -9,15 +9,15 @@ target_compile_definitions(m3plan_server_tests PRIVATE
 add_dependencies(m3plan_server_tests m3plan-server m3plan_plugins)
 gtest_discover_tests(m3plan_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# Replicas: three servers behind the CLI's round_robin + retry channel, one killed mid-run; a
-# replica lacking an uploaded model.
-add_executable(m3plan_replica_tests replicas_test.cpp)
-target_link_libraries(m3plan_replica_tests PRIVATE m3plan::client m3plan::build_options GTest::gmock GTest::gtest
+# Deployment through the CLI's client: replicas behind its round_robin + retry channel (one
+# killed mid-run, one lacking an upload); TLS, mutual TLS and bearer tokens.
+add_executable(m3plan_deployment_tests replicas_test.cpp security_test.cpp)
+target_link_libraries(m3plan_deployment_tests PRIVATE m3plan::client m3plan::build_options GTest::gmock GTest::gtest
   GTest::gtest_main)
-target_compile_definitions(m3plan_replica_tests PRIVATE
+target_compile_definitions(m3plan_deployment_tests PRIVATE
   M3PLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" M3PLAN_SERVER_BIN="$<TARGET_FILE:m3plan-server>")
-add_dependencies(m3plan_replica_tests m3plan-server m3plan_plugins)
-gtest_discover_tests(m3plan_replica_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+add_dependencies(m3plan_deployment_tests m3plan-server m3plan_plugins)
+gtest_discover_tests(m3plan_deployment_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The CLI's exit codes and the plan file it writes, against a running server.
 add_test(NAME cli_against_server

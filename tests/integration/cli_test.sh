@@ -63,6 +63,25 @@ grep -q "link 'forearm_link' mesh 'package://ur5_omni_mesh/meshes/none.stl'" "$s
   { echo "FAIL: the missing mesh is named"; failures=$((failures + 1)); }
 expect 0 "load-robot uploads the mesh robot's files" "$cli" load-robot "$src/configs/robots/ur5_omni_mesh.yaml"
 expect 0 "plan scene (c) with mesh robots, uploaded from the scene file" "$cli" plan --scene "$src/configs/scenes/c-mesh.yaml" --time 30
+# TLS and a bearer token: the CLI's --tls-ca and --token-file (M3PLAN_TOKEN), and the image's
+# HEALTHCHECK command staying open without a token.
+"$src/tests/integration/make_test_certs.sh" "$scratch/certs"
+echo "cli-test-token" > "$scratch/token"
+printf 'listen: 127.0.0.1:0\npreload: {problems: [%s]}\ntls: {certificate: %s, private_key: %s}\nauth: {tokens_file: %s}\n' \
+  "$src/configs/scenes/b.yaml" "$scratch/certs/server.crt" "$scratch/certs/server.key" "$scratch/token" > "$scratch/tls.yaml"
+"$server_bin" --config "$scratch/tls.yaml" --port-file "$scratch/tls-port" 2> "$scratch/tls-server.log" &
+tls_pid=$!
+for _ in $(seq 600); do [ -s "$scratch/tls-port" ] && break; sleep 0.1; done
+tls_server="127.0.0.1:$(cat "$scratch/tls-port")"
+expect 0 "TLS: health without a token" "$cli" --server "$tls_server" --tls-ca "$scratch/certs/ca.crt" health
+expect 1 "TLS: a plan without a token" "$cli" --server "$tls_server" --tls-ca "$scratch/certs/ca.crt" plan --problem b
+grep -q "UNAUTHENTICATED" "$scratch/out.txt" || { echo "FAIL: UNAUTHENTICATED expected"; failures=$((failures + 1)); }
+expect 0 "TLS: a plan with --token-file" "$cli" --server "$tls_server" --tls-ca "$scratch/certs/ca.crt" \
+  --token-file "$scratch/token" plan --problem b --time 30
+expect 0 "TLS: a plan with M3PLAN_TOKEN" env M3PLAN_TOKEN=cli-test-token "$cli" --server "$tls_server" \
+  --tls-ca "$scratch/certs/ca.crt" plan --problem b --time 30
+kill -TERM $tls_pid
+wait $tls_pid || { echo "FAIL: the TLS server did not exit 0"; failures=$((failures + 1)); }
 kill -TERM $pid
 wait $pid
 code=$?

@@ -9,19 +9,30 @@ clients/python/README.md.
 """
 
 from ._stubs import health_pb2, planner_pb2, types_pb2
-from .client import PlannerClient, ResolveStream, dynamic_obstacle, read_robot_model, resolve_query
+from .client import (
+    SERVICE_CONFIG,
+    PlannerClient,
+    ResolveStream,
+    dynamic_obstacle,
+    lacks_uploaded_model,
+    read_robot_model,
+    resolve_query,
+    self_contained_scene,
+)
 from .paths import BasePath, ObjectPath, sample_times
 from .poses import as_pose, interpolate_pose, make_pose, pose_to_xyzrpy, quaternion_from_rpy, rpy_from_quaternion
 
 __all__ = [
     "PlannerClient",
     "ResolveStream",
+    "SERVICE_CONFIG",
     "BasePath",
     "ObjectPath",
     "as_pose",
     "dynamic_obstacle",
     "health_pb2",
     "interpolate_pose",
+    "lacks_uploaded_model",
     "make_pose",
     "planner_pb2",
     "pose_to_xyzrpy",
@@ -29,6 +40,7 @@ __all__ = [
     "read_robot_model",
     "resolve_query",
     "rpy_from_quaternion",
+    "self_contained_scene",
     "sample_times",
     "types_pb2",
 ]

@@ -7,6 +7,7 @@ raises ``grpc.RpcError``: ``error.code()`` is the status (INVALID_ARGUMENT, NOT_
 
 from __future__ import annotations
 
+import json
 import os
 import queue
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
@@ -31,6 +32,27 @@ SceneLike = str | os.PathLike[str] | planner_pb2.InlineProblem
 
 # Plans and octrees can be large: no client-side message limit (the server has its own).
 _CHANNEL_OPTIONS = [("grpc.max_receive_message_length", -1), ("grpc.max_send_message_length", -1)]
+# The C++ CLI's service config (clients/cli/planner_client.cpp, channelServiceConfig): any replica
+# serves any request, so calls go round robin over every address of the target (e.g.
+# "ipv4:10.0.0.1:50051,10.0.0.2:50051", or a DNS name with several records), and a call refused
+# as UNAVAILABLE (a replica down or draining) is retried, on another replica.
+SERVICE_CONFIG = json.dumps(
+    {
+        "loadBalancingConfig": [{"round_robin": {}}],
+        "methodConfig": [
+            {
+                "name": [{"service": "m3plan.v1.Planner"}],
+                "retryPolicy": {
+                    "maxAttempts": 4,
+                    "initialBackoff": "0.1s",
+                    "maxBackoff": "1s",
+                    "backoffMultiplier": 2,
+                    "retryableStatusCodes": ["UNAVAILABLE"],
+                },
+            }
+        ],
+    }
+)
 # Where a package:// reference's package is looked for after the description's `packages:`, in order.
 _PACKAGE_PATHS = ("M3PLAN_PACKAGE_PATH", "ROS_PACKAGE_PATH")
 
@@ -65,14 +87,18 @@ def dynamic_obstacle(position: Sequence[float], radius_m: float, obstacle_id: st
 class PlannerClient:
     """A connection to an m3plan-server.
 
-    ``timeout`` is the deadline of each call in seconds (None: no deadline); a plan needs one
-    longer than its ``time_limit_s``. Usable as a context manager, which closes the channel.
+    ``address`` is a gRPC target: one server ("127.0.0.1:50051") or several replicas
+    ("ipv4:127.0.0.1:5001,127.0.0.1:5002", "dns:///m3plan.ns.svc.cluster.local:50051"), which
+    calls go to round robin (SERVICE_CONFIG). ``timeout`` is the deadline of each call in seconds
+    (None: no deadline); a plan needs one longer than its ``time_limit_s``. Usable as a context
+    manager, which closes the channel.
     """
 
     def __init__(self, address: str, timeout: float | None = None) -> None:
         self.address = address
         self.timeout = timeout
-        self._channel = grpc.insecure_channel(address, options=_CHANNEL_OPTIONS)
+        options = [*_CHANNEL_OPTIONS, ("grpc.service_config", SERVICE_CONFIG)]
+        self._channel = grpc.insecure_channel(address, options=options)
         self._planner = planner_pb2_grpc.PlannerStub(self._channel)
         self._health = health_pb2_grpc.HealthStub(self._channel)
 
@@ -134,8 +160,7 @@ class PlannerClient:
         self, octree: str | os.PathLike[str], name: str | None = None
     ) -> planner_pb2.LoadEnvironmentResponse:
         """Uploads an OctoMap .bt/.ot file; its name defaults to the file's stem."""
-        path = Path(octree)
-        source = types_pb2.EnvironmentSource(octree=path.read_bytes(), name=name if name is not None else path.stem)
+        source = _octree_source(Path(octree), name)
         return self._planner.LoadEnvironment(planner_pb2.LoadEnvironmentRequest(source=source), timeout=self.timeout)
 
     def upload_scene(self, path: str | os.PathLike[str]) -> planner_pb2.InlineProblem:
@@ -146,18 +171,17 @@ class PlannerClient:
         octree) when set; each is loaded by content, so a model the server has already costs
         nothing. The returned InlineProblem has the file's YAML and `references` from each
         reference as written to the loaded ID.
+
+        Behind several replicas the uploads and a later call may reach different ones: the plan
+        methods then send the scene whole (self_contained_scene) instead.
         """
         scene = Path(path)
         problem = planner_pb2.InlineProblem(problem_yaml=scene.read_text(encoding="utf-8"))
-        root = yaml.safe_load(problem.problem_yaml)
-        if not isinstance(root, Mapping):
-            return problem  # the server names what is wrong with it
-        for ref in _robot_references(root):
-            problem.references[ref] = self.load_robot(_relative_to(scene, ref)).robot_id
-        environment = root.get("environment")
-        if isinstance(environment, Mapping) and environment.get("file") is not None:
-            ref = str(environment["file"])
-            problem.references[ref] = self.load_environment(_relative_to(scene, ref)).environment_id
+        for kind, ref, file in _scene_models(scene, problem.problem_yaml):
+            if kind == "robot":
+                problem.references[ref] = self.load_robot(file).robot_id
+            else:
+                problem.references[ref] = self.load_environment(file).environment_id
         return problem
 
     def load_problem(self, scene: SceneLike) -> planner_pb2.LoadProblemResponse:
@@ -179,9 +203,17 @@ class PlannerClient:
         goal_object_pose=(x, y, z, roll, pitch, yaw), start_configurations=[q1, q2]``.
 
         A plan that ran returns its status (PLAN_STATUS_SOLVED, …); one that could not run raises
-        grpc.RpcError."""
+        grpc.RpcError. A problem file whose uploads reached another replica than the plan (NOT_FOUND
+        naming an uploaded ID) is planned once more, with its models in the request
+        (self_contained_scene)."""
         request = self._plan_request(problem_id, scene, options)
-        return self._planner.PlanObjectPath(request, timeout=self.timeout)
+        try:
+            return self._planner.PlanObjectPath(request, timeout=self.timeout)
+        except grpc.RpcError as error:
+            retry = self._with_models(request, scene, error)
+            if retry is None:
+                raise
+        return self._planner.PlanObjectPath(retry, timeout=self.timeout)
 
     def plan_with_progress(
         self,
@@ -210,13 +242,18 @@ class PlannerClient:
         **options: Any,
     ) -> Iterator[planner_pb2.PlanObjectPathEvent]:
         """The PlanObjectPathStream events as they come: progress, then the result. Stopping the
-        iteration early (closing the generator) cancels the plan."""
+        iteration early (closing the generator) cancels the plan. A problem file is sent whole
+        once more on a NOT_FOUND naming an uploaded ID, as by plan(); the server sends its QUEUED
+        progress before it loads an inline problem, so the events then start again."""
         request = self._plan_request(problem_id, scene, options)
-        call = self._planner.PlanObjectPathStream(request, timeout=self.timeout)
         try:
-            yield from call
-        finally:
-            call.cancel()  # a no-op once the call has finished
+            yield from self._plan_stream(request)
+            return
+        except grpc.RpcError as error:
+            retry = self._with_models(request, scene, error)
+            if retry is None:
+                raise
+        yield from self._plan_stream(retry)
 
     # -- redundancy resolution -------------------------------------------------------------------
 
@@ -245,6 +282,30 @@ class PlannerClient:
 
     def _inline(self, scene: SceneLike) -> planner_pb2.InlineProblem:
         return scene if isinstance(scene, planner_pb2.InlineProblem) else self.upload_scene(scene)
+
+    def _plan_stream(self, request: planner_pb2.PlanObjectPathRequest) -> Iterator[planner_pb2.PlanObjectPathEvent]:
+        call = self._planner.PlanObjectPathStream(request, timeout=self.timeout)
+        try:
+            yield from call
+        finally:
+            call.cancel()  # a no-op once the call has finished
+
+    @staticmethod
+    def _with_models(
+        request: planner_pb2.PlanObjectPathRequest, scene: SceneLike | None, error: grpc.RpcError
+    ) -> planner_pb2.PlanObjectPathRequest | None:
+        """The request to send again after `error`: when `scene` is the problem file its
+        inline_problem was uploaded from and the server lacks one of those uploads
+        (lacks_uploaded_model, another replica got them), the request with the file sent whole
+        (self_contained_scene); else None. A caller's InlineProblem or a problem ID is not retried."""
+        if scene is None or isinstance(scene, planner_pb2.InlineProblem):
+            return None
+        if not lacks_uploaded_model(error, request.inline_problem):
+            return None
+        retry = planner_pb2.PlanObjectPathRequest()
+        retry.CopyFrom(request)
+        retry.inline_problem.CopyFrom(self_contained_scene(scene))
+        return retry
 
     def _plan_request(
         self,
@@ -397,6 +458,31 @@ def _assign(target: Message, value: Any, field: str) -> None:
         raise TypeError(f"{field}: cannot make a {kind} from {type(value).__name__}")
 
 
+def self_contained_scene(path: str | os.PathLike[str]) -> planner_pb2.InlineProblem:
+    """A problem file with every model it names carried in the message: `robots` from each
+    `team[].robot` reference as written to its read_robot_model, `environments` from
+    `environment.file` to its octree (named by the file's stem). Any replica can serve it without
+    uploads; it is larger than upload_scene's problem on every call."""
+    scene = Path(path)
+    problem = planner_pb2.InlineProblem(problem_yaml=scene.read_text(encoding="utf-8"))
+    for kind, ref, file in _scene_models(scene, problem.problem_yaml):
+        if kind == "robot":
+            problem.robots[ref].CopyFrom(read_robot_model(file))
+        else:
+            problem.environments[ref].CopyFrom(_octree_source(file))
+    return problem
+
+
+def lacks_uploaded_model(error: grpc.RpcError, problem: planner_pb2.InlineProblem) -> bool:
+    """True when `error` is the NOT_FOUND of a server that lacks a model `problem`'s `references`
+    name: its message names the ID quoted ('robot-…'), as a replica other than the one the upload
+    went to answers. Any other error (an unknown problem ID, say) is False."""
+    if not isinstance(error, grpc.Call) or error.code() != grpc.StatusCode.NOT_FOUND:
+        return False
+    details = error.details() or ""
+    return any(f"'{loaded}'" in details for loaded in problem.references.values())
+
+
 def read_robot_model(description: str | os.PathLike[str]) -> types_pb2.RobotModelSource:
     """A robot description YAML with the URDF its `urdf:` key names and the files they name.
 
@@ -484,15 +570,31 @@ def _find_package(name: str, packages: Mapping[str, Path]) -> Path:
     )
 
 
-def _robot_references(problem: Mapping[str, Any]) -> list[str]:
-    """The distinct `team[].robot` values of a problem file, in order."""
-    team = problem.get("team")
-    refs: list[str] = []
+def _scene_models(scene: Path, problem_yaml: str) -> Iterator[tuple[str, str, Path]]:
+    """(kind, reference as written, file) of each model a problem file names: "robot" for every
+    distinct `team[].robot` (a robot description), in order, then "environment" for
+    `environment.file` (an octree) when set; files relative to the problem file. Malformed
+    entries are left for the server to name."""
+    root = yaml.safe_load(problem_yaml)
+    if not isinstance(root, Mapping):
+        return
+    team = root.get("team")
+    robots: list[str] = []
     if isinstance(team, list):
         for member in team:
-            if isinstance(member, Mapping) and member.get("robot") is not None and str(member["robot"]) not in refs:
-                refs.append(str(member["robot"]))
-    return refs
+            if isinstance(member, Mapping) and member.get("robot") is not None and str(member["robot"]) not in robots:
+                robots.append(str(member["robot"]))
+    for ref in robots:
+        yield "robot", ref, _relative_to(scene, ref)
+    environment = root.get("environment")
+    if isinstance(environment, Mapping) and environment.get("file") is not None:
+        ref = str(environment["file"])
+        yield "environment", ref, _relative_to(scene, ref)
+
+
+def _octree_source(path: Path, name: str | None = None) -> types_pb2.EnvironmentSource:
+    """An OctoMap file as an EnvironmentSource, named `name` or else the file's stem."""
+    return types_pb2.EnvironmentSource(octree=path.read_bytes(), name=name if name is not None else path.stem)
 
 
 def _relative_to(file: Path, reference: str) -> Path:

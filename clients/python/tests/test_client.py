@@ -8,11 +8,7 @@ generated stubs and m3plan_client.
 from __future__ import annotations
 
 import math
-import os
-import signal
-import subprocess
 import tempfile
-import time
 import unittest
 from pathlib import Path
 
@@ -28,18 +24,10 @@ from m3plan_client import (
     resolve_query,
 )
 from m3plan_client.pedestrian import run_pedestrian_experiment
+from server_process import ServerProcess, required_environment
 
-SERVER_START_TIMEOUT_S = 60.0
-SERVER_STOP_TIMEOUT_S = 30.0
 PLAN_TIME_LIMIT_S = 30.0
 MAX_POSITION_RESIDUAL_M = 1e-4  # the closed chain holds: IK's tolerance
-
-
-def _required_environment(name: str) -> str:
-    value = os.environ.get(name)
-    if not value:
-        raise RuntimeError(f"{name} is not set: run these tests with ctest (clients/python/CMakeLists.txt)")
-    return value
 
 
 class PoseHelperTest(unittest.TestCase):
@@ -81,64 +69,28 @@ def _hamilton(a: tuple[float, ...], b: tuple[float, ...]) -> tuple[float, float,
 class PlannerServerTest(unittest.TestCase):
     """One m3plan-server for the class, stopped with SIGTERM at the end (it must exit 0)."""
 
-    server: subprocess.Popen[bytes]
+    server: ServerProcess
     client: PlannerClient
     configs: Path
 
     @classmethod
     def setUpClass(cls) -> None:
-        binary = _required_environment("M3PLAN_SERVER_BIN")
-        cls.configs = Path(_required_environment("M3PLAN_CONFIGS"))
+        cls.configs = Path(required_environment("M3PLAN_CONFIGS"))
         cls._scratch = tempfile.TemporaryDirectory(prefix="m3plan-python-test-")
-        scratch = Path(cls._scratch.name)
-        port_file = scratch / "port"
-        cls._log_path = scratch / "server.log"
-        cls._log = cls._log_path.open("wb")
-        command = [binary, "--config", str(cls.configs / "server.yaml"), "--listen", "127.0.0.1:0"]
-        cls.server = subprocess.Popen(
-            command + ["--port-file", str(port_file)], stdout=cls._log, stderr=subprocess.STDOUT
-        )
         try:
-            port = cls._wait_for_port(port_file)
+            cls.server = ServerProcess(cls.configs / "server.yaml", Path(cls._scratch.name))
         except BaseException:
-            cls.server.kill()
-            cls.server.wait()
-            cls._log.close()
             cls._scratch.cleanup()
             raise
-        cls.client = PlannerClient(f"127.0.0.1:{port}", timeout=PLAN_TIME_LIMIT_S + 30.0)
+        cls.client = PlannerClient(cls.server.address, timeout=PLAN_TIME_LIMIT_S + 30.0)
         cls.client.wait_until_ready(timeout=10.0)
         cls._plan_b: planner_pb2.PlanObjectPathResponse | None = None
 
     @classmethod
-    def _wait_for_port(cls, port_file: Path) -> int:
-        deadline = time.monotonic() + SERVER_START_TIMEOUT_S
-        while time.monotonic() < deadline:
-            if cls.server.poll() is not None:
-                raise RuntimeError(f"m3plan-server exited with {cls.server.returncode} at start:\n{cls._server_log()}")
-            try:
-                return int(port_file.read_text().strip())
-            except (FileNotFoundError, ValueError):  # not yet written, or half written
-                time.sleep(0.05)
-        raise RuntimeError(f"m3plan-server wrote no port in {SERVER_START_TIMEOUT_S} s:\n{cls._server_log()}")
-
-    @classmethod
-    def _server_log(cls) -> str:
-        cls._log.flush()
-        return cls._log_path.read_text(errors="replace")[-4000:]
-
-    @classmethod
     def tearDownClass(cls) -> None:
         cls.client.close()
-        cls.server.send_signal(signal.SIGTERM)
-        try:
-            code = cls.server.wait(timeout=SERVER_STOP_TIMEOUT_S)
-        except subprocess.TimeoutExpired:
-            cls.server.kill()
-            cls.server.wait()
-            code = None
-        log = cls._server_log()
-        cls._log.close()
+        code = cls.server.stop()
+        log = cls.server.log()
         cls._scratch.cleanup()
         if code != 0:
             raise AssertionError(f"m3plan-server did not stop cleanly on SIGTERM (exit {code}):\n{log}")
