@@ -22,6 +22,7 @@ limits:
   max_robots: 8                  # largest team
   max_waypoints: 200000          # largest plan returned
   max_octree_bytes: 268435456    # 256 MiB
+  max_octree_nodes: 50000000     # read from the header before the tree is built
   max_threads_per_plan: 0        # 0 = the number of cores
   max_loaded_models: 512         # robots + environments + problems
   scene_cache_size: 16           # planning scenes (problem + metric) kept for plans and resolves

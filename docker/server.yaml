@@ -22,6 +22,7 @@ limits:
   max_robots: 8
   max_waypoints: 200000
   max_octree_bytes: 268435456
+  max_octree_nodes: 50000000
   max_threads_per_plan: 1
   max_loaded_models: 512
   scene_cache_size: 16

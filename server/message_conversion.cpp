@@ -139,7 +139,7 @@ void writeRobotSource(const model::RobotFiles& files, v1::RobotModelSource* mess
 }
 
 EnvironmentBuild readEnvironmentSource(const v1::EnvironmentSource& message, const std::string& field,
-                                       std::int64_t maxOctreeBytes) {
+                                       std::int64_t maxOctreeBytes, std::int64_t maxOctreeNodes) {
   EnvironmentBuild out;
   const std::string label = field + (message.name().empty() ? "" : " ('" + message.name() + "')");
   if (message.has_octree()) {
@@ -157,6 +157,7 @@ EnvironmentBuild readEnvironmentSource(const v1::EnvironmentSource& message, con
     }
     world::EnvironmentLimits limits;
     limits.maxFileBytes = static_cast<std::uintmax_t>(maxOctreeBytes);
+    limits.maxNodes = static_cast<std::uint64_t>(maxOctreeNodes);  // limits.max_octree_nodes
     out.build = [bytes, workspace, label, limits] {
       return world::loadEnvironmentBytes(*bytes, label + ".octree", workspace, limits);
     };

@@ -40,9 +40,10 @@ struct EnvironmentBuild {
   std::string contentKey;
   std::function<std::shared_ptr<const world::Environment>()> build;
 };
-/// \brief Checks an EnvironmentSource (octree within `maxOctreeBytes`, primitives valid).
+/// \brief Checks an EnvironmentSource (octree within `maxOctreeBytes` and, by its header,
+/// `maxOctreeNodes`; primitives valid).
 EnvironmentBuild readEnvironmentSource(const v1::EnvironmentSource& message, const std::string& field,
-                                       std::int64_t maxOctreeBytes);
+                                       std::int64_t maxOctreeBytes, std::int64_t maxOctreeNodes);
 
 /// \brief A request's robot model: description, URDF (both required) and files by reference.
 model::RobotFiles readRobotSource(const v1::RobotModelSource& message, const std::string& field);

@@ -242,7 +242,7 @@ Loaded<StoredProblem> PlannerService::loadInline(const v1::InlineProblem& proble
   }
   for (const auto& [ref, environment] : problem.environments()) {
     const std::string where = field + ".environments[\"" + ref + "\"]";
-    const auto build = readEnvironmentSource(environment, where, config_.limits.maxOctreeBytes);
+    const auto build = readEnvironmentSource(environment, where, config_.limits.maxOctreeBytes, config_.limits.maxOctreeNodes);
     source.references[ref] =
         store_.loadEnvironment(build.contentKey, environment.name().empty() ? ref : environment.name(), build.build, where)
             .entry->id;
@@ -690,7 +690,7 @@ v1::LoadRobotModelResponse PlannerService::loadRobotModel(const v1::LoadRobotMod
 v1::LoadEnvironmentResponse PlannerService::loadEnvironment(const v1::LoadEnvironmentRequest& request) {
   admit();
   if (!request.has_source()) fail(ErrorCode::InvalidArgument, "source: required");
-  const auto build = readEnvironmentSource(request.source(), "source", config_.limits.maxOctreeBytes);
+  const auto build = readEnvironmentSource(request.source(), "source", config_.limits.maxOctreeBytes, config_.limits.maxOctreeNodes);
   const auto loaded = store_.loadEnvironment(build.contentKey, request.source().name(), build.build, "source");
   v1::LoadEnvironmentResponse response;
   response.set_environment_id(loaded.entry->id);
@@ -766,6 +766,7 @@ v1::GetServerInfoResponse PlannerService::serverInfo() const {
   limits->set_max_robots(l.maxRobots);
   limits->set_max_waypoints(l.maxWaypoints);
   limits->set_max_octree_bytes(l.maxOctreeBytes);
+  limits->set_max_octree_nodes(l.maxOctreeNodes);
   limits->set_max_threads_per_plan(l.maxThreadsPerPlan > 0 ? l.maxThreadsPerPlan
                                                             : static_cast<int>(std::thread::hardware_concurrency()));
   limits->set_max_loaded_models(l.maxLoadedModels);

@@ -85,6 +85,7 @@ std::string ServerConfig::validate() const {
   if (l.maxRobots < 1) return "limits.max_robots must be ≥ 1";
   if (l.maxWaypoints < 2) return "limits.max_waypoints must be ≥ 2";
   if (l.maxOctreeBytes < 1) return "limits.max_octree_bytes must be ≥ 1";
+  if (l.maxOctreeNodes < 1) return "limits.max_octree_nodes must be ≥ 1";
   if (l.maxThreadsPerPlan < 0 || l.maxThreadsPerPlan > 256) return "limits.max_threads_per_plan must be in [0, 256]";
   if (l.maxLoadedModels < 1) return "limits.max_loaded_models must be ≥ 1";
   if (l.sceneCacheSize < 1) return "limits.scene_cache_size must be ≥ 1";
@@ -144,7 +145,7 @@ ServerConfig loadServerConfig(const std::filesystem::path& path) {
       r.onlyKeys(limits, "limits",
                  {"max_planning_time_s", "max_concurrent_plans", "max_concurrent_resolves", "max_resolve_streams",
                   "max_message_bytes",
-                  "max_robots", "max_waypoints", "max_octree_bytes", "max_threads_per_plan", "max_loaded_models",
+                  "max_robots", "max_waypoints", "max_octree_bytes", "max_octree_nodes", "max_threads_per_plan", "max_loaded_models",
                   "scene_cache_size"});
       auto& l = c.limits;
       r.read(limits, "max_planning_time_s", "limits", l.maxPlanningTime);
@@ -155,6 +156,7 @@ ServerConfig loadServerConfig(const std::filesystem::path& path) {
       r.read(limits, "max_robots", "limits", l.maxRobots);
       r.read(limits, "max_waypoints", "limits", l.maxWaypoints);
       r.read(limits, "max_octree_bytes", "limits", l.maxOctreeBytes);
+      r.read(limits, "max_octree_nodes", "limits", l.maxOctreeNodes);
       r.read(limits, "max_threads_per_plan", "limits", l.maxThreadsPerPlan);
       r.read(limits, "max_loaded_models", "limits", l.maxLoadedModels);
       r.read(limits, "scene_cache_size", "limits", l.sceneCacheSize);

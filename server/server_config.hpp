@@ -29,6 +29,9 @@ struct ServerLimits {
   std::int64_t maxWaypoints = 200'000;
   /// \brief Largest octree accepted by LoadEnvironment [bytes]. Default 256 MiB.
   std::int64_t maxOctreeBytes = 256ll << 20;
+  /// \brief Largest number of octree nodes LoadEnvironment accepts, read from the file's header
+  /// before anything is built (a small file can declare a huge tree). Default 50 million.
+  std::int64_t maxOctreeNodes = 50'000'000;
   /// \brief Racing planner threads one plan may use; 0 = the number of cores. Default 0.
   int maxThreadsPerPlan = 0;
   /// \brief Robots + environments + problems that may be loaded at once. Default 512.

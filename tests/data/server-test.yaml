@@ -17,3 +17,4 @@ limits:
   max_message_bytes: 8388608
   max_robots: 8
   max_threads_per_plan: 2
+  max_octree_nodes: 1000000

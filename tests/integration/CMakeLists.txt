@@ -10,8 +10,8 @@ add_dependencies(m3plan_server_tests m3plan-server m3plan_plugins)
 gtest_discover_tests(m3plan_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Deployment through the CLI's client: replicas behind its round_robin + retry channel (one
-# killed mid-run, one lacking an upload); TLS, mutual TLS and bearer tokens.
-add_executable(m3plan_deployment_tests replicas_test.cpp security_test.cpp)
+# killed mid-run, one lacking an upload); TLS, mutual TLS and bearer tokens; dropped connections.
+add_executable(m3plan_deployment_tests replicas_test.cpp security_test.cpp fault_test.cpp)
 target_link_libraries(m3plan_deployment_tests PRIVATE m3plan::client m3plan::build_options GTest::gmock GTest::gtest
   GTest::gtest_main)
 target_compile_definitions(m3plan_deployment_tests PRIVATE

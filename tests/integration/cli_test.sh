@@ -63,6 +63,20 @@ grep -q "link 'forearm_link' mesh 'package://ur5_omni_mesh/meshes/none.stl'" "$s
   { echo "FAIL: the missing mesh is named"; failures=$((failures + 1)); }
 expect 0 "load-robot uploads the mesh robot's files" "$cli" load-robot "$src/configs/robots/ur5_omni_mesh.yaml"
 expect 0 "plan scene (c) with mesh robots, uploaded from the scene file" "$cli" plan --scene "$src/configs/scenes/c-mesh.yaml" --time 30
+# A client that dies mid-plan (SIGKILL, no cancel sent): the server sees the connection go and
+# stops the plan long before its 20 s limit.
+"$cli" plan --problem decoupled_trap --framework decoupled --time 20 > /dev/null 2>&1 &
+client=$!
+for _ in $(seq 100); do "$cli" info 2>/dev/null | grep -q '"activePlans": 1' && break; sleep 0.05; done
+kill -9 $client; wait $client 2>/dev/null
+killed_at=$(date +%s%N)
+for _ in $(seq 500); do "$cli" info 2>/dev/null | grep -q '"activePlans"' || break; sleep 0.01; done
+stopped_ms=$(( ($(date +%s%N) - killed_at) / 1000000 ))
+if "$cli" info 2>/dev/null | grep -q '"activePlans"' || [ "$stopped_ms" -gt 2000 ]; then
+  echo "FAIL: the plan of a killed client still runs ${stopped_ms} ms later"; failures=$((failures + 1))
+else
+  echo "ok: the plan of a killed client stopped within ${stopped_ms} ms (polling with the CLI)"
+fi
 # TLS and a bearer token: the CLI's --tls-ca and --token-file (M3PLAN_TOKEN), and the image's
 # HEALTHCHECK command staying open without a token.
 "$src/tests/integration/make_test_certs.sh" "$scratch/certs"

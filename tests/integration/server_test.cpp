@@ -647,6 +647,15 @@ TEST_F(ServerTest, OversizedRequestsAreResourceExhausted) {
   v1::LoadProblemResponse problemLoaded;
   expectError(client().planner().LoadProblem(&c2, problem, &problemLoaded), grpc::StatusCode::RESOURCE_EXHAUSTED,
               "10 robots, the server allows 8 (limits.max_robots)");
+  // A small file declaring a huge tree (limits.max_octree_nodes is 1 000 000 here): refused from
+  // its header, before OctoMap allocates anything.
+  env.mutable_source()->set_octree("# Octomap OcTree binary file\nid OcTree\nsize 50000000\nres 0.05\ndata\n" +
+                                   std::string(64, '\xff'));
+  grpc::ClientContext c3;
+  const auto t0 = Clock::now();
+  expectError(client().planner().LoadEnvironment(&c3, env, &loaded), grpc::StatusCode::INVALID_ARGUMENT,
+              "too large: header declares 50000000 nodes, the limit is 1000000");
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(1));
 }
 
 TEST_F(ServerTest, AnUnreachableGoalIsAPlanningStatusNotAnError) {

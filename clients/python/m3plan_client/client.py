@@ -2,11 +2,13 @@
 
 Calls return the response messages of proto/m3plan/v1/planner.proto. A call the server refuses
 raises ``grpc.RpcError``: ``error.code()`` is the status (INVALID_ARGUMENT, NOT_FOUND, …) and
-``error.details()`` the server's message naming the field or the unknown thing.
+``error.details()`` the server's message naming the field or the unknown thing; a server with
+tokens refuses a Planner call without a valid one as UNAUTHENTICATED.
 """
 
 from __future__ import annotations
 
+import collections
 import json
 import os
 import queue
@@ -55,6 +57,8 @@ SERVICE_CONFIG = json.dumps(
 )
 # Where a package:// reference's package is looked for after the description's `packages:`, in order.
 _PACKAGE_PATHS = ("M3PLAN_PACKAGE_PATH", "ROS_PACKAGE_PATH")
+# The bearer token's environment variable when the constructor is given none (as the C++ CLI).
+_TOKEN_ENV = "M3PLAN_TOKEN"
 
 
 def resolve_query(
@@ -92,14 +96,40 @@ class PlannerClient:
     calls go to round robin (SERVICE_CONFIG). ``timeout`` is the deadline of each call in seconds
     (None: no deadline); a plan needs one longer than its ``time_limit_s``. Usable as a context
     manager, which closes the channel.
+
+    Security, as the C++ CLI's --tls-ca, --tls-cert, --tls-key and --token-file (docs/server.md,
+    "Security"): ``tls_ca``, the PEM file of the CA that signed the server's certificate, makes
+    the channel TLS (else it is plaintext); ``tls_cert`` and ``tls_key``, a PEM client certificate
+    and its key, are for a server that requires them (mutual TLS). ``token`` is sent with every
+    Planner call as ``authorization: Bearer <token>`` (health checks go without: the server
+    needs none for them); None takes $M3PLAN_TOKEN, an empty token sends none. A PEM file that
+    does not exist raises FileNotFoundError, one that is unreadable or not PEM ValueError, each
+    naming the argument and the path.
     """
 
-    def __init__(self, address: str, timeout: float | None = None) -> None:
+    def __init__(
+        self,
+        address: str,
+        timeout: float | None = None,
+        *,
+        tls_ca: str | os.PathLike[str] | None = None,
+        tls_cert: str | os.PathLike[str] | None = None,
+        tls_key: str | os.PathLike[str] | None = None,
+        token: str | None = None,
+    ) -> None:
         self.address = address
         self.timeout = timeout
         options = [*_CHANNEL_OPTIONS, ("grpc.service_config", SERVICE_CONFIG)]
-        self._channel = grpc.insecure_channel(address, options=options)
-        self._planner = planner_pb2_grpc.PlannerStub(self._channel)
+        credentials = _channel_credentials(tls_ca, tls_cert, tls_key)
+        if credentials is None:
+            self._channel = grpc.insecure_channel(address, options=options)
+        else:
+            self._channel = grpc.secure_channel(address, credentials, options=options)
+        token = (os.environ.get(_TOKEN_ENV, "") if token is None else token).strip()
+        # The token goes on the Planner stub's calls only, by an interceptor: every call, unary or
+        # streamed, carries it, and the health stub's calls, on the channel itself, do not.
+        planner_channel = grpc.intercept_channel(self._channel, _BearerToken(token)) if token else self._channel
+        self._planner = planner_pb2_grpc.PlannerStub(planner_channel)
         self._health = health_pb2_grpc.HealthStub(self._channel)
 
     def close(self) -> None:
@@ -322,6 +352,75 @@ class PlannerClient:
             request.inline_problem.CopyFrom(self._inline(scene))
         set_fields(request, options, exclude=("problem_id", "inline_problem"))
         return request
+
+
+def _channel_credentials(
+    tls_ca: str | os.PathLike[str] | None,
+    tls_cert: str | os.PathLike[str] | None,
+    tls_key: str | os.PathLike[str] | None,
+) -> grpc.ChannelCredentials | None:
+    """TLS credentials from the PEM files, or None (plaintext) without tls_ca."""
+    if (tls_cert is None) != (tls_key is None):
+        raise ValueError("PlannerClient: give tls_cert and tls_key together (a client certificate and its key)")
+    if tls_ca is None:
+        if tls_cert is not None:
+            raise ValueError("PlannerClient: tls_cert and tls_key need tls_ca (the CA of the server's certificate)")
+        return None
+    return grpc.ssl_channel_credentials(
+        root_certificates=_read_pem(tls_ca, "tls_ca"),
+        private_key=_read_pem(tls_key, "tls_key"),
+        certificate_chain=_read_pem(tls_cert, "tls_cert"),
+    )
+
+
+def _read_pem(path: str | os.PathLike[str] | None, argument: str) -> bytes | None:
+    """The content of a PEM file (None for None). Raises FileNotFoundError when it does not exist
+    and ValueError when it cannot be read or holds no PEM block, naming `argument` and the path."""
+    if path is None:
+        return None
+    file = Path(path)
+    try:
+        pem = file.read_bytes()
+    except FileNotFoundError:
+        raise FileNotFoundError(f"{argument}: no file {file}") from None
+    except OSError as error:
+        raise ValueError(f"{argument} {file}: cannot read: {error.strerror or error}") from None
+    if b"-----BEGIN " not in pem:
+        raise ValueError(f"{argument} {file}: not a PEM file (no '-----BEGIN' line)")
+    return pem
+
+
+class _CallDetails(
+    collections.namedtuple(
+        "_CallDetails", ("method", "timeout", "metadata", "credentials", "wait_for_ready", "compression")
+    ),
+    grpc.ClientCallDetails,
+):
+    """A call's details with other metadata (grpc.ClientCallDetails has no constructor)."""
+
+
+class _BearerToken(
+    grpc.UnaryUnaryClientInterceptor,
+    grpc.UnaryStreamClientInterceptor,
+    grpc.StreamUnaryClientInterceptor,
+    grpc.StreamStreamClientInterceptor,
+):
+    """Adds `authorization: Bearer <token>` to the metadata of every call on its channel."""
+
+    def __init__(self, token: str) -> None:
+        self._header = ("authorization", f"Bearer {token}")
+
+    def _intercept(self, continuation: Callable[..., Any], details: grpc.ClientCallDetails, request: Any) -> Any:
+        metadata = [*(details.metadata or ()), self._header]
+        with_token = _CallDetails(
+            details.method, details.timeout, metadata, details.credentials, details.wait_for_ready, details.compression
+        )
+        return continuation(with_token, request)  # `request`: the request, or the requests' iterator
+
+    intercept_unary_unary = _intercept
+    intercept_unary_stream = _intercept
+    intercept_stream_unary = _intercept
+    intercept_stream_stream = _intercept
 
 
 class ResolveStream:
