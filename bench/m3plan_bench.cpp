@@ -92,6 +92,17 @@ int main(int argc, char** argv) {
   resolveCommand->add_option("--seed", resolve.seed, "seed of the plan resolved along");
   resolveCommand->add_flag("--json", json, "print one JSON object instead of a summary");
   m3plan::bench::ServeBenchmarkOptions serve;
+  m3plan::bench::SoakBenchmarkOptions soak;
+  auto* soakCommand = app.add_subcommand("soak", "clients mixing plans, 1 ms deadlines, cancels and resolves for a while");
+  soakCommand->add_option("--scene", soak.scenePaths, "problem YAML planned at random (repeatable)")
+      ->required()->check(CLI::ExistingFile);
+  soakCommand->add_option("--server", soak.server, "a running m3plan-server (default: one in this process)");
+  soakCommand->add_option("--clients", soak.clients, "concurrent clients")->check(CLI::PositiveNumber);
+  soakCommand->add_option("--seconds", soak.seconds, "how long [s]")->check(CLI::PositiveNumber);
+  soakCommand->add_option("--time", soak.planTimeLimit, "time limit of each plan [s]")->check(CLI::PositiveNumber);
+  soakCommand->add_option("--seed", soak.seed, "seed of the clients' draws");
+  soakCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+
   auto* serveCommand = app.add_subcommand("serve", "PlanObjectPath over gRPC under concurrent clients");
   serveCommand->add_option("--scene", serve.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
   serveCommand->add_option("--server", serve.server, "a running m3plan-server (default: one in this process)");
@@ -124,6 +135,8 @@ int main(int argc, char** argv) {
       report = m3plan::bench::runResolveBenchmark(resolve);
     } else if (*serveCommand) {
       report = m3plan::bench::runServeBenchmark(serve);
+    } else if (*soakCommand) {
+      report = m3plan::bench::runSoakBenchmark(soak);
     }
 #endif
     if (json) {

@@ -3,6 +3,8 @@
 #include <grpcpp/grpcpp.h>
 
 #include <atomic>
+#include <map>
+#include <random>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -13,6 +15,7 @@
 #include "planner_client.hpp"
 #include "planner_service.hpp"
 #include "scene_upload.hpp"
+#include "service_error.hpp"
 #include "timing_statistics.hpp"
 
 namespace m3plan::bench {
@@ -218,6 +221,158 @@ nlohmann::json runServeBenchmark(const ServeBenchmarkOptions& o) {
   }
   report["in_process_p50_ms"] = summarize(inProcess).median;
   report["grpc_overhead_p50_ms"] = summarize(overhead).median;
+  return report;
+}
+
+nlohmann::json runSoakBenchmark(const SoakBenchmarkOptions& o) {
+  std::unique_ptr<LoopbackServer> loopback;
+  std::string address = o.server;
+  if (address.empty()) {
+    loopback = std::make_unique<LoopbackServer>(4);
+    address = loopback->address();
+  }
+  auto setup = cli::connectRemote(address, 0);
+  std::vector<std::string> problems;
+  for (const auto& scene : o.scenePaths) problems.push_back(loadScene(*setup, scene));
+  // Resolves track a plan of the first scene: robot i from waypoint k − 1 to k.
+  const auto plan = setup->plan(planRequest(problems.front(), 60, 1, o.seed), {});
+  if (plan.status() != v1::PLAN_STATUS_SOLVED) throw std::runtime_error("the first scene's plan failed: " + plan.message());
+  std::vector<v1::ResolveRedundancyRequest> resolves;
+  for (int k = 1; k < plan.object_path_size(); ++k) {
+    for (const auto& t : plan.trajectories()) {
+      v1::ResolveRedundancyRequest request;
+      request.set_problem_id(problems.front());
+      auto* q = request.add_queries();
+      q->set_robot(t.robot());
+      *q->mutable_object_pose() = plan.object_path(k).pose();
+      *q->mutable_current()->mutable_values() = t.points(k - 1).positions();
+      resolves.push_back(std::move(request));
+    }
+  }
+
+  enum Kind { kPlan, kDeadline, kCancel, kResolve, kKinds };
+  const char* names[kKinds] = {"plan", "plan_1ms_deadline", "plan_cancelled", "resolve"};
+  struct Tally {
+    std::vector<double> latencies;
+    std::map<std::string, std::vector<double>> byOutcome;  // latencies per outcome
+    int unexpected = 0;
+  };
+  std::vector<Tally> tallies(kKinds);
+  std::mutex mutex;
+  std::vector<std::string> unexpectedSamples;
+  std::vector<std::pair<double, double>> rss;  // seconds, MiB
+  const auto t0 = Clock::now();
+  const auto until = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds));
+  const auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  std::atomic<bool> done{false};
+  std::thread sampler([&] {
+    auto info = cli::connectRemote(address, 10);
+    while (!done) {
+      rss.emplace_back(seconds(), static_cast<double>(info->serverInfo().rss_bytes()) / (1 << 20));
+      for (int i = 0; i < 50 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  std::vector<std::thread> clients;
+  for (int c = 0; c < o.clients; ++c) {
+    clients.emplace_back([&, c] {
+      std::mt19937_64 rng(o.seed * 1000 + static_cast<std::uint64_t>(c));
+      grpc::ChannelArguments args;
+      args.SetMaxReceiveMessageSize(-1);
+      const auto stub = v1::Planner::NewStub(grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args));
+      while (Clock::now() < until) {
+        const int draw = std::uniform_int_distribution<int>(0, 99)(rng);
+        const Kind kind = draw < 25 ? kPlan : draw < 30 ? kDeadline : draw < 35 ? kCancel : kResolve;
+        grpc::ClientContext context;
+        grpc::Status status;
+        std::string outcome;
+        double took = 0.0;
+        const auto start = Clock::now();
+        if (kind == kResolve) {
+          v1::ResolveRedundancyResponse response;
+          context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+          status = stub->ResolveRedundancy(&context, resolves[rng() % resolves.size()], &response);
+          if (status.ok()) outcome = v1::ResolveStatus_Name(response.results(0).status());
+        } else {
+          const auto& problem = problems[rng() % problems.size()];
+          const auto request = planRequest(problem, o.planTimeLimit, 1, 1 + rng() % 100000);
+          context.set_deadline(std::chrono::system_clock::now() +
+                               (kind == kDeadline ? std::chrono::milliseconds(1) : std::chrono::seconds(120)));
+          std::thread cancel;
+          if (kind == kCancel) {
+            const auto after = std::chrono::milliseconds(std::uniform_int_distribution<int>(20, 300)(rng));
+            cancel = std::thread([&context, after] {
+              std::this_thread::sleep_for(after);
+              context.TryCancel();
+            });
+          }
+          v1::PlanObjectPathResponse response;
+          status = stub->PlanObjectPath(&context, request, &response);
+          took = ms(Clock::now() - start);  // before waiting for the canceller to wake
+          if (cancel.joinable()) cancel.join();
+          if (status.ok()) outcome = v1::PlanStatus_Name(response.status());
+        }
+        if (kind == kResolve) took = ms(Clock::now() - start);
+        if (!status.ok()) outcome = server::codeName(status.error_code());
+        const auto code = status.error_code();
+        const bool expected = status.ok() || code == grpc::StatusCode::RESOURCE_EXHAUSTED ||
+                              (kind == kDeadline && code == grpc::StatusCode::DEADLINE_EXCEEDED) ||
+                              (kind == kCancel && code == grpc::StatusCode::CANCELLED);
+        {
+          std::lock_guard lock(mutex);
+          auto& tally = tallies[kind];
+          tally.latencies.push_back(took);
+          tally.byOutcome[outcome].push_back(took);
+          if (!expected) {
+            ++tally.unexpected;
+            if (unexpectedSamples.size() < 10) {
+              unexpectedSamples.push_back(std::string(names[kind]) + ": " + outcome + ": " + status.error_message());
+            }
+          }
+        }
+        // A refused plan is retried later, as a fleet manager would (admission has no queue).
+        if (code == grpc::StatusCode::RESOURCE_EXHAUSTED) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(50, 250)(rng)));
+        }
+      }
+    });
+  }
+  for (auto& c : clients) c.join();
+  done = true;
+  sampler.join();
+
+  nlohmann::json report;
+  report["benchmark"] = "soak";
+  report["server"] = o.server.empty() ? "in this process, on loopback" : o.server;
+  report["clients"] = o.clients;
+  report["seconds"] = seconds();
+  report["scenes"] = o.scenePaths;
+  int unexpected = 0;
+  for (int k = 0; k < kKinds; ++k) {
+    auto entry = latencyReport(tallies[static_cast<std::size_t>(k)].latencies);
+    entry["calls"] = tallies[static_cast<std::size_t>(k)].latencies.size();
+    for (const auto& [outcome, latencies] : tallies[static_cast<std::size_t>(k)].byOutcome) {
+      auto split = latencyReport(latencies);
+      split["calls"] = latencies.size();
+      entry["outcomes"][outcome] = split;
+    }
+    entry["unexpected"] = tallies[static_cast<std::size_t>(k)].unexpected;
+    unexpected += tallies[static_cast<std::size_t>(k)].unexpected;
+    report["latency"][names[k]] = entry;
+  }
+  report["unexpected_errors"] = unexpected;
+  report["unexpected_samples"] = unexpectedSamples;
+  // RSS: at the end of the warm-up (the first fifth) and its largest value after it.
+  double warm = 0.0, peakAfter = 0.0;
+  for (const auto& [t, mib] : rss) {
+    if (t <= o.seconds / 5) warm = mib;
+    else peakAfter = std::max(peakAfter, mib);
+  }
+  report["rss_samples"] = rss.size();
+  report["rss_first_mb"] = rss.empty() ? 0.0 : rss.front().second;
+  report["rss_after_warmup_mb"] = warm;
+  report["rss_peak_after_warmup_mb"] = peakAfter;
+  report["rss_last_mb"] = rss.empty() ? 0.0 : rss.back().second;
+  report["rss_growth_after_warmup"] = warm > 0 ? (peakAfter - warm) / warm : 0.0;
   return report;
 }
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace m3plan::bench {
 
@@ -35,5 +36,23 @@ struct ServeBenchmarkOptions {
 /// callers, the server's RSS before, after 20 plans and at the end, and the transport's overhead:
 /// the same plans (same seeds, one at a time) over gRPC and in process, median difference.
 nlohmann::json runServeBenchmark(const ServeBenchmarkOptions& options);
+
+/// \brief What `m3plan-bench soak` runs: clients mixing plans and resolves against one server.
+struct SoakBenchmarkOptions {
+  std::vector<std::string> scenePaths;  ///< planned at random (configs/scenes/a–f)
+  std::string server;  ///< empty = a server started in this process on loopback
+  int clients = 16;
+  double seconds = 600.0;  ///< how long the clients run
+  double planTimeLimit = 10.0;
+  std::uint64_t seed = 1;
+};
+
+/// \brief Each client loops: 25 % plans (a random scene and seed, one thread), 5 % plans with a
+/// 1 ms deadline, 5 % plans cancelled after 20–300 ms, 65 % resolves along a plan of the first
+/// scene. Outcomes the API promises (any PlanStatus, DEADLINE_EXCEEDED for 1 ms, CANCELLED for a
+/// cancel, RESOURCE_EXHAUSTED at the plan limit) are expected; anything else is an unexpected
+/// error. Reports counts and p50/p99 latencies per kind and per outcome, and the server's RSS
+/// over time (growth after the first fifth, the warm-up).
+nlohmann::json runSoakBenchmark(const SoakBenchmarkOptions& options);
 
 }  // namespace m3plan::bench

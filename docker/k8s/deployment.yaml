@@ -39,11 +39,11 @@ spec:
             grpc: {port: 50051, service: m3plan.v1.Planner}
             periodSeconds: 5
             failureThreshold: 1
-          # Sized from the measured footprint (docs/benchmarks.md: 117–119 MiB RSS with the
-          # default preloads after 200 plans); a plan uses one core (plan_threads: 1) and two may
-          # run at once (max_concurrent_plans: 2).
+          # Sized from the soak (docs/benchmarks.md): 148 MiB at start, 462 MiB once the six
+          # scenes' collision worlds are cached, 468 MiB at most over 10 minutes of 16 clients;
+          # a plan uses one core (plan_threads: 1) and two may run at once (max_concurrent_plans).
           resources:
-            requests: {cpu: "1", memory: 256Mi}
+            requests: {cpu: "1", memory: 512Mi}
             limits: {cpu: "2", memory: 1Gi}
           securityContext:
             allowPrivilegeEscalation: false

@@ -272,6 +272,19 @@ TEST_F(ServerTest, ADeadlineStopsAPlanInTime) {
   }
 }
 
+TEST_F(ServerTest, AOneMillisecondDeadlineIsDeadlineExceededAndTheServerCarriesOn) {
+  for (int k = 0; k < 20; ++k) {
+    v1::PlanObjectPathResponse r;
+    const auto status = client().plan(planRequest("b"), r, 0.001);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << status.error_message();
+  }
+  EXPECT_EQ(client().health(), "SERVING");
+  EXPECT_EQ(client().info().active_plans(), 0);
+  v1::PlanObjectPathResponse r;
+  ASSERT_TRUE(client().plan(planRequest("b"), r).ok());
+  EXPECT_EQ(r.status(), v1::PLAN_STATUS_SOLVED);
+}
+
 TEST_F(ServerTest, ClientCancellationStopsThePlan) {
   grpc::ClientContext context;
   v1::PlanObjectPathResponse r;
@@ -560,6 +573,27 @@ TEST_F(ServerTest, UnknownNamesAreNotFoundAndListTheKnownOnes) {
   request.mutable_inline_problem()->set_problem_yaml(
       replaceAll(readFile(sourcePath("configs/scenes/b.yaml")), "../robots/ur5_omni.yaml", "ghost_bot"));
   expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown robot 'ghost_bot' (known: ");
+  // Paths to files the server has (absolute, traversing, a symlink's) are names like any other:
+  // the server reads no file a request names.
+  const std::string robotFile = sourcePath("configs/robots/ur5_omni.yaml");
+  const auto link = std::filesystem::temp_directory_path() / ("m3plan-link-" + std::to_string(::getpid()) + ".yaml");
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(robotFile, link);
+  for (const std::string& path : {robotFile, sourcePath("configs/scenes/../robots/ur5_omni.yaml"), link.string()}) {
+    request = planRequest("");
+    request.mutable_inline_problem()->set_problem_yaml(
+        replaceAll(readFile(sourcePath("configs/scenes/b.yaml")), "../robots/ur5_omni.yaml", path));
+    expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown robot '" + path + "'");
+  }
+  std::filesystem::remove(link);
+  std::string yaml = readFile(sourcePath("configs/scenes/b.yaml"));
+  const auto environment = yaml.find("environment:"), object = yaml.find("object:");
+  yaml.replace(environment, object - environment,
+               "environment:\n  workspace: {min: [0, 0, 0], max: [25, 15, 3]}\n  file: /etc/passwd\n");
+  request = planRequest("");
+  request.mutable_inline_problem()->set_problem_yaml(yaml);
+  (*request.mutable_inline_problem()->mutable_references())["../robots/ur5_omni.yaml"] = "ur5_omni";
+  expectError(client().plan(request, r), grpc::StatusCode::NOT_FOUND, "unknown environment '/etc/passwd'");
   v1::ResolveRedundancyRequest resolve;
   resolve.set_problem_id("b");
   resolve.add_queries()->set_robot("r9");
