@@ -108,36 +108,45 @@ nlohmann::json resolveRun(cli::PlannerClient& client, const std::vector<v1::Reso
   return report;
 }
 
+/// `server`, or the address of a loopback server started into `loopback` when it is empty.
+std::string serverAddress(const std::string& server, int maxConcurrentPlans, std::unique_ptr<LoopbackServer>& loopback) {
+  if (!server.empty()) return server;
+  loopback = std::make_unique<LoopbackServer>(maxConcurrentPlans);
+  return loopback->address();
+}
+
+/// One-robot tracking steps along `plan` on `problem`: robot i from waypoint k − 1 to k, robots
+/// in turn.
+std::vector<v1::ResolveRedundancyRequest> trackingRequests(const v1::PlanObjectPathResponse& plan,
+                                                           const std::string& problem) {
+  std::vector<v1::ResolveRedundancyRequest> requests;
+  for (int k = 1; k < plan.object_path_size(); ++k) {
+    for (const auto& t : plan.trajectories()) {
+      v1::ResolveRedundancyRequest request;
+      request.set_problem_id(problem);
+      auto* q = request.add_queries();
+      q->set_robot(t.robot());
+      *q->mutable_object_pose() = plan.object_path(k).pose();
+      *q->mutable_current()->mutable_values() = t.points(k - 1).positions();
+      requests.push_back(std::move(request));
+    }
+  }
+  return requests;
+}
+
 }  // namespace
 
 nlohmann::json runResolveBenchmark(const ResolveBenchmarkOptions& o) {
   auto local = cli::makeLocal({});
   std::unique_ptr<LoopbackServer> loopback;
-  std::string address = o.server;
-  if (address.empty()) {
-    loopback = std::make_unique<LoopbackServer>(2);
-    address = loopback->address();
-  }
-  auto remote = cli::connectRemote(address, 0);
+  auto remote = cli::connectRemote(serverAddress(o.server, 2, loopback), 0);
   const std::string localProblem = loadScene(*local, o.scenePath);
   const std::string remoteProblem = loadScene(*remote, o.scenePath);
-  // One plan gives the calls: robot i from waypoint k − 1 to waypoint k, round robin.
+  // One plan gives the calls.
   const auto plan = local->plan(planRequest(localProblem, 60, 1, o.seed), {});
   if (plan.status() != v1::PLAN_STATUS_SOLVED) throw std::runtime_error("the scene's plan failed: " + plan.message());
-  std::vector<v1::ResolveRedundancyRequest> localRequests, remoteRequests;
-  for (int k = 1; k < plan.object_path_size(); ++k) {
-    for (const auto& t : plan.trajectories()) {
-      v1::ResolveRedundancyRequest request;
-      auto* q = request.add_queries();
-      q->set_robot(t.robot());
-      *q->mutable_object_pose() = plan.object_path(k).pose();
-      *q->mutable_current()->mutable_values() = t.points(k - 1).positions();
-      request.set_problem_id(localProblem);
-      localRequests.push_back(request);
-      request.set_problem_id(remoteProblem);
-      remoteRequests.push_back(std::move(request));
-    }
-  }
+  const auto localRequests = trackingRequests(plan, localProblem);
+  const auto remoteRequests = trackingRequests(plan, remoteProblem);
   // Warm-up: the scene caches are built by the first call.
   local->resolve(localRequests.front());
   remote->resolve(remoteRequests.front());
@@ -155,11 +164,7 @@ nlohmann::json runResolveBenchmark(const ResolveBenchmarkOptions& o) {
 
 nlohmann::json runServeBenchmark(const ServeBenchmarkOptions& o) {
   std::unique_ptr<LoopbackServer> loopback;
-  std::string address = o.server;
-  if (address.empty()) {
-    loopback = std::make_unique<LoopbackServer>(o.clients);
-    address = loopback->address();
-  }
+  const std::string address = serverAddress(o.server, o.clients, loopback);
   auto remote = cli::connectRemote(address, 0);
   const std::string problem = loadScene(*remote, o.scenePath);
   nlohmann::json report;
@@ -226,29 +231,14 @@ nlohmann::json runServeBenchmark(const ServeBenchmarkOptions& o) {
 
 nlohmann::json runSoakBenchmark(const SoakBenchmarkOptions& o) {
   std::unique_ptr<LoopbackServer> loopback;
-  std::string address = o.server;
-  if (address.empty()) {
-    loopback = std::make_unique<LoopbackServer>(4);
-    address = loopback->address();
-  }
+  const std::string address = serverAddress(o.server, 4, loopback);
   auto setup = cli::connectRemote(address, 0);
   std::vector<std::string> problems;
   for (const auto& scene : o.scenePaths) problems.push_back(loadScene(*setup, scene));
-  // Resolves track a plan of the first scene: robot i from waypoint k − 1 to k.
+  // Resolves track a plan of the first scene.
   const auto plan = setup->plan(planRequest(problems.front(), 60, 1, o.seed), {});
   if (plan.status() != v1::PLAN_STATUS_SOLVED) throw std::runtime_error("the first scene's plan failed: " + plan.message());
-  std::vector<v1::ResolveRedundancyRequest> resolves;
-  for (int k = 1; k < plan.object_path_size(); ++k) {
-    for (const auto& t : plan.trajectories()) {
-      v1::ResolveRedundancyRequest request;
-      request.set_problem_id(problems.front());
-      auto* q = request.add_queries();
-      q->set_robot(t.robot());
-      *q->mutable_object_pose() = plan.object_path(k).pose();
-      *q->mutable_current()->mutable_values() = t.points(k - 1).positions();
-      resolves.push_back(std::move(request));
-    }
-  }
+  const auto resolves = trackingRequests(plan, problems.front());
 
   enum Kind { kPlan, kDeadline, kCancel, kResolve, kKinds };
   const char* names[kKinds] = {"plan", "plan_1ms_deadline", "plan_cancelled", "resolve"};
