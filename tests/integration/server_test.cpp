@@ -137,8 +137,10 @@ class ServerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { server_ = new ServerProcess(sourcePath("tests/data/server-test.yaml")); }
   static void TearDownTestSuite() {
+    if (!server_) return;  // it did not start: SetUpTestSuite reported why
     EXPECT_EQ(server_->stop(SIGTERM), 0) << "log: " << server_->logFile();
     delete server_;
+    server_ = nullptr;
   }
   void TearDown() override {
     // Whatever a test sent, the server is still serving.
