@@ -24,6 +24,8 @@ class ServerProcess {
                                                                std::to_string(counter()++));
     std::filesystem::create_directories(dir);
     portFile_ = (dir / "port").string();
+    // A process with the same PID may have left its port file here: never read a stale port.
+    std::filesystem::remove(portFile_);
     log_ = logFile.empty() ? (dir / "server.log").string() : logFile;
     pid_ = ::fork();
     if (pid_ == 0) {
