@@ -12,14 +12,6 @@
 namespace m3plan::server {
 namespace {
 
-std::string readPem(const std::filesystem::path& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in || text.str().empty()) throw std::runtime_error(std::string(what) + " " + path.string() + ": cannot read");
-  return text.str();
-}
-
 std::string trimmed(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) return {};
@@ -33,14 +25,22 @@ bool sameSecret(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string readPemFile(const std::filesystem::path& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in || text.str().empty()) throw std::runtime_error(what + " " + path.string() + ": cannot read");
+  return text.str();
+}
+
 std::shared_ptr<grpc::ServerCredentials> serverCredentials(const TlsConfig& tls) {
   if (tls.certificate.empty()) return grpc::InsecureServerCredentials();
   grpc::SslServerCredentialsOptions options(tls.clientCa.empty()
                                                 ? GRPC_SSL_DONT_REQUEST_CLIENT_CERTIFICATE
                                                 : GRPC_SSL_REQUEST_AND_REQUIRE_CLIENT_CERTIFICATE_AND_VERIFY);
   options.pem_key_cert_pairs.push_back(
-      {readPem(tls.privateKey, "tls.private_key"), readPem(tls.certificate, "tls.certificate")});
-  if (!tls.clientCa.empty()) options.pem_root_certs = readPem(tls.clientCa, "tls.client_ca");
+      {readPemFile(tls.privateKey, "tls.private_key"), readPemFile(tls.certificate, "tls.certificate")});
+  if (!tls.clientCa.empty()) options.pem_root_certs = readPemFile(tls.clientCa, "tls.client_ca");
   return grpc::SslServerCredentials(options);
 }
 

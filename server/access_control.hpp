@@ -15,6 +15,10 @@
 
 namespace m3plan::server {
 
+/// \brief A PEM file's content; throws std::runtime_error "<what> <path>: cannot read" when it
+/// is missing or empty (`what` names the setting or flag that gave the path).
+std::string readPemFile(const std::filesystem::path& path, const std::string& what);
+
 /// \brief gRPC server credentials for `tls`: insecure when no certificate is configured. Throws
 /// std::runtime_error naming a PEM file that cannot be read.
 std::shared_ptr<grpc::ServerCredentials> serverCredentials(const TlsConfig& tls);

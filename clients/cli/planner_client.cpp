@@ -9,6 +9,7 @@
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "m3plan/plugin_host/plugin_registry.hpp"
 #include "m3plan/v1/planner.grpc.pb.h"
+#include "access_control.hpp"
 #include "grpc_planner_service.hpp"
 #include "planner_service.hpp"
 #include "service_error.hpp"
@@ -41,22 +42,14 @@ const std::string& channelServiceConfig() {
 
 namespace {
 
-std::string readPem(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in || text.str().empty()) throw std::runtime_error(std::string(what) + " " + path + ": cannot read");
-  return text.str();
-}
-
 std::shared_ptr<grpc::Channel> channelTo(const Connection& c) {
   std::shared_ptr<grpc::ChannelCredentials> credentials = grpc::InsecureChannelCredentials();
   if (!c.tlsCa.empty()) {
     grpc::SslCredentialsOptions options;
-    options.pem_root_certs = readPem(c.tlsCa, "--tls-ca");
+    options.pem_root_certs = server::readPemFile(c.tlsCa, "--tls-ca");
     if (!c.tlsCertificate.empty()) {
-      options.pem_cert_chain = readPem(c.tlsCertificate, "--tls-cert");
-      options.pem_private_key = readPem(c.tlsKey, "--tls-key");
+      options.pem_cert_chain = server::readPemFile(c.tlsCertificate, "--tls-cert");
+      options.pem_private_key = server::readPemFile(c.tlsKey, "--tls-key");
     }
     credentials = grpc::SslCredentials(options);
   }
