@@ -17,3 +17,13 @@ if(M3PLAN_TSAN)
   target_compile_options(m3plan_build_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(m3plan_build_options INTERFACE -fsanitize=thread)
 endif()
+if(M3PLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "M3PLAN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for libFuzzer on every m3plan target; the fuzz executables add
+  # -fsanitize=fuzzer (libFuzzer's main) themselves.
+  target_compile_options(m3plan_build_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(m3plan_build_options INTERFACE -fsanitize=address,undefined)
+endif()

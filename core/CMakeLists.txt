@@ -60,8 +60,11 @@ target_link_libraries(m3plan_core
           m3plan::ompl NLopt::nlopt ${CMAKE_DL_LIBS})
 # -fno-semantic-interposition: calls inside the library may be inlined as in a static build.
 target_compile_options(m3plan_core PRIVATE -fno-semantic-interposition)
-# A shared library links even with a missing definition; make that a link error instead.
-target_link_options(m3plan_core PRIVATE -Wl,--no-undefined)
+# A shared library links even with a missing definition; make that a link error instead (not in
+# the fuzz build: clang links the sanitizer runtimes into executables only).
+if(NOT M3PLAN_FUZZ)
+  target_link_options(m3plan_core PRIVATE -Wl,--no-undefined)
+endif()
 # The library sits in <build>/lib, the built-in plugins in <build>/lib/m3plan/plugins: the same
 # layout as an install, which is how builtinPluginDirectory() finds them in both.
 set_target_properties(m3plan_core PROPERTIES

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Configures (once) and builds m3plan. Usage: scripts/build.sh [build-dir] [cmake -D options...]
-# Uses Ninja and ccache; the build directory defaults to ./build.
+# Uses Ninja and ccache; the build directory defaults to ./build. M3PLAN_BUILD_TARGETS (space-
+# separated) builds only those targets and what they need.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
@@ -15,4 +16,6 @@ if command -v ccache >/dev/null 2>&1; then
 fi
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${M3PLAN_BUILD_TYPE:-Release}" "${launcher[@]}" "$@" >/dev/null
-cmake --build "$build" --parallel "$(nproc)"
+targets=()
+for t in ${M3PLAN_BUILD_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$build" --parallel "$(nproc)" "${targets[@]}"

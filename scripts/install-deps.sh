@@ -21,6 +21,8 @@ packages=(
   libcairo2-dev fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev openssl
+  # fuzzing (libFuzzer: clang and its runtimes) for scripts/fuzz.sh
+  clang libclang-rt-14-dev
   # python client (Debian's interpreter, not a pyenv build)
   python3 python3-grpcio python3-grpc-tools python3-protobuf python3-yaml
 )

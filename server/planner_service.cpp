@@ -395,6 +395,19 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
     // A start or goal outside the bounds is the planner's InvalidStart / InvalidGoal.
     problem = std::move(copy);
   }
+  // Every waypoint is at most edge_resolution_m from the next (in translation), so the straight
+  // line from start to goal bounds the count from below: refuse a request that must exceed the
+  // limit before planning it.
+  {
+    const double straight = (problem->goalObjectPose.translation() - problem->startObjectPose.translation()).norm();
+    const double fewest = std::ceil(straight / params.edgeResolution) + 1.0;
+    if (fewest > static_cast<double>(limits.maxWaypoints)) {
+      fail(ErrorCode::ResourceExhausted, "the goal is " + number(straight) + " m from the start: at edge_resolution_m " +
+                                             number(params.edgeResolution) + " a plan has at least " + number(fewest) +
+                                             " waypoints, the server returns at most " + std::to_string(limits.maxWaypoints) +
+                                             " (limits.max_waypoints; a coarser tuning.edge_resolution_m helps)");
+    }
+  }
   planning::PlanningScene scene;
   if (overridden) {
     try {

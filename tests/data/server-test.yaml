@@ -18,3 +18,4 @@ limits:
   max_robots: 8
   max_threads_per_plan: 2
   max_octree_nodes: 1000000
+  max_waypoints: 10000

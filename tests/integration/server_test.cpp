@@ -661,6 +661,13 @@ TEST_F(ServerTest, OversizedRequestsAreResourceExhausted) {
   request = planRequest("b");
   request.set_threads(64);
   expectError(client().plan(request, r), grpc::StatusCode::RESOURCE_EXHAUSTED, "max_threads_per_plan");
+  // Scene (b)'s goal is 19 m from its start: at 1 mm per waypoint a plan needs 19 000 waypoints,
+  // past max_waypoints (10 000 here): refused before planning.
+  request = planRequest("b");
+  request.mutable_tuning()->set_edge_resolution_m(0.001);
+  const auto before = Clock::now();
+  expectError(client().plan(request, r), grpc::StatusCode::RESOURCE_EXHAUSTED, "limits.max_waypoints");
+  EXPECT_LT(Clock::now() - before, std::chrono::seconds(2));
   // Past max_message_bytes (8 MiB in the test config): gRPC refuses it before the service runs.
   v1::LoadEnvironmentRequest env;
   env.mutable_source()->set_octree(std::string(9u << 20, 'x'));

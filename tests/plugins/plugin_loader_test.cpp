@@ -1,12 +1,15 @@
 // The plugin loader: every built-in loads; a wrong ABI, a library without the entry point and a
 // duplicate name are refused with the file and the reason while the rest load; a failing factory
 // is an error naming the plugin; a metric that throws, returns NaN or leaves [0, 1] at run time
-// is contained (invalid samples, counted in the plan result); instances keep their library.
+// is contained (invalid samples, counted in the plan result); one that blocks past the budget
+// delays the plan by about one call; instances keep their library.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <iostream>
 
 #include "common/test_planning.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
@@ -145,6 +148,24 @@ TEST_P(MisbehavingMetric, IsAnInvalidSampleNotACrash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, MisbehavingMetric, ::testing::Values("throw", "nan", "out_of_range"));
+
+// A metric call that outlasts the plan's budget cannot be preempted (it runs in-process), but the
+// planner reads its stop condition between calls: the plan ends one blocked call late, not never.
+TEST(PluginFaults, AMetricThatBlocksPastTheBudgetDelaysThePlanByAboutOneCall) {
+  const auto& base = test::shippedPlanningScene("a");
+  planning::PlanningScene scene = base;
+  constexpr double kSleep = 0.4;
+  scene.metric = builtinAndFaulty().createMetric("misbehaving", contextOf(base), "{mode: sleep, sleep_s: 0.4}");
+  planning::PlanParams params;
+  params.timeLimit = 0.2;
+  params.threads = 1;
+  const auto started = std::chrono::steady_clock::now();
+  const auto r = planning::ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::cout << "blocked-metric plan: " << elapsed << " s, status " << static_cast<int>(r.status) << ": " << r.message << "\n";
+  EXPECT_FALSE(r.solved());
+  EXPECT_LT(elapsed, params.timeLimit + 4 * kSleep + 2.0);
+}
 
 TEST(PluginLoader, InstancesKeepTheirLibraryLoaded) {
   std::shared_ptr<const planning::AsrSampler> sampler;

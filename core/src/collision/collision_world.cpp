@@ -82,7 +82,11 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const world::Environment> environ
   obstacleField_ = DistanceGrid(g3.origin, g3.cell, g3.dims, rasterize(tree, g3, false, 0.0));
 
   // 2-D field of ground obstacles over the workspace itself: its edge counts as an obstacle.
-  const GridFrame g2 = alignedGrid(environment_->workspace(), environment_->resolution(), true);
+  // Same cell budget (a small octree file can span a huge area at a fine resolution).
+  const Eigen::Vector2d area = environment_->workspace().sizes().head<2>();
+  double groundCell = environment_->resolution();
+  while (area.prod() / (groundCell * groundCell) > static_cast<double>(params_.maxDistanceFieldCells)) groundCell *= 2.0;
+  const GridFrame g2 = alignedGrid(environment_->workspace(), groundCell, true);
   groundField_ = DistanceGrid(g2.origin, g2.cell, g2.dims, rasterize(tree, g2, true, params_.groundObstacleHeight));
 }
 

@@ -57,7 +57,7 @@ DistanceGrid::DistanceGrid(Eigen::Vector3d origin, double cellSize, Eigen::Vecto
     for (long b = 0; b < outerB; ++b) {
       for (long a = 0; a < outerA; ++a) {
         const long base = a * strideA + b * strideB;
-        for (long i = 0; i < count; ++i) line[static_cast<std::size_t>(i)] = squared[static_cast<std::size_t>(base + i * stride)];
+        for (long i = 0; i < count; ++i) line[static_cast<std::size_t>(i)] = static_cast<double>(squared[static_cast<std::size_t>(base + i * stride)]);
         transformLine(line.data(), static_cast<int>(count), result.data(), v, z);
         for (long i = 0; i < count; ++i) {
           squared[static_cast<std::size_t>(base + i * stride)] = static_cast<float>(result[static_cast<std::size_t>(i)]);

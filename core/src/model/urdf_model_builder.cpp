@@ -70,6 +70,7 @@ class Builder {
     parts_.maxLinearVelocity = d_.maxLinearVelocity;
     parts_.maxAngularVelocity = d_.maxAngularVelocity;
     checkAllOrigins();
+    checkTree();
     resolveBase();
     resolveArmChain();
     walkLinks(parts_.baseLinkName, 0, Pose::Identity());
@@ -131,6 +132,22 @@ class Builder {
     for (const auto& [name, l] : urdf_.links_) {
       for (const auto& c : l->collision_array) {
         if (c && !finite(c->origin)) fail("link '" + name + "' has a collision origin that is not finite");
+      }
+    }
+  }
+
+  /// urdfdom accepts a joint whose parent is its child, and so a cycle of links; every walk of
+  /// the model up or down the tree would then never end. Refuse both here.
+  void checkTree() const {
+    for (const auto& [name, j] : urdf_.joints_) {
+      if (j->parent_link_name == j->child_link_name) {
+        fail("joint '" + name + "' has link '" + j->child_link_name + "' as both its parent and its child");
+      }
+    }
+    for (const auto& [name, l] : urdf_.links_) {
+      std::size_t steps = 0;
+      for (urdf::LinkConstSharedPtr up = l; up && up->parent_joint; up = urdf_.getLink(up->parent_joint->parent_link_name)) {
+        if (++steps > urdf_.links_.size()) fail("link '" + name + "' is on a cycle of joints; a URDF must be a tree");
       }
     }
   }

@@ -150,6 +150,24 @@ TEST(BaseClearance, DistanceToLowBlockAndWalls) {
   EXPECT_GT(w.checker->baseClearance(0, 5.0, 8.0, 0.0), 1.0);
 }
 
+// Found by tests/fuzz/octree_fuzzer: a small octree file spanning a large area at a fine
+// resolution asked for a ground field of billions of cells. It keeps the 3-D field's budget now,
+// with coarser cells, and clearances stay conservative.
+TEST(BaseClearance, TheGroundFieldKeepsTheCellBudget) {
+  auto& w = small();
+  CollisionParams params;
+  params.maxDistanceFieldCells = 10'000;  // the 10 m x 10 m workspace at 0.05 m needs 40 000
+  const auto coarse = std::make_shared<const CollisionWorld>(w.env, params);
+  const auto& dims = coarse->groundField().dims();
+  EXPECT_LE(static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()), params.maxDistanceFieldCells);
+  EXPECT_GT(coarse->groundField().cellSize(), w.env->resolution());
+  const SceneCollisionChecker checker(coarse, w.team, w.object);
+  const double clear = checker.baseClearance(0, 3.0, 5.0, 0.0);  // 1.1 m in truth (above)
+  EXPECT_LE(clear, 1.1 + 1e-6);
+  EXPECT_GT(clear, 0.9);
+  EXPECT_LE(checker.baseClearance(0, 5.0, 5.0, 0.0), 0.0);
+}
+
 // The distance-field prefilter must never change an answer: compare with FCL against every
 // occupied voxel, one by one.
 bool referenceObjectCollides(const SmallWorld& w, const Pose& pose) {

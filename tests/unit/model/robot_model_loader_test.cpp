@@ -151,6 +151,24 @@ TEST(RobotModelErrors, NoChainFromRootToTip) {
               HasSubstr("no kinematic chain from arm root 'link2' to tip 'link1'"));
 }
 
+// Found by tests/fuzz/robot_description_fuzzer: urdfdom accepts both, and walking the arm chain
+// up from the tip then never ended.
+TEST(RobotModelErrors, AJointWhoseParentIsItsChildIsRefused) {
+  std::string urdf = TinyRobot{}.urdf();
+  const std::string j2 = R"(<parent link="link1"/><child link="link2"/>)";
+  urdf.replace(urdf.find(j2), j2.size(), R"(<parent link="link2"/><child link="link2"/>)");
+  EXPECT_THAT(loadError(tinyDescription(), urdf), HasSubstr("joint 'j2' has link 'link2' as both its parent and its child"));
+}
+
+TEST(RobotModelErrors, ACycleOfJointsIsRefused) {
+  TinyRobot r;
+  r.extra = R"(<link name="c1"/><link name="c2"/>
+  <joint name="c12" type="fixed"><parent link="c1"/><child link="c2"/></joint>
+  <joint name="c21" type="fixed"><parent link="c2"/><child link="c1"/></joint>)";
+  const auto message = loadError(tinyDescription(), r.urdf());
+  EXPECT_THAT(message, ::testing::AnyOf(HasSubstr("is on a cycle of joints"), HasSubstr("invalid URDF")));
+}
+
 TEST(RobotModelErrors, NanOrigin) {
   TinyRobot r;
   r.armOrigin = R"(xyz="0 nan 0.3")";

@@ -13,8 +13,9 @@ struct CollisionParams {
   /// clearance field [m]. Default 0.8 (above every shipped base, below a carried object raised
   /// over a low obstacle's top only when the obstacle itself is lower).
   double groundObstacleHeight = 0.8;
-  /// \brief Budget of the 3-D distance field used to skip exact checks far from obstacles
-  /// [cells]; when the workspace needs more, cells are made coarser. Default 40 million (160 MB).
+  /// \brief Budget of the 3-D distance field used to skip exact checks far from obstacles, and of
+  /// the 2-D ground field [cells]; when the workspace needs more, cells are made coarser. Default
+  /// 40 million (160 MB).
   std::size_t maxDistanceFieldCells = 40'000'000;
   /// \brief Margin around the workspace (sideways and up) covered by the 3-D distance field [m].
   /// Default 0.5.
