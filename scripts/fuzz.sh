@@ -6,20 +6,23 @@
 # plus what earlier runs found (build-fuzz/corpus/<target>), and keeps every crash, leak or
 # timeout input of this run in build-fuzz/findings/<target>/ (emptied when the target starts: copy a
 # finding into tests/fuzz/corpus/<target>/ once fixed). Exit 1 when any target found something.
-#   scripts/fuzz.sh [--time SECONDS (default 60)] [--seed N (default random)] [--build DIR] [target ...]
+#   scripts/fuzz.sh [--time SECONDS (default 60)] [--seed N (default random)] [--jobs N (targets
+#                   at once, default 1)] [--build DIR] [target ...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 all_targets=(robot_description_fuzzer octree_fuzzer problem_fuzzer plan_request_fuzzer resolve_request_fuzzer)
 seconds=60
 seed=0
+jobs=1
 build="$root/build-fuzz"
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --time) seconds="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -39,14 +42,11 @@ export M3PLAN_SOURCE_DIR="$root"
 # Leaks are findings; the suppressions cover fontconfig's process-lifetime caches only.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/lsan.supp}"
-status=0
-summary=()
-for t in "${targets[@]}"; do
-  work="$build/corpus/$t"
-  findings="$build/findings/$t"
+# One target: its run, then one summary line in $build/summary-<target> and its exit status.
+fuzz_target() {
+  local t="$1" work="$build/corpus/$1" findings="$build/findings/$1" log="$build/fuzz-$1.log" rc runs cov found
   rm -rf "$findings"
   mkdir -p "$work" "$findings"
-  log="$build/fuzz-$t.log"
   echo "fuzz.sh: $t for ${seconds} s (log $log)"
   set +e
   # -timeout: one input may take at most 20 s; -rss_limit_mb: 3 GiB; both count as findings.
@@ -57,13 +57,29 @@ for t in "${targets[@]}"; do
   runs=$(grep -a -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
   cov=$(grep -a -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || true)
   found=$(find "$findings" -type f | wc -l)
-  summary+=("$(printf '%-24s %10s runs  cov %6s  corpus %5s  findings %s' "$t" "${runs:-?}" "${cov:-?}" \
-    "$(find "$work" -type f | wc -l)" "$found")")
+  printf '%-24s %10s runs  cov %6s  corpus %5s  findings %s\n' "$t" "${runs:-?}" "${cov:-?}" \
+    "$(find "$work" -type f | wc -l)" "$found" >"$build/summary-$t"
   if [ $rc -ne 0 ] || [ "$found" -gt 0 ]; then
-    status=1
     echo "fuzz.sh: $t FOUND something (exit $rc); the input is in $findings/, the report in $log:" >&2
     grep -a -m1 -A14 'ERROR: \|contract broken\|==ERROR\|Sanitizer' "$log" >&2 || tail -30 "$log" >&2
+    return 1
   fi
+}
+
+status=0
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || status=1
+    running=$((running - 1))
+  fi
+  fuzz_target "$t" &
+  running=$((running + 1))
 done
-printf '%s\n' "fuzz.sh: ${seconds} s per target" "${summary[@]}"
+while [ "$running" -gt 0 ]; do
+  wait -n || status=1
+  running=$((running - 1))
+done
+echo "fuzz.sh: ${seconds} s per target"
+for t in "${targets[@]}"; do cat "$build/summary-$t"; done
 exit $status

@@ -523,6 +523,18 @@ class Builder {
 std::shared_ptr<const RobotModel> buildRobotModel(const RobotDescription& description, const std::string& urdfText,
                                                   const std::string& urdfSourceName, const RobotResources& resources) {
   const auto urdf = parseUrdf(urdfText, urdfSourceName);
+  // urdfdom links hold their children (and a joint whose parent is its child, itself) by
+  // shared_ptr: a cyclic file would leak its whole model. Drop the tree's links however this ends.
+  struct ReleaseTree {
+    urdf::ModelInterface& model;
+    ~ReleaseTree() {
+      for (auto& [name, link] : model.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+        link->parent_joint.reset();
+      }
+    }
+  } release{*urdf};
   Builder builder(description, *urdf, urdfSourceName, resources);
   return std::make_shared<const RobotModel>(builder.build());
 }
