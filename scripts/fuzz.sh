@@ -44,7 +44,7 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/lsan.supp}"
 # One target: its run, then one summary line in $build/summary-<target> and its exit status.
 fuzz_target() {
-  local t="$1" work="$build/corpus/$1" findings="$build/findings/$1" log="$build/fuzz-$1.log" rc runs cov found
+  local t="$1" work="$build/corpus/$1" findings="$build/findings/$1" log="$build/fuzz-$1.log" rc runs cov found slow
   rm -rf "$findings"
   mkdir -p "$work" "$findings"
   echo "fuzz.sh: $t for ${seconds} s (log $log)"
@@ -56,9 +56,12 @@ fuzz_target() {
   set -e
   runs=$(grep -a -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
   cov=$(grep -a -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || true)
-  found=$(find "$findings" -type f | wc -l)
-  printf '%-24s %10s runs  cov %6s  corpus %5s  findings %s\n' "$t" "${runs:-?}" "${cov:-?}" \
-    "$(find "$work" -type f | wc -l)" "$found" >"$build/summary-$t"
+  # Inputs slower than 10 s are kept (slow-unit-*) but are not failures: ASan and coverage make
+  # the fuzz build about ten times slower than the release build.
+  found=$(find "$findings" -type f ! -name 'slow-unit-*' | wc -l)
+  slow=$(find "$findings" -type f -name 'slow-unit-*' | wc -l)
+  printf '%-24s %10s runs  cov %6s  corpus %5s  findings %s  slow %s\n' "$t" "${runs:-?}" "${cov:-?}" \
+    "$(find "$work" -type f | wc -l)" "$found" "$slow" >"$build/summary-$t"
   if [ $rc -ne 0 ] || [ "$found" -gt 0 ]; then
     echo "fuzz.sh: $t FOUND something (exit $rc); the input is in $findings/, the report in $log:" >&2
     grep -a -m1 -A14 'ERROR: \|contract broken\|==ERROR\|Sanitizer' "$log" >&2 || tail -30 "$log" >&2

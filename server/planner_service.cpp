@@ -11,6 +11,7 @@
 #include "m3plan/collision/dynamic_obstacle.hpp"
 #include "m3plan/collision/state_check.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/model/object_model.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
@@ -536,7 +537,10 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
     }
     Eigen::Vector3d size(0.05, 0.05, 0.05);
     if (s.has_object_size()) size = Eigen::Vector3d(s.object_size().x(), s.object_size().y(), s.object_size().z());
-    if (!size.allFinite() || !(size.array() > 0.0).all()) fail(ErrorCode::InvalidArgument, "standalone.object_size: must be > 0");
+    if (!size.allFinite() || !(size.array() > 0.0).all() || (size.array() > model::ObjectModel::kMaxExtent).any()) {
+      fail(ErrorCode::InvalidArgument, "standalone.object_size: must be within (0, " +
+                                           number(model::ObjectModel::kMaxExtent) + "] m in every dimension");
+    }
     auto p = std::make_shared<world::Problem>();
     p->name = "standalone " + robot->model->name();
     p->environment = env->environment;

@@ -5,6 +5,7 @@
 /// limits that keep one input from taking the fuzzer's memory or time (the limits' checks are
 /// fuzzed, not their values). The seed generator builds its requests against the same service.
 
+#include <google/protobuf/stubs/logging.h>
 #include <octomap/OcTree.h>
 
 #include <memory>
@@ -45,6 +46,8 @@ inline v1::EnvironmentSource roomSource() {
 
 inline server::PlannerService& fuzzedService() {
   static const std::unique_ptr<server::PlannerService> service = [] {
+    // Parsing fuzzed bytes makes protobuf log every invalid UTF-8 string: noise, not findings.
+    google::protobuf::SetLogHandler(nullptr);
     server::ServerConfig config;
     const auto root = sourceDirectory();
     config.preloadRobots = {root / "configs/robots/ur5_omni.yaml", root / "configs/robots/iiwa14_omni.yaml"};

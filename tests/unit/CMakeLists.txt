@@ -37,6 +37,7 @@ target_link_libraries(m3plan_world_tests PRIVATE octomap)
 
 m3plan_unit_test(m3plan_collision_tests collision/collision_test.cpp collision/mesh_collision_test.cpp)
 target_link_libraries(m3plan_collision_tests PRIVATE fcl octomap m3plan_test_meshes)
+target_include_directories(m3plan_collision_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)  # fcl_geometry.hpp
 
 m3plan_unit_test(m3plan_redundancy_tests
   redundancy/metric_test.cpp

@@ -76,7 +76,11 @@ Eigen::AlignedBox3d shapeBounds(const model::CollisionShape& shape, const Pose& 
 }
 
 Eigen::Vector3d coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius) {
-  const Eigen::Vector3i cells = (extents / cell).array().ceil().max(1.0).cast<int>();
+  // Coarser cells for a box too large for the sphere budget (a 100 m object at 0.3 m would need
+  // 37 million spheres; a fuzzed 1e19 m one overflowed the cell count).
+  const auto cellsAt = [&](double c) { return (extents / c).array().ceil().max(1.0).eval(); };
+  while (cellsAt(cell).prod() > static_cast<double>(kMaxCoverSpheres)) cell *= 2.0;
+  const Eigen::Vector3i cells = cellsAt(cell).cast<int>();
   const Eigen::Vector3d size = extents.cwiseQuotient(cells.cast<double>());
   radius = 0.5 * size.norm();
   centres.clear();

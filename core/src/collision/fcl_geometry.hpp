@@ -42,9 +42,12 @@ struct ShapeGeometry {
   bool underFootprint = false;
 };
 
+/// Most spheres of one cover (coverBox makes its cells coarser past it).
+constexpr std::size_t kMaxCoverSpheres = 4096;
+
 /// Centres (in the box frame, the box centred at the origin) and the common radius of spheres
-/// covering a box of `extents`, cut into cells of at most `cell` per side. Returns the size of a
-/// cell.
+/// covering a box of finite `extents`, cut into cells of at most `cell` per side (coarser when
+/// that needs more than kMaxCoverSpheres). Returns the size of a cell.
 Eigen::Vector3d coverBox(const Eigen::Vector3d& extents, double cell, std::vector<Eigen::Vector3d>& centres, double& radius);
 
 /// FCL geometry of one robot and the pair lists derived from its model.

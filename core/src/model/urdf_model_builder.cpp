@@ -6,6 +6,7 @@
 // walks only the movable joints.
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -37,7 +38,43 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   std::string messages;
 };
 
+/// urdfdom builds its link tree with shared_ptrs from parents to children and accepts a joint whose
+/// parent is its child; a cycle of joints then leaks the model (even when urdfdom refuses the
+/// file for another reason afterwards) and every walk of the tree never ends. Refuse cycles, and
+/// links with two parent joints, from the joints' parent and child names before urdfdom runs.
+/// Malformed XML is left to urdfdom's own message.
+void refuseJointCycles(const std::string& text, const std::string& source) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) return;
+  const auto* robot = doc.FirstChildElement("robot");
+  if (!robot) return;
+  std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child link → (joint, parent link)
+  for (const auto* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
+    const auto* parent = joint->FirstChildElement("parent");
+    const auto* child = joint->FirstChildElement("child");
+    const char* name = joint->Attribute("name");
+    const char* parentLink = parent ? parent->Attribute("link") : nullptr;
+    const char* childLink = child ? child->Attribute("link") : nullptr;
+    if (!name || !parentLink || !childLink) continue;
+    if (std::string(parentLink) == childLink) {
+      throw ModelError(source + ": joint '" + name + "' has link '" + childLink + "' as both its parent and its child");
+    }
+    const auto [it, added] = parentOf.try_emplace(childLink, name, parentLink);
+    if (!added) {
+      throw ModelError(source + ": link '" + childLink + "' is the child of two joints, '" + it->second.first + "' and '" +
+                       name + "'; a URDF must be a tree");
+    }
+  }
+  for (const auto& [link, up] : parentOf) {
+    std::size_t steps = 0;
+    for (auto at = parentOf.find(up.second); at != parentOf.end(); at = parentOf.find(at->second.second)) {
+      if (++steps > parentOf.size()) throw ModelError(source + ": link '" + link + "' is on a cycle of joints; a URDF must be a tree");
+    }
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& text, const std::string& source) {
+  refuseJointCycles(text, source);
   // console_bridge's handler is process-global: serialise parses that swap it.
   static std::mutex parseMutex;
   std::lock_guard lock(parseMutex);
@@ -70,7 +107,6 @@ class Builder {
     parts_.maxLinearVelocity = d_.maxLinearVelocity;
     parts_.maxAngularVelocity = d_.maxAngularVelocity;
     checkAllOrigins();
-    checkTree();
     resolveBase();
     resolveArmChain();
     walkLinks(parts_.baseLinkName, 0, Pose::Identity());
@@ -132,22 +168,6 @@ class Builder {
     for (const auto& [name, l] : urdf_.links_) {
       for (const auto& c : l->collision_array) {
         if (c && !finite(c->origin)) fail("link '" + name + "' has a collision origin that is not finite");
-      }
-    }
-  }
-
-  /// urdfdom accepts a joint whose parent is its child, and so a cycle of links; every walk of
-  /// the model up or down the tree would then never end. Refuse both here.
-  void checkTree() const {
-    for (const auto& [name, j] : urdf_.joints_) {
-      if (j->parent_link_name == j->child_link_name) {
-        fail("joint '" + name + "' has link '" + j->child_link_name + "' as both its parent and its child");
-      }
-    }
-    for (const auto& [name, l] : urdf_.links_) {
-      std::size_t steps = 0;
-      for (urdf::LinkConstSharedPtr up = l; up && up->parent_joint; up = urdf_.getLink(up->parent_joint->parent_link_name)) {
-        if (++steps > urdf_.links_.size()) fail("link '" + name + "' is on a cycle of joints; a URDF must be a tree");
       }
     }
   }
@@ -523,18 +543,6 @@ class Builder {
 std::shared_ptr<const RobotModel> buildRobotModel(const RobotDescription& description, const std::string& urdfText,
                                                   const std::string& urdfSourceName, const RobotResources& resources) {
   const auto urdf = parseUrdf(urdfText, urdfSourceName);
-  // urdfdom links hold their children (and a joint whose parent is its child, itself) by
-  // shared_ptr: a cyclic file would leak its whole model. Drop the tree's links however this ends.
-  struct ReleaseTree {
-    urdf::ModelInterface& model;
-    ~ReleaseTree() {
-      for (auto& [name, link] : model.links_) {
-        link->child_links.clear();
-        link->child_joints.clear();
-        link->parent_joint.reset();
-      }
-    }
-  } release{*urdf};
   Builder builder(description, *urdf, urdfSourceName, resources);
   return std::make_shared<const RobotModel>(builder.build());
 }

@@ -155,7 +155,10 @@ Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
     if (object["name"]) obj->name = r.asString(object["name"], "object.name");
     const auto size = r.numbers(r.requireNode(object, "size", "object."), "object.size", 3);
     for (double s : size) {
-      if (!(s > 0)) r.fail("'object.size' must be > 0 in every dimension");
+      if (!(s > 0 && s <= model::ObjectModel::kMaxExtent)) {
+        r.fail("'object.size' must be within (0, " + std::to_string(static_cast<int>(model::ObjectModel::kMaxExtent)) +
+               "] m in every dimension");
+      }
     }
     obj->size = Eigen::Vector3d(size[0], size[1], size[2]);
     p.object = obj;

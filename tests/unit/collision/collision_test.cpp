@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "collision/fcl_geometry.hpp"
 #include "common/test_scenes.hpp"
 #include "m3plan/collision/state_check.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
@@ -166,6 +167,22 @@ TEST(BaseClearance, TheGroundFieldKeepsTheCellBudget) {
   EXPECT_LE(clear, 1.1 + 1e-6);
   EXPECT_GT(clear, 0.9);
   EXPECT_LE(checker.baseClearance(0, 5.0, 5.0, 0.0), 0.0);
+}
+
+// Found by tests/fuzz/resolve_request_fuzzer: a 1.8e19 m object overflowed the cover's cell
+// count. A huge box gets coarser cells within the budget, and the spheres still cover it.
+TEST(SphereCover, AHugeBoxKeepsTheSphereBudgetAndIsCovered) {
+  std::vector<Eigen::Vector3d> centres;
+  double radius = 0.0;
+  const Eigen::Vector3d extents(1e19, 0.5, 0.1);
+  const Eigen::Vector3d cell = coverBox(extents, 0.3, centres, radius);
+  EXPECT_LE(centres.size(), kMaxCoverSpheres);
+  ASSERT_FALSE(centres.empty());
+  EXPECT_GE(radius, 0.5 * cell.norm() - 1e-9);  // each sphere holds its cell
+  EXPECT_NEAR(cell.x() * std::round(extents.x() / cell.x()), extents.x(), 1e-6 * extents.x());
+  // A small box keeps the requested cell.
+  coverBox(Eigen::Vector3d(1.2, 0.6, 0.3), 0.3, centres, radius);
+  EXPECT_EQ(centres.size(), 4u * 2u * 1u);
 }
 
 // The distance-field prefilter must never change an answer: compare with FCL against every

@@ -151,13 +151,19 @@ TEST(RobotModelErrors, NoChainFromRootToTip) {
               HasSubstr("no kinematic chain from arm root 'link2' to tip 'link1'"));
 }
 
-// Found by tests/fuzz/robot_description_fuzzer: urdfdom accepts both, and walking the arm chain
-// up from the tip then never ended.
+// Found by tests/fuzz/robot_description_fuzzer: urdfdom accepts a joint whose parent is its child
+// (walking the arm chain up from the tip then never ended) and leaks the model of a cyclic file.
 TEST(RobotModelErrors, AJointWhoseParentIsItsChildIsRefused) {
   std::string urdf = TinyRobot{}.urdf();
   const std::string j2 = R"(<parent link="link1"/><child link="link2"/>)";
   urdf.replace(urdf.find(j2), j2.size(), R"(<parent link="link2"/><child link="link2"/>)");
   EXPECT_THAT(loadError(tinyDescription(), urdf), HasSubstr("joint 'j2' has link 'link2' as both its parent and its child"));
+}
+
+TEST(RobotModelErrors, ALinkWithTwoParentJointsIsRefused) {
+  TinyRobot r;
+  r.extra = R"(<joint name="again" type="fixed"><parent link="arm_root"/><child link="link2"/></joint>)";
+  EXPECT_THAT(loadError(tinyDescription(), r.urdf()), HasSubstr("link 'link2' is the child of two joints, 'j2' and 'again'"));
 }
 
 TEST(RobotModelErrors, ACycleOfJointsIsRefused) {
@@ -166,7 +172,7 @@ TEST(RobotModelErrors, ACycleOfJointsIsRefused) {
   <joint name="c12" type="fixed"><parent link="c1"/><child link="c2"/></joint>
   <joint name="c21" type="fixed"><parent link="c2"/><child link="c1"/></joint>)";
   const auto message = loadError(tinyDescription(), r.urdf());
-  EXPECT_THAT(message, ::testing::AnyOf(HasSubstr("is on a cycle of joints"), HasSubstr("invalid URDF")));
+  EXPECT_THAT(message, HasSubstr("is on a cycle of joints"));
 }
 
 TEST(RobotModelErrors, NanOrigin) {

@@ -146,7 +146,19 @@ TEST(ProblemFile, MissingEnvironmentFile) {
 
 TEST(ProblemFile, NegativeObjectSize) {
   EXPECT_THAT(problemError(replaced(validProblem(), "size: [1.0, 0.5, 0.1]", "size: [1.0, -0.5, 0.1]")),
-              HasSubstr("'object.size' must be > 0"));
+              HasSubstr("'object.size' must be within (0, 100] m"));
+}
+
+// Found by tests/fuzz/resolve_request_fuzzer (a standalone object of 1.8e19 m overflowed the
+// collision cover's cell count): sizes are bounded (infinity is not a number here).
+TEST(ProblemFile, HugeOrInfiniteObjectSize) {
+  EXPECT_THAT(problemError(replaced(validProblem(), "size: [1.0, 0.5, 0.1]", "size: [.inf, 0.5, 0.1]")),
+              HasSubstr("'object.size[0]' must be finite"));
+  for (const char* size : {"size: [1.0, 0.5, 1e19]", "size: [150, 0.5, 0.1]"}) {
+    EXPECT_THAT(problemError(replaced(validProblem(), "size: [1.0, 0.5, 0.1]", size)),
+                HasSubstr("'object.size' must be within (0, 100] m"))
+        << size;
+  }
 }
 
 TEST(ProblemFile, NotYaml) { EXPECT_THAT(problemError("name: [x\n"), HasSubstr("invalid YAML at line")); }
