@@ -39,8 +39,11 @@ M3PLAN_BUILD_TYPE=RelWithDebInfo M3PLAN_BUILD_TARGETS="${targets[*]}" \
   -DM3PLAN_WARNINGS_AS_ERRORS=ON
 
 export M3PLAN_SOURCE_DIR="$root"
-# Leaks are findings; the suppressions cover fontconfig's process-lifetime caches only.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
+# Leaks are findings (the suppressions cover third-party code only). An allocation that cannot be
+# served fails as in a release build (std::bad_alloc, which assimp turns into an import error for
+# a garbage COLLADA index) instead of ending the run; memory actually used is bounded by
+# -rss_limit_mb below.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/lsan.supp}"
 # One target: its run, then one summary line in $build/summary-<target> and its exit status.
 fuzz_target() {
@@ -51,7 +54,7 @@ fuzz_target() {
   set +e
   # -timeout: one input may take at most 20 s; -rss_limit_mb: 3 GiB; both count as findings.
   "$build/tests/fuzz/$t" "$work" "$root/tests/fuzz/corpus/$t" -max_total_time="$seconds" -seed="$seed" -timeout=20 \
-    -rss_limit_mb=3072 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1
+    -rss_limit_mb=3072 -malloc_limit_mb=1048576 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1
   rc=$?
   set -e
   runs=$(grep -a -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)

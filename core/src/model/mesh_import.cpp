@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <tiny_obj_loader.h>
+#include <tinyxml2.h>
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -15,6 +16,7 @@ extern "C" {
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string_view>
 
 #include "m3plan/model/model_error.hpp"
 
@@ -63,6 +65,36 @@ CollisionMesh checked(CollisionMesh mesh) {
   return mesh;
 }
 
+/// COLLADA's number lists, checked before assimp reads them: assimp 5.2 does not advance past a
+/// character it does not expect in an index list (<p>), and grows its arrays until memory runs out
+/// (a 4 kB file with one '/' took 12.6 GB and 115 s; found by tests/fuzz/robot_description_fuzzer).
+void checkColladaNumbers(const std::string& content) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS) {
+    throw ModelError(std::string("cannot read the mesh as dae: not valid XML: ") + doc.ErrorStr());
+  }
+  const auto isIndexList = [](std::string_view name) { return name == "p" || name == "vcount" || name == "v" || name == "int_array"; };
+  std::vector<const tinyxml2::XMLElement*> pending{doc.RootElement()};
+  while (!pending.empty()) {
+    const auto* e = pending.back();
+    pending.pop_back();
+    if (!e) continue;
+    const std::string_view name = e->Name();
+    const bool index = isIndexList(name);
+    if ((index || name == "float_array") && e->GetText()) {
+      for (const char c : std::string_view(e->GetText())) {
+        const bool ok = std::isdigit(static_cast<unsigned char>(c)) || std::isspace(static_cast<unsigned char>(c)) || c == '-' ||
+                        (!index && (c == '.' || c == '+' || c == 'e' || c == 'E'));
+        if (!ok) {
+          throw ModelError("cannot read the mesh as dae: <" + std::string(name) + "> holds '" + std::string(1, c) +
+                           "', not a " + (index ? "list of indices" : "list of numbers"));
+        }
+      }
+    }
+    for (const auto* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) pending.push_back(child);
+  }
+}
+
 /// OBJ through tinyobjloader: assimp's OBJ importer allocates and clears a 16 MiB stream buffer
 /// per file (about 45 ms each, whatever the file's size).
 CollisionMesh importObj(const std::string& content, const std::string& reference, const Eigen::Vector3d& scale) {
@@ -99,6 +131,7 @@ CollisionMesh importMesh(const std::string& content, const std::string& referenc
   const std::string ext = extensionOf(reference);
   if (ext.empty()) throw ModelError("the mesh reference has no file extension to tell its format (.stl, .dae, .obj)");
   if (ext == "obj") return checked(importObj(content, reference, scale));
+  if (ext == "dae") checkColladaNumbers(content);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFileFromMemory(

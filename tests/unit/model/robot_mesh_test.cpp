@@ -127,6 +127,21 @@ TEST(MeshGeometry, BadMeshesNameTheLinkAndTheFile) {
   EXPECT_THAT(loadError(dir, meshUrdf(R"(<mesh filename="ok.obj" scale="1 0 1"/>)")), HasSubstr("scale must be finite and non-zero"));
 }
 
+// Found by tests/fuzz/robot_description_fuzzer: one '/' in a COLLADA index list made assimp 5.2
+// grow its arrays until memory ran out (12.6 GB, 115 s for a 4 kB file). Refused before assimp.
+TEST(MeshGeometry, ACorruptColladaNumberListIsRefusedBeforeAssimpReadsIt) {
+  const TempDir dir("bad-dae");
+  std::string dae = test::meshFileContent(test::boxMesh({1, 1, 1}), test::MeshFormat::Collada, "x");
+  const auto p = dae.find("<p>");
+  ASSERT_NE(p, std::string::npos);
+  dae.insert(p + 5, " / ");
+  dir.write("corrupt.dae", dae);
+  EXPECT_THAT(loadError(dir, meshUrdf(R"(<mesh filename="corrupt.dae"/>)")),
+              HasSubstr("mesh 'corrupt.dae': cannot read the mesh as dae: <p> holds '/', not a list of indices"));
+  dir.write("truncated.dae", dae.substr(0, dae.size() / 2));
+  EXPECT_THAT(loadError(dir, meshUrdf(R"(<mesh filename="truncated.dae"/>)")), HasSubstr("cannot read the mesh as dae: not valid XML"));
+}
+
 TEST(MeshReferences, PackageUrisResolveThroughTheDescriptionThenTheSearchPaths) {
   const TempDir dir("packages");
   const auto box = test::meshFileContent(test::boxMesh({0.5, 0.4, 0.3}), test::MeshFormat::BinaryStl, "b");
