@@ -6,7 +6,7 @@
 // walks only the movable joints.
 
 #include <console_bridge/console.h>
-#include <tinyxml2.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -41,12 +41,14 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
 /// urdfdom builds its link tree with shared_ptrs from parents to children and accepts a joint whose
 /// parent is its child; a cycle of joints then leaks the model (even when urdfdom refuses the
 /// file for another reason afterwards) and every walk of the tree never ends. Refuse cycles, and
-/// links with two parent joints, from the joints' parent and child names before urdfdom runs.
-/// Malformed XML is left to urdfdom's own message.
+/// links with two parent joints, from the joints' parent and child names before urdfdom runs,
+/// read with TinyXML as urdfdom reads them (a stricter parser would let through what urdfdom
+/// accepts). Malformed XML is left to urdfdom's own message.
 void refuseJointCycles(const std::string& text, const std::string& source) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) return;
-  const auto* robot = doc.FirstChildElement("robot");
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error()) return;
+  const TiXmlElement* robot = doc.RootElement();
   if (!robot) return;
   std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child link → (joint, parent link)
   for (const auto* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {

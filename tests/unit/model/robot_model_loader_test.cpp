@@ -158,6 +158,9 @@ TEST(RobotModelErrors, AJointWhoseParentIsItsChildIsRefused) {
   const std::string j2 = R"(<parent link="link1"/><child link="link2"/>)";
   urdf.replace(urdf.find(j2), j2.size(), R"(<parent link="link2"/><child link="link2"/>)");
   EXPECT_THAT(loadError(tinyDescription(), urdf), HasSubstr("joint 'j2' has link 'link2' as both its parent and its child"));
+  // The same in XML that a strict parser refuses but urdfdom's TinyXML reads (a tag named "-x").
+  urdf.replace(urdf.find("<link name=\"link2\">"), 0, "<-x/>");
+  EXPECT_THAT(loadError(tinyDescription(), urdf), HasSubstr("joint 'j2' has link 'link2' as both its parent and its child"));
 }
 
 TEST(RobotModelErrors, ALinkWithTwoParentJointsIsRefused) {
