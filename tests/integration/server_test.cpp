@@ -300,10 +300,11 @@ TEST_F(ServerTest, ClientCancellationStopsThePlan) {
   const auto status = client().planner().PlanObjectPath(&context, longPlan(20), &r);
   cancel.join();
   EXPECT_EQ(status.error_code(), grpc::StatusCode::CANCELLED);
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 1.0);
-  // The server's plan stops soon after the cancellation, not at its 20 s limit (the latency is
-  // recorded; the bound here is loose so that a loaded machine does not fail the test).
-  const auto until = Clock::now() + std::chrono::milliseconds(500);
+  // The call and the server's plan end soon after the cancellation, not at the plan's 20 s limit.
+  // The latency is recorded (8 ms measured, docs/server.md); the bounds are loose so that a
+  // sanitizer build on a loaded machine (where 1 s and 0.5 s once failed) does not fail the test.
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 5.0);
+  const auto until = Clock::now() + std::chrono::seconds(5);
   while (client().info().active_plans() > 0 && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_EQ(client().info().active_plans(), 0);
   const double stopMs = std::chrono::duration<double, std::milli>(Clock::now() - cancelledAt).count();

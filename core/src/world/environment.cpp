@@ -89,12 +89,39 @@ std::shared_ptr<const Environment> buildEnvironment(const std::vector<ObstaclePr
                                                     double resolution, const Eigen::AlignedBox3d& workspace,
                                                     const std::string& source) {
   if (!(resolution > 0.0) || !std::isfinite(resolution)) throw WorldError(source + ": resolution must be > 0");
-  auto tree = std::make_shared<octomap::OcTree>(resolution);
+  // Only the part of an obstacle near the workspace can meet a robot (bases stay inside it, arms
+  // reach less than kObstacleClipMargin beyond), and the voxels visited are counted before any is
+  // set: a huge obstacle or a fine resolution is refused, not rasterised for hours (found by
+  // tests/fuzz/problem_fuzzer).
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> regions;
+  double voxels = 0.0;
   for (const auto& obstacle : obstacles) {
     Eigen::Vector3d lo, hi;
     obstacle.bounds(lo, hi);
+    if (!workspace.isEmpty()) {
+      lo = lo.cwiseMax((workspace.min().array() - kObstacleClipMargin).matrix());
+      hi = hi.cwiseMin((workspace.max().array() + kObstacleClipMargin).matrix());
+    }
+    if (!lo.allFinite() || !hi.allFinite()) throw WorldError(source + ": an obstacle's extent is not finite");
+    if ((hi.array() < lo.array()).any()) {
+      regions.emplace_back(lo, hi);  // outside the clipped region: nothing to visit
+      continue;
+    }
+    voxels += ((hi / resolution).array().floor() - (lo / resolution).array().floor() + 1.0).prod();
+    if (voxels > kMaxRasterVoxels) {
+      throw WorldError(source + ": the obstacles cover more than " + std::to_string(static_cast<long>(kMaxRasterVoxels)) +
+                       " voxels at resolution " + std::to_string(resolution) +
+                       " m; use a coarser resolution or smaller obstacles");
+    }
+    regions.emplace_back(lo, hi);
+  }
+  auto tree = std::make_shared<octomap::OcTree>(resolution);
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const auto& obstacle = obstacles[k];
+    const auto& [lo, hi] = regions[k];
     // Visit the voxel centres of the bounding box: voxel k spans [k·res, (k+1)·res).
     const auto first = [&](double v) { return static_cast<long>(std::floor(v / resolution)); };
+    if ((hi.array() < lo.array()).any()) continue;
     for (long ix = first(lo.x()); ix <= first(hi.x()); ++ix) {
       for (long iy = first(lo.y()); iy <= first(hi.y()); ++iy) {
         for (long iz = first(lo.z()); iz <= first(hi.z()); ++iz) {

@@ -78,6 +78,33 @@ TEST(Environment, PrimitivesAreRasterised) {
   EXPECT_TRUE(env->workspace().isApprox(kWorkspace));
 }
 
+// Found by tests/fuzz/problem_fuzzer: an obstacle 1e110 m wide overflowed the voxel index, and a
+// large one at a fine resolution would have been rasterised for hours.
+TEST(Environment, ObstaclesAreClippedToTheWorkspaceAndTheirVoxelsCounted) {
+  ObstaclePrimitive wall;
+  wall.center = {5, 5};
+  wall.size = {1e110, 0.2};
+  wall.height = 1.0;
+  const auto clipped = buildEnvironment({wall}, 0.1, kWorkspace, "huge wall");
+  EXPECT_TRUE(clipped->isOccupied({5, 5, 0.5}));
+  EXPECT_TRUE(clipped->isOccupied({kWorkspace.max().x() + 2.9, 5, 0.5}));   // within the clip margin
+  EXPECT_FALSE(clipped->isOccupied({kWorkspace.max().x() + 3.5, 5, 0.5}));  // beyond it
+  ObstaclePrimitive far = wall;
+  far.size = {1, 1};
+  far.center = {1e6, 1e6};
+  EXPECT_EQ(buildEnvironment({far}, 0.1, kWorkspace, "far")->occupiedLeafCount(), 0u);
+  ObstaclePrimitive block;
+  block.center = {5, 5};
+  block.size = {8, 8};
+  block.height = 2.0;
+  try {
+    buildEnvironment({block}, 0.005, kWorkspace, "fine block");  // 1600 x 1600 x 400 voxels
+    FAIL() << "rasterised";
+  } catch (const WorldError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("fine block: the obstacles cover more than 50000000 voxels at resolution 0.005"));
+  }
+}
+
 TEST(Environment, BinaryRoundTrip) {
   const auto env = buildEnvironment(sampleObstacles(), 0.05, kWorkspace, "test");
   const auto path = tempFile("round.bt");

@@ -71,8 +71,15 @@ std::shared_ptr<const Environment> loadEnvironmentBytes(const std::string& conte
                                                         const Eigen::AlignedBox3d& workspace = {},
                                                         const EnvironmentLimits& limits = {});
 
+/// \brief Largest number of voxels buildEnvironment visits (the obstacles' clipped boxes).
+constexpr double kMaxRasterVoxels = 50'000'000;
+/// \brief How far beyond a non-empty workspace obstacles are kept [m] (farther than any arm
+/// reaches from a base inside it).
+constexpr double kObstacleClipMargin = 3.0;
+
 /// \brief Rasterises primitives into an octree at `resolution` [m]: every voxel whose centre lies
-/// inside an obstacle is occupied.
+/// inside an obstacle is occupied. Obstacles are clipped to the workspace grown by
+/// kObstacleClipMargin (when it is not empty); more than kMaxRasterVoxels to visit is a WorldError.
 std::shared_ptr<const Environment> buildEnvironment(const std::vector<ObstaclePrimitive>& obstacles,
                                                     double resolution, const Eigen::AlignedBox3d& workspace,
                                                     const std::string& source);
