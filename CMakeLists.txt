@@ -52,8 +52,6 @@ find_package(tinyxml2 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Pictures (render/): Cairo, found through pkg-config (Debian ships no CMake config for it).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-# TinyXML (urdfdom's own XML parser): the URDF's joint graph is checked as urdfdom will read it.
-pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(ompl REQUIRED)
 find_package(NLopt REQUIRED)
 # OMPL's CMake config sets variables but no imported target: wrap them once here.

@@ -57,7 +57,7 @@ target_link_libraries(m3plan_core
   PUBLIC Eigen3::Eigen
   PRIVATE m3plan::build_options yaml-cpp urdfdom::urdfdom_model console_bridge::console_bridge fcl octomap PkgConfig::CAIRO
           assimp::assimp tinyobjloader::tinyobjloader_double Qhull::qhull_r tinyxml2::tinyxml2
-          PkgConfig::TINYXML m3plan::ompl NLopt::nlopt ${CMAKE_DL_LIBS})
+          m3plan::ompl NLopt::nlopt ${CMAKE_DL_LIBS})
 # -fno-semantic-interposition: calls inside the library may be inlined as in a static build.
 target_compile_options(m3plan_core PRIVATE -fno-semantic-interposition)
 # A shared library links even with a missing definition; make that a link error instead (not in

@@ -14,7 +14,7 @@ packages=(
   libboost-program-options-dev
   libnlopt-dev libnlopt-cxx-dev
   # world, collision, robot models
-  libfcl-dev liboctomap-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev libtinyxml-dev
+  libfcl-dev liboctomap-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev
   libassimp-dev libtinyobjloader-dev libqhull-dev
   # configuration, logging, command line, pictures
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev

@@ -6,7 +6,7 @@
 // walks only the movable joints.
 
 #include <console_bridge/console.h>
-#include <tinyxml.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -38,18 +38,19 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   std::string messages;
 };
 
-/// urdfdom builds its link tree with shared_ptrs from parents to children and accepts a joint whose
-/// parent is its child; a cycle of joints then leaks the model (even when urdfdom refuses the
-/// file for another reason afterwards) and every walk of the tree never ends. Refuse cycles, and
-/// links with two parent joints, from the joints' parent and child names before urdfdom runs,
-/// read with TinyXML as urdfdom reads them (a stricter parser would let through what urdfdom
-/// accepts). Malformed XML is left to urdfdom's own message.
-void refuseJointCycles(const std::string& text, const std::string& source) {
-  TiXmlDocument doc;
-  doc.Parse(text.c_str());
-  if (doc.Error()) return;
-  const TiXmlElement* robot = doc.RootElement();
-  if (!robot) return;
+/// Checks a URDF before urdfdom reads it. (1) It must be well-formed XML, read by tinyxml2:
+/// urdfdom's TinyXML 2.6 reads past its buffer on some malformed files (heap-buffer-overflow in
+/// TiXmlBase::ReadName, found by tests/fuzz/robot_description_fuzzer) and accepts garbage a
+/// well-formed reading would refuse. (2) Its joints must form a tree: urdfdom accepts a joint
+/// whose parent is its child, and a cycle of joints then leaks its model (even when urdfdom
+/// refuses the file for another reason afterwards) and makes every walk of the tree endless.
+void checkUrdfStructure(const std::string& text, const std::string& source) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw ModelError(source + ": invalid URDF: not well-formed XML: " + (doc.ErrorStr() ? doc.ErrorStr() : "XML error"));
+  }
+  const auto* robot = doc.RootElement();
+  if (!robot) return;  // urdfdom names what is missing
   std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child link → (joint, parent link)
   for (const auto* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
     const auto* parent = joint->FirstChildElement("parent");
@@ -76,7 +77,7 @@ void refuseJointCycles(const std::string& text, const std::string& source) {
 }
 
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& text, const std::string& source) {
-  refuseJointCycles(text, source);
+  checkUrdfStructure(text, source);
   // console_bridge's handler is process-global: serialise parses that swap it.
   static std::mutex parseMutex;
   std::lock_guard lock(parseMutex);

@@ -158,9 +158,10 @@ TEST(RobotModelErrors, AJointWhoseParentIsItsChildIsRefused) {
   const std::string j2 = R"(<parent link="link1"/><child link="link2"/>)";
   urdf.replace(urdf.find(j2), j2.size(), R"(<parent link="link2"/><child link="link2"/>)");
   EXPECT_THAT(loadError(tinyDescription(), urdf), HasSubstr("joint 'j2' has link 'link2' as both its parent and its child"));
-  // The same in XML that a strict parser refuses but urdfdom's TinyXML reads (a tag named "-x").
+  // XML that urdfdom's TinyXML reads though it is not well-formed (a tag named "-x") is refused
+  // before it, whatever it holds.
   urdf.replace(urdf.find("<link name=\"link2\">"), 0, "<-x/>");
-  EXPECT_THAT(loadError(tinyDescription(), urdf), HasSubstr("joint 'j2' has link 'link2' as both its parent and its child"));
+  EXPECT_THAT(loadError(tinyDescription(), urdf), HasSubstr("tiny.urdf: invalid URDF: not well-formed XML: Error=XML_ERROR_PARSING"));
 }
 
 TEST(RobotModelErrors, ALinkWithTwoParentJointsIsRefused) {
