@@ -16,6 +16,7 @@ extern "C" {
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string_view>
 
 #include "m3plan/model/model_error.hpp"
@@ -65,33 +66,79 @@ CollisionMesh checked(CollisionMesh mesh) {
   return mesh;
 }
 
-/// COLLADA's number lists, checked before assimp reads them: assimp 5.2 does not advance past a
-/// character it does not expect in an index list (<p>), and grows its arrays until memory runs out
-/// (a 4 kB file with one '/' took 12.6 GB and 115 s; found by tests/fuzz/robot_description_fuzzer).
-void checkColladaNumbers(const std::string& content) {
+/// COLLADA's numbers, checked before assimp reads them, which trusts them (found by
+/// tests/fuzz/robot_description_fuzzer): assimp 5.2 does not advance past a character it does not
+/// expect in an index list (<p>) and grows its arrays until memory runs out (a 4 kB file with one
+/// '/' took 12.6 GB and 115 s), and dereferences null when an array holds fewer values than its
+/// `count` or an accessor reads past its array. So: number lists hold numbers only, every count,
+/// stride, offset and set is a decimal integer, an array holds exactly `count` values, and an
+/// accessor's count × stride + offset fits in the array it names.
+void checkColladaStructure(const std::string& content) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS) {
     throw ModelError(std::string("cannot read the mesh as dae: not valid XML: ") + doc.ErrorStr());
   }
+  const auto fail = [](const std::string& what) { throw ModelError("cannot read the mesh as dae: " + what); };
   const auto isIndexList = [](std::string_view name) { return name == "p" || name == "vcount" || name == "v" || name == "int_array"; };
+  const auto integer = [&](const tinyxml2::XMLElement& e, const char* attribute) -> std::optional<unsigned long> {
+    const char* text = e.Attribute(attribute);
+    if (!text) return std::nullopt;
+    const std::string_view v(text);
+    if (v.empty() || v.size() > 9 || !std::all_of(v.begin(), v.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      std::string what = "<";
+      what.append(e.Name()).append("> ").append(attribute).append("=\"").append(v).append("\" is not a count");
+      fail(what);
+    }
+    return std::stoul(std::string(v));
+  };
+  std::map<std::string, unsigned long> arraySizes;  // id → values
+  std::vector<const tinyxml2::XMLElement*> accessors;
   std::vector<const tinyxml2::XMLElement*> pending{doc.RootElement()};
   while (!pending.empty()) {
     const auto* e = pending.back();
     pending.pop_back();
     if (!e) continue;
     const std::string_view name = e->Name();
+    for (const char* attribute : {"count", "stride", "offset", "set"}) integer(*e, attribute);
     const bool index = isIndexList(name);
-    if ((index || name == "float_array") && e->GetText()) {
-      for (const char c : std::string_view(e->GetText())) {
-        const bool ok = std::isdigit(static_cast<unsigned char>(c)) || std::isspace(static_cast<unsigned char>(c)) || c == '-' ||
+    if (index || name == "float_array") {
+      unsigned long values = 0;
+      bool inValue = false;
+      for (const char c : std::string_view(e->GetText() ? e->GetText() : "")) {
+        const bool space = std::isspace(static_cast<unsigned char>(c));
+        const bool ok = space || std::isdigit(static_cast<unsigned char>(c)) || c == '-' ||
                         (!index && (c == '.' || c == '+' || c == 'e' || c == 'E'));
         if (!ok) {
-          throw ModelError("cannot read the mesh as dae: <" + std::string(name) + "> holds '" + std::string(1, c) +
-                           "', not a " + (index ? "list of indices" : "list of numbers"));
+          std::string what = "<";
+          what.append(name).append("> holds '").push_back(c);
+          what.append("', not a ").append(index ? "list of indices" : "list of numbers");
+          fail(what);
         }
+        if (!space && !inValue) ++values;
+        inValue = !space;
+      }
+      if (name == "float_array" || name == "int_array") {
+        const auto count = integer(*e, "count");
+        if (count && *count != values) {
+          fail("<" + std::string(name) + "> declares " + std::to_string(*count) + " values and holds " + std::to_string(values));
+        }
+        if (const char* id = e->Attribute("id")) arraySizes[id] = values;
       }
     }
+    if (name == "accessor") accessors.push_back(e);
     for (const auto* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) pending.push_back(child);
+  }
+  for (const auto* a : accessors) {
+    const char* source = a->Attribute("source");
+    if (!source || source[0] != '#') continue;
+    const auto array = arraySizes.find(source + 1);
+    if (array == arraySizes.end()) fail(std::string("an accessor reads '") + source + "', which is not an array of the file");
+    const unsigned long count = integer(*a, "count").value_or(0), stride = integer(*a, "stride").value_or(1),
+                        offset = integer(*a, "offset").value_or(0);
+    if (count * std::max(stride, 1ul) + offset > array->second) {
+      fail(std::string("an accessor reads ") + std::to_string(count) + " x " + std::to_string(stride) + " values from '" +
+           source + "', which holds " + std::to_string(array->second));
+    }
   }
 }
 
@@ -131,7 +178,7 @@ CollisionMesh importMesh(const std::string& content, const std::string& referenc
   const std::string ext = extensionOf(reference);
   if (ext.empty()) throw ModelError("the mesh reference has no file extension to tell its format (.stl, .dae, .obj)");
   if (ext == "obj") return checked(importObj(content, reference, scale));
-  if (ext == "dae") checkColladaNumbers(content);
+  if (ext == "dae") checkColladaStructure(content);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFileFromMemory(

@@ -129,7 +129,7 @@ TEST(MeshGeometry, BadMeshesNameTheLinkAndTheFile) {
 
 // Found by tests/fuzz/robot_description_fuzzer: one '/' in a COLLADA index list made assimp 5.2
 // grow its arrays until memory ran out (12.6 GB, 115 s for a 4 kB file). Refused before assimp.
-TEST(MeshGeometry, ACorruptColladaNumberListIsRefusedBeforeAssimpReadsIt) {
+TEST(MeshGeometry, ACorruptColladaFileIsRefusedBeforeAssimpReadsIt) {
   const TempDir dir("bad-dae");
   std::string dae = test::meshFileContent(test::boxMesh({1, 1, 1}), test::MeshFormat::Collada, "x");
   const auto p = dae.find("<p>");
@@ -138,6 +138,21 @@ TEST(MeshGeometry, ACorruptColladaNumberListIsRefusedBeforeAssimpReadsIt) {
   dir.write("corrupt.dae", dae);
   EXPECT_THAT(loadError(dir, meshUrdf(R"(<mesh filename="corrupt.dae"/>)")),
               HasSubstr("mesh 'corrupt.dae': cannot read the mesh as dae: <p> holds '/', not a list of indices"));
+  // A count that is not a number, an array holding fewer values than it declares, an accessor
+  // reading past its array: assimp dereferenced null on the first (found by the same fuzzer).
+  const std::string good = test::meshFileContent(test::boxMesh({1, 1, 1}), test::MeshFormat::Collada, "x");
+  const auto count = good.find("count=\"", good.find("<float_array"));
+  ASSERT_NE(count, std::string::npos);
+  std::string badCount = good;
+  badCount.insert(count + 7, "/");
+  dir.write("bad-count.dae", badCount);
+  EXPECT_THAT(loadError(dir, meshUrdf(R"(<mesh filename="bad-count.dae"/>)")), HasSubstr("count=\"/"));
+  std::string shortArray = good;
+  const auto close = shortArray.find("</float_array>");
+  const auto lastValue = shortArray.rfind(' ', close - 2);
+  shortArray.erase(lastValue, close - lastValue);
+  dir.write("short.dae", shortArray);
+  EXPECT_THAT(loadError(dir, meshUrdf(R"(<mesh filename="short.dae"/>)")), HasSubstr("values and holds"));
   dir.write("truncated.dae", dae.substr(0, dae.size() / 2));
   EXPECT_THAT(loadError(dir, meshUrdf(R"(<mesh filename="truncated.dae"/>)")), HasSubstr("cannot read the mesh as dae: not valid XML"));
 }
