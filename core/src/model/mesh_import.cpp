@@ -70,9 +70,10 @@ CollisionMesh checked(CollisionMesh mesh) {
 /// tests/fuzz/robot_description_fuzzer): assimp 5.2 does not advance past a character it does not
 /// expect in an index list (<p>) and grows its arrays until memory runs out (a 4 kB file with one
 /// '/' took 12.6 GB and 115 s), and dereferences null when an array holds fewer values than its
-/// `count` or an accessor reads past its array. So: number lists hold numbers only, every count,
-/// stride, offset and set is a decimal integer, an array holds exactly `count` values, and an
-/// accessor's count × stride + offset fits in the array it names.
+/// `count`, has none, or an accessor reads past its array. So: number lists hold numbers only,
+/// every count, stride, offset and set is a decimal integer, arrays and accessors have a count, an
+/// array holds exactly `count` values, and an accessor's count × stride + offset fits in the array
+/// it names.
 void checkColladaStructure(const std::string& content) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS) {
@@ -119,7 +120,8 @@ void checkColladaStructure(const std::string& content) {
       }
       if (name == "float_array" || name == "int_array") {
         const auto count = integer(*e, "count");
-        if (count && *count != values) {
+        if (!count) fail("<" + std::string(name) + "> has no count");
+        if (*count != values) {
           fail("<" + std::string(name) + "> declares " + std::to_string(*count) + " values and holds " + std::to_string(values));
         }
         if (const char* id = e->Attribute("id")) arraySizes[id] = values;
@@ -129,6 +131,7 @@ void checkColladaStructure(const std::string& content) {
     for (const auto* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) pending.push_back(child);
   }
   for (const auto* a : accessors) {
+    if (!a->Attribute("count")) fail("an <accessor> has no count");
     const char* source = a->Attribute("source");
     if (!source || source[0] != '#') continue;
     const auto array = arraySizes.find(source + 1);
