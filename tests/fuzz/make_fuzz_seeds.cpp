@@ -7,8 +7,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <octomap/OcTree.h>
-
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +18,7 @@
 #include "m3plan/world/obstacle_primitive.hpp"
 #include "m3plan/world/problem.hpp"
 #include "scene_upload.hpp"
+#include "fuzz_worlds.hpp"
 #include "service_fixture.hpp"
 
 namespace {
@@ -45,36 +44,6 @@ std::string robotInput(const fs::path& description) {
     input += '\0' + reference + '\0' + std::to_string(content.size()) + '\0' + content;
   }
   return input;
-}
-
-world::ObstaclePrimitive box(double x, double y, double sx, double sy, double height, double zMin = 0.0) {
-  world::ObstaclePrimitive b;
-  b.center = {x, y};
-  b.size = {sx, sy};
-  b.height = height;
-  b.zMin = zMin;
-  return b;
-}
-
-world::ObstaclePrimitive cylinder(double x, double y, double radius, double height) {
-  world::ObstaclePrimitive c;
-  c.type = world::ObstaclePrimitive::Type::Cylinder;
-  c.center = {x, y};
-  c.radius = radius;
-  c.height = height;
-  return c;
-}
-
-std::string binaryOctree(const world::Environment& environment) {
-  std::ostringstream out;
-  environment.octree()->writeBinaryConst(out);
-  return out.str();
-}
-
-std::string fullOctree(const world::Environment& environment) {
-  std::ostringstream out;
-  environment.octree()->write(out);
-  return out.str();
 }
 
 /// Scene (a)'s team in a small room (fast to rasterise, so mutations of it stay quick to run),
@@ -119,14 +88,14 @@ int main(int argc, char** argv) try {
   // Octrees: both file formats, pruned and unpruned, one empty.
   {
     const Eigen::AlignedBox3d room(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4, 3));
-    const auto pillars = world::buildEnvironment({cylinder(2, 2, 0.3, 2.0), box(4.5, 1.0, 1.0, 1.5, 1.2)}, 0.2, room, "pillars");
-    const auto overhang = world::buildEnvironment({box(3, 2, 2.0, 1.0, 0.3, 1.5)}, 0.1, room, "overhang");
+    const auto pillars = world::buildEnvironment({fuzz::cylinder(2, 2, 0.3, 2.0), fuzz::box(4.5, 1.0, 1.0, 1.5, 1.2)}, 0.2, room, "pillars");
+    const auto overhang = world::buildEnvironment({fuzz::box(3, 2, 2.0, 1.0, 0.3, 1.5)}, 0.1, room, "overhang");
     const auto empty = world::buildEnvironment({}, 0.25, room, "empty");
     const fs::path dir = corpus / "octree_fuzzer";
-    writeSeed(dir, "pillars.bt", binaryOctree(*pillars));
-    writeSeed(dir, "pillars.ot", fullOctree(*pillars));
-    writeSeed(dir, "overhang.bt", binaryOctree(*overhang));
-    writeSeed(dir, "empty.bt", binaryOctree(*empty));
+    writeSeed(dir, "pillars.bt", fuzz::binaryOctree(*pillars));
+    writeSeed(dir, "pillars.ot", fuzz::fullOctree(*pillars));
+    writeSeed(dir, "overhang.bt", fuzz::binaryOctree(*overhang));
+    writeSeed(dir, "empty.bt", fuzz::binaryOctree(*empty));
   }
 
   // Problem files: every shipped scene, the test scenes and one with an octree file.

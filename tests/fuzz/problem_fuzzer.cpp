@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "fuzz_input.hpp"
+#include "fuzz_worlds.hpp"
 #include "m3plan/model/model_error.hpp"
 #include "m3plan/model/robot_model.hpp"
 #include "m3plan/world/environment.hpp"
-#include "m3plan/world/obstacle_primitive.hpp"
 #include "m3plan/world/problem.hpp"
 #include "m3plan/world/world_error.hpp"
 
@@ -35,12 +35,7 @@ const world::ProblemReferences& references() {
       [](const std::string& reference, const Eigen::AlignedBox3d& workspace) -> std::shared_ptr<const world::Environment> {
         if (std::filesystem::path(reference).extension() != ".bt") return nullptr;
         // A pillar: what the reference loads does not matter to the parser, its workspace does.
-        world::ObstaclePrimitive pillar;
-        pillar.type = world::ObstaclePrimitive::Type::Cylinder;
-        pillar.center = {1.0, 1.0};
-        pillar.radius = 0.2;
-        pillar.height = 2.0;
-        return world::buildEnvironment({pillar}, 0.1, workspace, reference);
+        return world::buildEnvironment({fuzz::cylinder(1.0, 1.0, 0.2, 2.0)}, 0.1, workspace, reference);
       }};
   return refs;
 }

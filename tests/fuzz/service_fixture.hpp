@@ -6,15 +6,11 @@
 /// fuzzed, not their values). The seed generator builds its requests against the same service.
 
 #include <google/protobuf/stubs/logging.h>
-#include <octomap/OcTree.h>
-
 #include <memory>
-#include <sstream>
 
 #include "fuzz_input.hpp"
+#include "fuzz_worlds.hpp"
 #include "m3plan/plugin_host/plugin_registry.hpp"
-#include "m3plan/world/environment.hpp"
-#include "m3plan/world/obstacle_primitive.hpp"
 #include "message_conversion.hpp"
 #include "planner_service.hpp"
 #include "service_error.hpp"
@@ -26,14 +22,7 @@ inline Eigen::AlignedBox3d roomWorkspace() { return {Eigen::Vector3d(0, 0, 0), E
 
 /// \brief A `.bt` file: one pillar in the room at 0.1 m.
 inline std::string roomOctree() {
-  world::ObstaclePrimitive pillar;
-  pillar.type = world::ObstaclePrimitive::Type::Cylinder;
-  pillar.center = {5.0, 7.5};
-  pillar.radius = 0.5;
-  pillar.height = 2.0;
-  std::ostringstream out;
-  world::buildEnvironment({pillar}, 0.1, roomWorkspace(), "room")->octree()->writeBinaryConst(out);
-  return out.str();
+  return binaryOctree(*world::buildEnvironment({cylinder(5.0, 7.5, 0.5, 2.0)}, 0.1, roomWorkspace(), "room"));
 }
 
 inline v1::EnvironmentSource roomSource() {
