@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <map>
 
 #include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
@@ -27,6 +28,8 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
 
   nlohmann::json runs = nlohmann::json::array();
   std::vector<double> times, successTimes;
+  // Quality of the successful runs, by the names of the per-run fields.
+  std::map<std::string, std::vector<double>> quality;
   int successes = 0;
   for (int k = 0; k < options.runs; ++k) {
     planning::PlanParams params;
@@ -39,11 +42,23 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     if (options.guideSpread > 0.0) params.guideSpread = options.guideSpread;
     if (options.guideTime >= 0.0) params.guideTime = options.guideTime;
     if (options.guideRefresh >= 0) params.guideRefreshChecks = options.guideRefresh;
+    params.strictThreshold = options.strictThreshold;
+    params.optimizeTime = options.optimizeTime;
+    if (options.minBaseClearance >= 0.0) params.resolver.tracking.minBaseClearance = options.minBaseClearance;
     const auto r = planner.plan(params);
     const bool ok = r.solved() && r.validation.valid;
     successes += ok;
     times.push_back(r.timing.totalSeconds);
-    if (ok) successTimes.push_back(r.timing.totalSeconds);
+    if (ok) {
+      successTimes.push_back(r.timing.totalSeconds);
+      const auto& q = r.quality;
+      for (const auto& [name, value] : {std::pair{"path_length", q.pathLength}, {"rotation", q.rotation},
+                                        {"max_yaw_excursion", q.maxYawExcursion}, {"execution_time_s", q.executionSeconds},
+                                        {"frc_min", q.teamMetric.min}, {"frc_p5", q.teamMetric.p5},
+                                        {"frc_median", q.teamMetric.median}}) {
+        quality[name].push_back(value);
+      }
+    }
     runs.push_back({{"run", k},
                     {"seed", params.seed},
                     {"success", ok},
@@ -62,15 +77,23 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
                     {"ik_calls", r.timing.ikCalls},
                     {"object_paths_found", r.timing.objectPathsFound},
                     {"waypoints", r.objectPath.size()},
-                    {"path_length", r.pathLength},
-                    {"path_rotation", r.pathRotation},
-                    {"min_frc", r.minMetric},
+                    {"path_length", r.quality.pathLength},
+                    {"rotation", r.quality.rotation},
+                    {"max_yaw_excursion", r.quality.maxYawExcursion},
+                    {"execution_time_s", r.quality.executionSeconds},
+                    {"frc_min", r.quality.teamMetric.min},
+                    {"frc_p5", r.quality.teamMetric.p5},
+                    {"frc_median", r.quality.teamMetric.median},
                     {"max_closed_chain_residual_m", r.validation.maxPositionResidual},
                     {"min_base_clearance_m", r.validation.minBaseClearance},
                     {"max_joint_step_rad", r.validation.maxJointStep}});
   }
   const auto all = summarize(times), solved = summarize(successTimes);
-  return {{"benchmark", "plan"},
+  nlohmann::json qualitySummary = nlohmann::json::object();
+  for (const auto& [name, values] : quality) qualitySummary["median_" + name] = summarize(values).median;
+  qualitySummary["min_frc_min"] =
+      quality.count("frc_min") ? *std::min_element(quality["frc_min"].begin(), quality["frc_min"].end()) : 0.0;
+  nlohmann::json result = {{"benchmark", "plan"},
           {"runs", runs},
           {"summary",
            {{"scene", problem->name},
@@ -78,6 +101,8 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
             {"planner", options.planner},
             {"threads", options.threads},
             {"time_limit_s", options.timeLimit},
+            {"strict_threshold", options.strictThreshold},
+            {"optimize_time_s", options.optimizeTime},
             {"sampler", samplerName},
             {"sampler_config", samplerConfig},
             {"metric", options.metric},
@@ -89,6 +114,8 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
             {"median_success_time_s", solved.median},
             {"max_time_s", all.max},
             {"setup_s", setup}}}};
+  result["summary"].update(qualitySummary);
+  return result;
 }
 
 }  // namespace m3plan::bench

@@ -30,10 +30,16 @@ struct PlanBenchmarkOptions {
   double guideTime = -1.0;          ///< guide time [s]; < 0 = PlanParams' default
   long guideRefresh = -1;           ///< checks before a new guide; < 0 = PlanParams' default
   double threshold = -1.0;          ///< thres of Eq. (15) added to the sampler's parameters; < 0: none
+  bool strictThreshold = false;     ///< PlanParams::strictThreshold
+  double optimizeTime = 0.0;        ///< PlanParams::optimizeTime [s]
+  double minBaseClearance = -1.0;   ///< [m]; < 0 = the default
 };
 
-/// \brief Runs the benchmark: `runs` (per run: success (validated), time_s, path_length, min_frc,
-/// status, timing breakdown) and `summary` (runs, success, median_time_s, …).
+/// \brief Runs the benchmark: `runs` (per run: success (validated), status, time_s and its
+/// breakdown, and the plan's quality: path_length, rotation, max_yaw_excursion,
+/// execution_time_s, frc_min / frc_p5 / frc_median over waypoints of min_i f_RC,i) and `summary`
+/// (runs, success, median_time_s, …, the medians of each quality field over the successful runs
+/// as median_<field>, and min_frc_min).
 nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options);
 
 }  // namespace m3plan::bench

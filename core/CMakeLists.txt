@@ -40,6 +40,7 @@ add_library(m3plan_core SHARED
   src/planning/asr_search.cpp
   src/planning/path_validation.cpp
   src/planning/plan_types.cpp
+  src/planning/plan_quality.cpp
   src/planning/ompl_object_space.cpp
   src/planning/corridor_guide.cpp
   src/planning/object_motion_planner.cpp

@@ -246,17 +246,6 @@ v1::PlanPhase toMessage(planning::PlanPhase phase) {
   return v1::PLAN_PHASE_UNSPECIFIED;
 }
 
-namespace {
-
-/// The q-quantile of sorted values (nearest rank).
-double quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return 0.0;
-  const auto index = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size()))) ;
-  return sorted[std::min(sorted.size() - 1, index == 0 ? 0 : index - 1)];
-}
-
-}  // namespace
-
 void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* response) {
   response->set_status(toMessage(r.status));
   response->set_message(r.message);
@@ -264,9 +253,13 @@ void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* 
   response->set_framework(r.framework);
   response->set_seed(r.seed);
   response->set_threads(r.threads);
-  response->set_path_length_m(r.pathLength);
-  response->set_path_rotation_rad(r.pathRotation);
-  response->set_min_metric(r.minMetric);
+  response->set_path_length_m(r.quality.pathLength);
+  response->set_path_rotation_rad(r.quality.rotation);
+  response->set_min_metric(r.quality.teamMetric.min);
+  response->set_team_metric_p5(r.quality.teamMetric.p5);
+  response->set_team_metric_median(r.quality.teamMetric.median);
+  response->set_max_yaw_excursion_rad(r.quality.maxYawExcursion);
+  response->set_execution_time_s(r.quality.executionSeconds);
   const std::size_t n = r.objectPath.size();
   for (std::size_t k = 0; k < n; ++k) {
     auto* w = response->add_object_path();
@@ -292,16 +285,14 @@ void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* 
     }
     auto* m = response->add_metrics();
     m->set_robot(t.robot);
-    std::vector<double> values;
     for (const auto& waypoint : r.metrics) {
-      if (i >= waypoint.size()) continue;
-      writeMetric(waypoint[i], m->add_waypoints());
-      values.push_back(waypoint[i].value);
+      if (i < waypoint.size()) writeMetric(waypoint[i], m->add_waypoints());
     }
-    std::sort(values.begin(), values.end());
-    m->set_min(values.empty() ? 0.0 : values.front());
-    m->set_p5(quantile(values, 0.05));
-    m->set_median(quantile(values, 0.5));
+    if (i < r.quality.robotMetric.size()) {
+      m->set_min(r.quality.robotMetric[i].min);
+      m->set_p5(r.quality.robotMetric[i].p5);
+      m->set_median(r.quality.robotMetric[i].median);
+    }
   }
   const auto& v = r.validation;
   auto* report = response->mutable_validation();

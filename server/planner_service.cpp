@@ -327,6 +327,11 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   if (tuning.has_simplify()) params.simplify = tuning.simplify();
   if (tuning.closed_chain_tolerance() != 0.0) params.closedChainTolerance = tuning.closed_chain_tolerance();
   if (tuning.resolver_max_evaluations() != 0) params.resolver.maxEvaluations = tuning.resolver_max_evaluations();
+  check(!tuning.has_min_base_clearance_m() ||
+            (std::isfinite(tuning.min_base_clearance_m()) && tuning.min_base_clearance_m() >= 0.0 && tuning.min_base_clearance_m() <= 10.0),
+        "min_base_clearance_m", "within [0, 10] m");
+  if (tuning.has_min_base_clearance_m()) params.resolver.tracking.minBaseClearance = tuning.min_base_clearance_m();
+  if (tuning.has_strict_threshold()) params.strictThreshold = tuning.strict_threshold();
   if (const auto error = params.validate(); !error.empty()) fail(ErrorCode::InvalidArgument, "tuning: " + error);
   const std::string samplerName = plugin_host::frameworkSampler(
       !request.sampler().name().empty() ? request.sampler().name() : request.framework().empty() ? "schf" : request.framework());

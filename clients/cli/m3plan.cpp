@@ -28,7 +28,8 @@ struct PlanOptions {
   std::string scene, problem, planner, framework, sampler, samplerConfig, metric, metricConfig, requestId;
   std::string out, png, plot;
   std::vector<std::string> pluginDirs;
-  std::optional<double> threshold;
+  std::optional<double> threshold, minBaseClearance;
+  bool strictThreshold = false;
   double time = 30.0;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -60,6 +61,8 @@ int plan(PlannerClient& client, const PlanOptions& o) {
   request.mutable_metric()->set_name(o.metric);
   request.mutable_metric()->set_config(o.metricConfig);
   if (o.threshold) request.set_threshold(*o.threshold);
+  if (o.minBaseClearance) request.mutable_tuning()->set_min_base_clearance_m(*o.minBaseClearance);
+  if (o.strictThreshold) request.mutable_tuning()->set_strict_threshold(true);
   request.set_time_limit_s(o.time);
   request.set_seed(o.seed);
   request.set_threads(o.threads);
@@ -166,6 +169,8 @@ int main(int argc, char** argv) {
   planCmd->add_option("--metric", o.metric, "metric (fRC) plugin");
   planCmd->add_option("--metric-config", o.metricConfig, "metric parameters, YAML/JSON text");
   planCmd->add_option("--threshold", o.threshold, "thres of Eq. (15), in [0, 1]");
+  planCmd->add_flag("--strict-threshold", o.strictThreshold, "every waypoint beats the threshold, not only the checked states");
+  planCmd->add_option("--min-base-clearance", o.minBaseClearance, "clearance of every base from obstacles [m] (default 0.05)");
   planCmd->add_option("--time", o.time, "time limit [s]");
   planCmd->add_option("--seed", o.seed, "seed");
   planCmd->add_option("--threads", o.threads, "racing planner instances (0 = the server's default)");

@@ -43,7 +43,7 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
   for (int i = 0; i < team.size(); ++i) {
     const auto& member = team.members[static_cast<std::size_t>(i)];
     const auto query = [&](const Pose& object) {
-      return planning::AsrQuery{i, team.graspInWorld(i, object), object, 7, {}};
+      return planning::AsrQuery{i, team.graspInWorld(i, object), object, 7, {}, redundancy::TrackingParams{}.minBaseClearance};
     };
     const auto atGoal = schf->sample(scene, query(problem->goalObjectPose), ws);
     const auto bestStart = best->sample(scene, query(problem->startObjectPose), ws);

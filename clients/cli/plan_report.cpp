@@ -42,8 +42,11 @@ void printPlanSummary(const v1::PlanObjectPathResponse& r, std::ostream& out) {
                 static_cast<long long>(t.asr_samples()), static_cast<long long>(t.ik_calls()), t.object_paths_found());
   if (r.status() != v1::PLAN_STATUS_SOLVED) return;
   const int n = r.object_path_size();
-  out << format("path: %d waypoints, %.2f m and %.2f rad of object motion, %.1f s to execute\n", n, r.path_length_m(),
-                r.path_rotation_rad(), n > 0 ? r.object_path(n - 1).time_from_start_s() : 0.0);
+  out << format("path: %d waypoints, %.2f m and %.2f rad of object motion (yaw at most %.2f rad off the straight turn), "
+                "%.1f s to execute\n",
+                n, r.path_length_m(), r.path_rotation_rad(), r.max_yaw_excursion_rad(), r.execution_time_s());
+  out << format("  team   min_i f_RC,i min %.3f, 5th percentile %.3f, median %.3f (threshold %.2f)\n", r.min_metric(),
+                r.team_metric_p5(), r.team_metric_median(), r.threshold());
   for (const auto& m : r.metrics()) {
     out << format("  %-6s f_RC min %.3f, 5th percentile %.3f, median %.3f\n", m.robot().c_str(), m.min(), m.p5(),
                   m.median());

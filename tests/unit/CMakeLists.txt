@@ -50,6 +50,7 @@ m3plan_unit_test(m3plan_planning_tests
   planning/object_state_sampler_test.cpp
   planning/corridor_guide_test.cpp
   planning/finishing_gate_test.cpp
+  planning/plan_quality_test.cpp
 )
 # The object state space is internal to core (OMPL stays out of its public headers).
 target_include_directories(m3plan_planning_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

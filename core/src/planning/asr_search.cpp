@@ -49,7 +49,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   const JointVector startArm = startQ.tail(robot.armDof());
   const JointVector neutralArm = robot.neutralArmConfiguration();
   const kinematics::IkParams ik = params.ikFor(robot.armDof());
-  int noIk = 0, collision = 0, low = 0;
+  int noIk = 0, collision = 0, low = 0, close = 0;
   auto consider = [&](const Eigen::Vector3d& base, const JointVector& armSeed) {
     ++result.samples;
     double bound = 1.0;
@@ -64,11 +64,12 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
     }
     ++result.ikCalls;
     const BaseCandidate c = evaluateBaseCandidate(scene, query.robot, base, query.grasp, query.objectPose, armSeed, ik,
-                                                  bar(result), ws);
+                                                  bar(result), query.minBaseClearance, ws);
     switch (c.outcome) {
       case CandidateOutcome::NoIk: ++noIk; return true;
       case CandidateOutcome::BelowBar: ++low; return true;
       case CandidateOutcome::Collision: ++collision; return true;
+      case CandidateOutcome::BaseTooClose: ++close; return true;
       case CandidateOutcome::MetricFailure: ++result.metricFailures; return true;
       case CandidateOutcome::Accepted: break;
     }
@@ -95,16 +96,18 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
     more = consider(region.at(u), neutralArm);
   }
   if (!result.nonEmpty) {
-    const int worst = std::max({noIk, collision, low, result.metricFailures});
+    const int worst = std::max({noIk, collision, low, close, result.metricFailures});
     result.reason = worst == 0               ? "no sample"
                     : worst == noIk          ? "no IK solution from any base sample"
                     : worst == collision     ? "every IK solution collides"
+                    : worst == close         ? "the bases are too close to obstacles (min_base_clearance)"
                     : worst == low           ? "no configuration above the metric threshold"
                                              : "the metric failed on every sample";
     // The other rejections too: a failing metric plugin must show even where IK fails more often.
     std::ostringstream counts;
     counts << " (" << result.samples << " samples: " << noIk << " without IK, " << collision << " in collision, "
-           << low << " below the threshold, " << result.metricFailures << " metric failures)";
+           << low << " below the threshold, " << close << " closer than " << query.minBaseClearance
+           << " m to an obstacle, " << result.metricFailures << " metric failures)";
     result.reason += counts.str();
   }
   return result;

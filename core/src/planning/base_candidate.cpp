@@ -24,7 +24,8 @@ redundancy::MetricValue safeMetric(const PlanningScene& scene, int robot, const 
 
 BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const Eigen::Vector3d& base,
                                     const Pose& grasp, const Pose& objectPose, const JointVector& armSeed,
-                                    const kinematics::IkParams& ik, double bar, collision::TeamWorkspace& ws) {
+                                    const kinematics::IkParams& ik, double bar, double minBaseClearance,
+                                    collision::TeamWorkspace& ws) {
   BaseCandidate c;
   const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
   auto& kws = ws.robots[static_cast<std::size_t>(robot)];
@@ -35,6 +36,11 @@ BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const
   if (!kinematics::armMayReach(model, base, grasp, ik.tolerance)) {
     c.q = seed;
     c.outcome = CandidateOutcome::NoIk;
+    return c;
+  }
+  if (minBaseClearance > 0.0 && scene.checker->baseClearance(robot, base.x(), base.y(), base.z()) < minBaseClearance) {
+    c.q = seed;
+    c.outcome = CandidateOutcome::BaseTooClose;
     return c;
   }
   const auto r = kinematics::solveBaseFixedIk(model, grasp, seed, ik, kws);

@@ -37,6 +37,8 @@
 #include <thread>
 #include <unordered_map>
 
+#include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/planning/base_candidate.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
 #include "corridor_guide.hpp"
 #include "edge_steps.hpp"
@@ -113,6 +115,15 @@ StateKey keyOf(const ob::State* s) {
 
 double teamRadius(const world::Problem& problem);
 
+/// With strict_threshold, edges and the decentralized layer take the same step: plain tracking
+/// while it beats thres, Nelder–Mead (Eq. (13)) only where it does not — the floor costs
+/// optimisation where it is needed, and resolving a path in order repeats its edge checks.
+redundancy::ResolverParams strictResolverParams(const PlanParams& params, const AsrSampler& sampler) {
+  redundancy::ResolverParams p = params.resolver;
+  p.optimizeBelow = sampler.threshold();
+  return p;
+}
+
 /// Counters of one instance.
 struct Counters {
   long validityChecks = 0, motionChecks = 0, asrSamples = 0, ikCalls = 0, metricFailures = 0, resolverEvaluations = 0;
@@ -125,7 +136,8 @@ struct Counters {
 class PlannerInstance {
  public:
   PlannerInstance(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, std::uint64_t seed)
-      : scene_(scene), sampler_(sampler), params_(params), seed_(seed), ws_(*scene.problem->team),
+      : scene_(scene), sampler_(sampler), params_(params), strictResolver_(strictResolverParams(params, sampler)),
+        seed_(seed), ws_(*scene.problem->team),
         radius_(teamRadius(*scene.problem)),
         nominal_(redundancy::NominalFormation::fromConfiguration(*scene.problem->team, scene.problem->startObjectPose,
                                                                  scene.problem->startConfigurations)
@@ -163,7 +175,8 @@ class PlannerInstance {
       // The robot that failed last is the likeliest to fail again: ask it first.
       for (int k = 0; k < team.size(); ++k) {
         const int i = (k + lastFailed_) % team.size();
-        AsrQuery q{i, team.graspInWorld(i, pose), pose, mix(mix(seed_, StateKeyHash{}(key)), static_cast<std::uint64_t>(i)), {}};
+        AsrQuery q{i, team.graspInWorld(i, pose), pose, mix(mix(seed_, StateKeyHash{}(key)), static_cast<std::uint64_t>(i)), {},
+                   params_.resolver.tracking.minBaseClearance};
         if (carried) {
           const JointVector& w = (*carried)[static_cast<std::size_t>(i)];
           q.preferred = w;
@@ -262,19 +275,33 @@ class PlannerInstance {
     std::vector<JointVector> q = cache_.at(keyOf(from));
     const auto& team = *scene_.problem->team;
     const int n = team.size();
+    const double threshold = sampler_.threshold();
     for (int k = 1; k <= steps; ++k) {
       const Pose& prevPose = poses[static_cast<std::size_t>(k - 1)];
       const Pose& pose = poses[static_cast<std::size_t>(k)];
       for (int i = 0; i < n; ++i) {
-        const auto r = redundancy::trackGrasp(scene_, i, q[static_cast<std::size_t>(i)], team.graspInWorld(i, prevPose),
-                                              team.graspInWorld(i, pose), pose, nominal_[static_cast<std::size_t>(i)],
-                                              params_.resolver.tracking, ws_);
+        bool ok = false;
+        if (params_.strictThreshold) {
+          // The decentralized layer's strict step (Eq. (13) where tracking falls to thres; see
+          // strictResolverParams), so that resolving the path in order repeats what the edges
+          // verified; every step must beat thres.
+          const auto r = redundancy::resolveRedundancy(scene_, i, q[static_cast<std::size_t>(i)], prevPose, pose,
+                                                       strictResolver_, ws_);
+          counters_.resolverEvaluations += r.evaluations;
+          ok = r.ok && r.metric.value > threshold;
+          if (ok) q[static_cast<std::size_t>(i)] = r.q;
+        } else {
+          const auto r = redundancy::trackGrasp(scene_, i, q[static_cast<std::size_t>(i)], team.graspInWorld(i, prevPose),
+                                                team.graspInWorld(i, pose), pose, nominal_[static_cast<std::size_t>(i)],
+                                                params_.resolver.tracking, ws_);
+          ok = r.ok;
+          if (ok) q[static_cast<std::size_t>(i)] = r.q;
+        }
         ++counters_.ikCalls;
-        if (!r.ok) {
+        if (!ok) {
           if (lastValid) *lastValid = static_cast<double>(k - 1) / steps;
           return false;
         }
-        q[static_cast<std::size_t>(i)] = r.q;
       }
       if (collision::firstRobotPairContact(*scene_.checker, q, ws_)) {
         if (lastValid) *lastValid = static_cast<double>(k - 1) / steps;
@@ -294,6 +321,7 @@ class PlannerInstance {
   const PlanningScene& scene_;
   const AsrSampler& sampler_;
   const PlanParams& params_;
+  redundancy::ResolverParams strictResolver_;
   std::uint64_t seed_;
   collision::TeamWorkspace ws_;
   double radius_;
@@ -412,6 +440,23 @@ double teamRadius(const world::Problem& problem) {
   return radius;
 }
 
+/// With strict_threshold: the first waypoint and robot whose f_RC,i does not beat `threshold`,
+/// as a failure message; empty when every one does.
+std::string firstBelowThreshold(const world::Problem& problem, const redundancy::PathResolution& resolution, double threshold) {
+  for (std::size_t k = 0; k < resolution.metrics.size(); ++k) {
+    for (std::size_t i = 0; i < resolution.metrics[k].size(); ++i) {
+      const double value = resolution.metrics[k][i].value;
+      if (value > threshold) continue;
+      std::ostringstream out;
+      out.precision(3);
+      out << "robot '" << problem.team->members[i].name << "' has f_RC " << std::fixed << value << " at waypoint " << k
+          << ", not above the threshold " << threshold << " (strict_threshold)";
+      return out.str();
+    }
+  }
+  return {};
+}
+
 /// Adds what one racer did since its last report to the shared progress (if any).
 class ProgressReporter {
  public:
@@ -498,7 +543,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   planner->setProblemDefinition(pdef);
   planner->setup();
   // The decentralized layer spreads the robots over the plan's threads (same result for any count).
-  redundancy::ResolverParams resolver = params.resolver;
+  redundancy::ResolverParams resolver = params.strictThreshold ? strictResolverParams(params, sampler) : params.resolver;
   resolver.threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
   const bool refreshing = guided && params.guideRefreshChecks > 0;
@@ -540,6 +585,17 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       SeededSimplifier simplifier(si, static_cast<std::uint32_t>(mix(seed, static_cast<std::uint64_t>(c.objectPathsFound))));
       simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
       simplifier.reduceVertices(path, 0, 0, 0.33);
+      if (params.optimizeTime > 0.0) {
+        const auto until = Clock::now() + std::chrono::duration<double>(params.optimizeTime);
+        // Shortcuts and vertex reduction only: OMPL's simplify() also smooths with B-splines and
+        // perturbs states, which on this state space traded translation for rotation (scene (c),
+        // 1 s: total rotation 8.7 → 11.2 rad) and lowered f_RC along the path.
+        while (!stopRequested() && Clock::now() < until) {
+          const bool shorter = simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+          const bool fewer = simplifier.reduceVertices(path, 0, 0, 0.33);
+          if (!shorter && !fewer) break;
+        }
+      }
       c.simplification += seconds(Clock::now() - t0);
     }
     const std::vector<Pose> dense = densify(path, instance.radius(), params.edgeResolution);
@@ -553,6 +609,12 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       tracking.maxEvaluations = 0;
       auto tracked = redundancy::resolvePath(scene, dense, problem.startConfigurations, tracking, &stop);
       if (tracked.ok) resolution = std::move(tracked);
+    }
+    if (resolution.ok && params.strictThreshold) {
+      if (auto below = firstBelowThreshold(problem, resolution, sampler.threshold()); !below.empty()) {
+        resolution.ok = false;
+        resolution.failure = std::move(below);
+      }
     }
     c.decentralized += seconds(Clock::now() - t0);
     c.resolverEvaluations += resolution.evaluations;
@@ -653,6 +715,31 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
     const auto report = collision::checkCompositeState(*scene_.checker, problem.startObjectPose, problem.startConfigurations,
                                                        params.closedChainTolerance, &problem.objectBounds, ws);
     if (!report.valid()) return finish(PlanStatus::InvalidStart, report.summary());
+    const double minClearance = params.resolver.tracking.minBaseClearance;
+    for (int i = 0; i < problem.team->size(); ++i) {
+      const JointVector& q = problem.startConfigurations[static_cast<std::size_t>(i)];
+      if (const double d = scene_.checker->baseClearance(i, q[0], q[1], q[2]); d < minClearance) {
+        std::ostringstream why;
+        why.precision(3);
+        why << "robot '" << problem.team->members[static_cast<std::size_t>(i)].name << "': the base is " << std::fixed
+            << std::max(d, 0.0) << " m from an obstacle or the workspace edge at the start, closer than min_base_clearance ("
+            << minClearance << " m)";
+        return finish(PlanStatus::InvalidStart, why.str());
+      }
+      if (params.strictThreshold && sampler_->checksRobots()) {
+        const auto& model = *problem.team->members[static_cast<std::size_t>(i)].robot;
+        kinematics::computeFrames(model, q, ws.robots[static_cast<std::size_t>(i)]);
+        const auto m = safeMetric(scene_, i, q, problem.startObjectPose, ws.robots[static_cast<std::size_t>(i)]);
+        if (!(m.ok && m.value > sampler_->threshold())) {
+          std::ostringstream why;
+          why.precision(3);
+          why << "robot '" << problem.team->members[static_cast<std::size_t>(i)].name << "': f_RC at the start is "
+              << std::fixed << (m.ok ? m.value : 0.0) << ", not above the threshold " << sampler_->threshold()
+              << " that strict_threshold requires at every waypoint";
+          return finish(PlanStatus::InvalidStart, why.str());
+        }
+      }
+    }
     if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
       return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
     }
@@ -703,14 +790,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   result.threads = threads;
   reportCounters(c, result.timing);
   if (outcome.solved) {
-    for (std::size_t k = 1; k < result.objectPath.size(); ++k) {
-      result.pathLength += (result.objectPath[k].translation() - result.objectPath[k - 1].translation()).norm();
-      result.pathRotation += rotationLog(result.objectPath[k].linear() * result.objectPath[k - 1].linear().transpose()).norm();
-    }
-    result.minMetric = 1.0;
-    for (const auto& waypoint : result.metrics) {
-      for (const auto& m : waypoint) result.minMetric = std::min(result.minMetric, m.value);
-    }
+    result.quality = measurePlanQuality(result.objectPath, result.times, result.metrics);
     return finish(PlanStatus::ExactSolution,
                   "validated path with " + std::to_string(result.objectPath.size()) + " waypoints");
   }

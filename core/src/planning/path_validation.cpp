@@ -16,7 +16,7 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
   v.waypoints = static_cast<int>(objectPath.size());
   PathCheck closedChain{"closed_chain", true, 0.0, "m", ""}, collision{"collision", true, 0.0, "count", ""},
       limits{"joint_limits", true, 0.0, "count", ""}, continuity{"continuity", true, 0.0, "rad", ""},
-      bounds{"object_bounds", true, 0.0, "count", ""};
+      bounds{"object_bounds", true, 0.0, "count", ""}, clearance{"base_clearance", true, 0.0, "m", ""};
   auto fail = [&](PathCheck& c, const std::string& what) {
     if (c.passed) c.detail = what;
     c.passed = false;
@@ -52,7 +52,16 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
     }
     for (int i = 0; i < team.size() && i < static_cast<int>(configurations[k].size()); ++i) {
       const JointVector& q = configurations[k][static_cast<std::size_t>(i)];
-      if (q.size() >= kBaseDof) v.minBaseClearance = std::min(v.minBaseClearance, scene.checker->baseClearance(i, q[0], q[1], q[2]));
+      if (q.size() >= kBaseDof) {
+        const double d = scene.checker->baseClearance(i, q[0], q[1], q[2]);
+        v.minBaseClearance = std::min(v.minBaseClearance, d);
+        if (d < stepLimits.minBaseClearance) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "robot '%s': base %.3f m from an obstacle or the workspace edge (minimum %.3f m)",
+                        team.members[static_cast<std::size_t>(i)].name.c_str(), d, stepLimits.minBaseClearance);
+          fail(clearance, at + buf);
+        }
+      }
       if (k == 0 || q.size() != configurations[k - 1][static_cast<std::size_t>(i)].size()) continue;
       const JointVector& p = configurations[k - 1][static_cast<std::size_t>(i)];
       const double base = (q.head<2>() - p.head<2>()).norm();
@@ -72,7 +81,8 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
   collision.worst = v.collisions;
   limits.worst = v.limitViolations;
   continuity.worst = v.maxJointStep;
-  v.checks = {closedChain, collision, limits, continuity, bounds};
+  clearance.worst = v.minBaseClearance;
+  v.checks = {closedChain, collision, limits, continuity, bounds, clearance};
   v.valid = v.firstFailure.empty();
   return v;
 }

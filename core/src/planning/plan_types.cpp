@@ -29,6 +29,7 @@ std::string PlanParams::validate() const {
   if (!(guideTime >= 0.0) || !std::isfinite(guideTime)) return "guide_time must be ≥ 0 s";
   if (guideRefreshChecks < 0) return "guide_refresh_checks must be ≥ 0";
   if (!(closedChainTolerance > 0.0)) return "closed_chain_tolerance must be > 0";
+  if (!(optimizeTime >= 0.0) || !std::isfinite(optimizeTime)) return "optimize_time must be ≥ 0 s";
   bool known = false;
   for (const auto& name : availablePlanners()) known = known || name == planner;
   if (!known) {

@@ -12,7 +12,12 @@ std::string TrackingParams::validate() const {
   if (!(maxJointStep > 0.0)) return "tracking.max_joint_step must be > 0";
   if (!(maxBaseStep > 0.0)) return "tracking.max_base_step must be > 0";
   if (!(recentering >= 0.0 && recentering <= 1.0)) return "tracking.recentering must be in [0, 1]";
+  if (!(minBaseClearance >= 0.0 && minBaseClearance <= 10.0)) return "tracking.min_base_clearance must be in [0, 10] m";
   return {};
+}
+
+bool baseClearEnough(const planning::PlanningScene& scene, int robot, const JointVector& q, const TrackingParams& params) {
+  return params.minBaseClearance <= 0.0 || scene.checker->baseClearance(robot, q[0], q[1], q[2]) >= params.minBaseClearance;
 }
 
 bool withinStepLimits(const JointVector& previous, const JointVector& next, const TrackingParams& params) {
@@ -52,6 +57,10 @@ TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const Jo
     if (ik.status != kinematics::IkStatus::Solved) return false;
     if (!withinStepLimits(previous, ik.q, params)) {
       reason = "step too large";
+      return false;
+    }
+    if (!baseClearEnough(scene, robot, ik.q, params)) {
+      reason = "base closer than the minimum clearance to an obstacle";
       return false;
     }
     if (!robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) {

@@ -75,7 +75,9 @@ struct Objective {
     const MetricValue m = scoreWithDynamic(scene, robot, ik.q, objectPose, kws, params, dynamic);
     if (!m.ok) return -1.0;
     if (m.value > bestValue) {
-      if (!robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) return -1.0;
+      if (!baseClearEnough(scene, robot, ik.q, params.tracking) || !robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) {
+        return -1.0;
+      }
       bestValue = m.value;
       best = ik.q;
       bestMetric = m;
@@ -116,7 +118,9 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
   // the robot had at the previous waypoint, the optimum has not moved away (paper, Sec. III-C:
   // a configuration is improved when its metric becomes small).
   bool degraded = true;
-  if (params.optimizeOnlyWhenDegraded && objective.bestMetric.ok) {
+  if (params.optimizeBelow >= 0.0) {
+    degraded = !objective.bestMetric.ok || objective.bestValue <= params.optimizeBelow;
+  } else if (params.optimizeOnlyWhenDegraded && objective.bestMetric.ok) {
     kinematics::computeFrames(model, previous, kws);
     const MetricValue before = scoreWithDynamic(scene, robot, previous, previousObjectPose, kws, params, dynamic);
     degraded = !before.ok || objective.bestValue < before.value;

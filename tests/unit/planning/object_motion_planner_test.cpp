@@ -61,11 +61,11 @@ TEST(Planner, ResultCarriesTrajectoriesMetricsValidationAndTiming) {
   for (const auto& waypoint : r.metrics) {
     for (const auto& m : waypoint) {
       EXPECT_NEAR(m.value, m.dexterity * m.formation * m.clearance, 1e-12);
-      EXPECT_GE(m.value, r.minMetric - 1e-12);
+      EXPECT_GE(m.value, r.quality.teamMetric.min - 1e-12);
     }
   }
   EXPECT_TRUE(r.validation.valid);
-  EXPECT_EQ(r.validation.checks.size(), 5u);
+  EXPECT_EQ(r.validation.checks.size(), 6u);
   EXPECT_LE(r.validation.maxPositionResidual, params.closedChainTolerance);
   EXPECT_EQ(r.validation.limitViolations, 0);
   EXPECT_EQ(r.validation.collisions, 0);
@@ -76,7 +76,7 @@ TEST(Planner, ResultCarriesTrajectoriesMetricsValidationAndTiming) {
   EXPECT_GT(r.timing.validityChecks, 0);
   EXPECT_GT(r.timing.asrSamples, 0);
   EXPECT_GT(r.timing.ikCalls, 0);
-  EXPECT_GT(r.pathLength, 15.0);  // from x = 3 to x = 22
+  EXPECT_GT(r.quality.pathLength, 15.0);  // from x = 3 to x = 22
 }
 
 TEST(Planner, CorridorGuidanceIsReportedAndCanBeSwitchedOff) {

@@ -101,6 +101,50 @@ TEST(RedundancyResolution, OptimisesOnlyWhenTrackingLosesGround) {
   EXPECT_EQ(optimised + skipped, s.problem->team->size());
 }
 
+TEST(RedundancyResolution, AFloorOptimisesExactlyWhereTrackingFallsToIt) {
+  const auto& s = test::shippedPlanningScene("c");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  Pose to = from;
+  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  for (int i = 0; i < s.problem->team->size(); ++i) {
+    const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+    ResolverParams trackingOnly;
+    trackingOnly.maxEvaluations = 0;
+    const double tracked = resolveRedundancy(s, i, q0, from, to, trackingOnly, ws).metric.value;
+    ResolverParams below = trackingOnly;
+    below.maxEvaluations = 24;
+    below.optimizeBelow = 0.5 * tracked;  // tracking beats the floor: no optimisation
+    EXPECT_EQ(resolveRedundancy(s, i, q0, from, to, below, ws).evaluations, 0) << "robot " << i;
+    below.optimizeBelow = tracked;  // tracking only reaches it: optimise
+    const auto r = resolveRedundancy(s, i, q0, from, to, below, ws);
+    EXPECT_GT(r.evaluations, 0) << "robot " << i;
+    EXPECT_GE(r.metric.value, tracked - 1e-12);
+  }
+}
+
+TEST(GraspTracking, KeepsTheBaseClearance) {
+  const auto& s = test::shippedPlanningScene("b");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  Pose to = from;
+  to.translation() += Eigen::Vector3d(0.04, 0.0, 0.0);
+  const JointVector& q0 = s.problem->startConfigurations[0];
+  TrackingParams params;
+  const auto r = trackGrasp(s, 0, q0, s.problem->team->graspInWorld(0, from), s.problem->team->graspInWorld(0, to), to,
+                            Eigen::Vector3d::Zero(), params, ws);
+  ASSERT_TRUE(r.ok) << r.reason;
+  const double clearance = s.checker->baseClearance(0, r.q[0], r.q[1], r.q[2]);
+  EXPECT_GE(clearance, params.minBaseClearance);
+  EXPECT_TRUE(baseClearEnough(s, 0, r.q, params));
+  // Asking for more clearance than any base within one step has refuses the step.
+  params.minBaseClearance = clearance + 1.0;
+  EXPECT_FALSE(baseClearEnough(s, 0, r.q, params));
+  const auto refused = trackGrasp(s, 0, q0, s.problem->team->graspInWorld(0, from), s.problem->team->graspInWorld(0, to),
+                                  to, Eigen::Vector3d::Zero(), params, ws);
+  EXPECT_FALSE(refused.ok);
+}
+
 TEST(RedundancyResolution, PathIsResolvedAndTimeParameterised) {
   const auto& s = test::shippedPlanningScene("a");
   std::vector<Pose> path;

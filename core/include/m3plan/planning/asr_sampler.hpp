@@ -66,6 +66,9 @@ struct AsrQuery {
   /// the first sample, its arm as that sample's IK seed. The planner passes a neighbouring
   /// state's witness carried to this grasp, so that a tree keeps the placement it has.
   JointVector preferred;
+  /// \brief A witness's base footprint must keep this clearance from ground obstacles and the
+  /// workspace edge [m] (the plan's min_base_clearance; 0 = touching allowed).
+  double minBaseClearance = 0.0;
 };
 
 /// \brief Outcome of an ASR check.

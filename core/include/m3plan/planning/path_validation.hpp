@@ -12,7 +12,8 @@ namespace m3plan::planning {
 
 /// \brief One check over the whole path and its worst value.
 struct PathCheck {
-  std::string name;    ///< "closed_chain", "collision", "joint_limits", "continuity", "object_bounds"
+  std::string name;    ///< "closed_chain", "collision", "joint_limits", "continuity", "object_bounds",
+                       ///< "base_clearance"
   bool passed = true;
   double worst = 0.0;  ///< the worst value seen (unit in `unit`)
   std::string unit;
@@ -36,7 +37,8 @@ struct PathValidation {
 };
 
 /// \brief Checks every waypoint (closed chain within `tolerance`, joint limits, object bounds,
-/// every collision pair) and every consecutive pair (joint and base steps within the tracking
+/// every collision pair, every base at least stepLimits.minBaseClearance from ground obstacles
+/// and the workspace edge) and every consecutive pair (joint and base steps within the tracking
 /// limits). configurations[k][i] is robot i at waypoint k.
 PathValidation validateCompositePath(const PlanningScene& scene, const std::vector<Pose>& objectPath,
                                      const std::vector<std::vector<JointVector>>& configurations, double tolerance,

@@ -44,6 +44,17 @@ struct PlanParams {
   /// \brief Shortcut the object path before the decentralized layer (OMPL's shortcutting and
   /// vertex reduction, every shortcut checked like an edge). Default true.
   bool simplify = true;
+  /// \brief Anytime improvement of the object path after the shortcuts [s]: OMPL's simplifier
+  /// (vertex reduction, shortcuts, perturbation; every change checked like an edge) until it
+  /// stops improving or this time has passed, within timeLimit. A clock bounds it, so results
+  /// then depend on the machine's speed. Default 0 (off).
+  double optimizeTime = 0.0;
+  /// \brief The threshold as a guarantee of the returned trajectory: every waypoint has
+  /// f_RC,i > thres for every robot (Eq. (15) at the edge resolution, not only at the checked
+  /// states). Edges are followed above the threshold, and a resolved path that dips below it is
+  /// refused (another object path is planned). Default false: the checked states and their
+  /// witnesses beat thres, the trajectory between them is the decentralized layer's best.
+  bool strictThreshold = false;
   /// \brief Closed-chain tolerance of the end-to-end validation (position [m] and orientation
   /// [rad]). Default 0.005 (paper).
   double closedChainTolerance = 0.005;

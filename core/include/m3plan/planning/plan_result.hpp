@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "m3plan/planning/path_validation.hpp"
+#include "m3plan/planning/plan_quality.hpp"
 #include "m3plan/redundancy/metric_value.hpp"
 
 namespace m3plan::planning {
@@ -70,11 +71,8 @@ struct PlanResult {
   /// \brief The end-to-end validation (always run on a returned path).
   PathValidation validation;
   PlanTiming timing;
-  /// \brief Length of the object's path: translation [m] and rotation [rad].
-  double pathLength = 0.0;
-  double pathRotation = 0.0;
-  /// \brief min over waypoints and robots of f_RC,i.
-  double minMetric = 0.0;
+  /// \brief Path length and rotation, execution time, f_RC along the path (solved plans).
+  PlanQuality quality;
 
   /// \brief True for ExactSolution.
   bool solved() const { return status == PlanStatus::ExactSolution; }

@@ -29,6 +29,9 @@ struct TrackingParams {
   /// \brief Fraction of the way back to the nominal formation the base moves per waypoint when it
   /// has been pushed off it. Default 0.1.
   double recentering = 0.1;
+  /// \brief Smallest clearance a base footprint keeps from ground obstacles and the workspace
+  /// edge along the path [m] (DESIGN.md: bases clear of obstacles by a margin). Default 0.05.
+  double minBaseClearance = 0.05;
 
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;
@@ -45,13 +48,16 @@ struct TrackResult {
 /// \brief Moves robot i from `previous` to a configuration holding `grasp` (world) with the
 /// object at `objectPose`: the base is carried with the grasp (keeping its place in the
 /// formation, drifting back towards `nominalOffset`), the arm follows by warm-started IK; if that
-/// is blocked, whole-body IK from `previous`, then a few small base moves around the carried base. The result respects joint limits, the step limits,
-/// and is free of environment, self, object and `dynamic` obstacle collisions (robot–robot is the
-/// caller's check).
+/// is blocked, whole-body IK from `previous`, then a few small base moves around the carried base.
+/// The result respects joint limits, the step limits and the base clearance, and is free of
+/// environment, self, object and `dynamic` obstacle collisions (robot–robot is the caller's check).
 TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                        const Pose& previousGrasp, const Pose& grasp, const Pose& objectPose,
                        const Eigen::Vector3d& nominalOffset, const TrackingParams& params,
                        collision::TeamWorkspace& ws, std::span<const collision::DynamicObstacle> dynamic = {});
+
+/// \brief True when robot i's base at q keeps params.minBaseClearance.
+bool baseClearEnough(const planning::PlanningScene& scene, int robot, const JointVector& q, const TrackingParams& params);
 
 /// \brief True when `next` is within the step limits of `previous` (same robot).
 bool withinStepLimits(const JointVector& previous, const JointVector& next, const TrackingParams& params);

@@ -26,6 +26,10 @@ struct ResolverParams {
   /// \brief Run Nelder–Mead only when plain tracking scores below the previous waypoint's
   /// f_RC,i (the metric is degrading). Default true; false optimises at every waypoint.
   bool optimizeOnlyWhenDegraded = true;
+  /// \brief When ≥ 0, replaces the rule above: optimise exactly when plain tracking scores at
+  /// most this value, so that a floor on f_RC,i costs optimisation only where it is needed (the
+  /// planner's strict_threshold sets it to thres). Default −1 (off).
+  double optimizeBelow = -1.0;
   /// \brief Tracking (and step limits) used for every evaluation.
   TrackingParams tracking;
   /// \brief Seconds per waypoint of the time parameterisation are scaled by 1 / velocityScale

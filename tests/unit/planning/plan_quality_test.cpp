@@ -1,0 +1,147 @@
+// What a plan's quality report says (length, rotation, yaw excursion, f_RC along the path), and
+// the guarantees that go with it: the bases' clearance and the strict threshold.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/test_planning.hpp"
+#include "m3plan/planning/object_motion_planner.hpp"
+#include "m3plan/planning/plan_quality.hpp"
+
+namespace m3plan::planning {
+namespace {
+
+using ::testing::HasSubstr;
+
+Pose poseAt(double x, double yaw) {
+  Pose p = Pose::Identity();
+  p.translation() = Eigen::Vector3d(x, 0.0, 1.0);
+  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return p;
+}
+
+redundancy::MetricValue metric(double value) {
+  redundancy::MetricValue m;
+  m.ok = true;
+  m.value = value;
+  return m;
+}
+
+TEST(PlanQuality, StatisticsAreNearestRank) {
+  std::vector<double> values;
+  for (int k = 100; k >= 1; --k) values.push_back(0.01 * k);  // 0.01 … 1.00, unsorted
+  const auto s = waypointStatistics(values);
+  EXPECT_DOUBLE_EQ(s.min, 0.01);
+  EXPECT_DOUBLE_EQ(s.p5, 0.05);
+  EXPECT_DOUBLE_EQ(s.median, 0.50);
+  const auto empty = waypointStatistics({});
+  EXPECT_EQ(empty.min, 0.0);
+  EXPECT_EQ(empty.median, 0.0);
+}
+
+TEST(PlanQuality, LengthRotationAndYawExcursionOfAKnownPath) {
+  // 2 m straight, start and goal at the same heading, turning 0.5 rad away and back.
+  const std::vector<Pose> path{poseAt(0, 0), poseAt(1, 0.5), poseAt(2, 0)};
+  const std::vector<std::vector<redundancy::MetricValue>> metrics{
+      {metric(0.9), metric(0.7)}, {metric(0.2), metric(0.6)}, {metric(0.8), metric(0.5)}};
+  const auto q = measurePlanQuality(path, {0.0, 1.5, 4.0}, metrics);
+  EXPECT_NEAR(q.pathLength, 2.0, 1e-12);
+  EXPECT_NEAR(q.rotation, 1.0, 1e-9);
+  EXPECT_NEAR(q.maxYawExcursion, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(q.executionSeconds, 4.0);
+  EXPECT_DOUBLE_EQ(q.teamMetric.min, 0.2);     // min_i per waypoint: 0.7, 0.2, 0.5
+  EXPECT_DOUBLE_EQ(q.teamMetric.median, 0.5);
+  ASSERT_EQ(q.robotMetric.size(), 2u);
+  EXPECT_DOUBLE_EQ(q.robotMetric[0].min, 0.2);
+  EXPECT_DOUBLE_EQ(q.robotMetric[1].median, 0.6);
+}
+
+TEST(PlanQuality, AWrappedTurnIsNotAnExcursion) {
+  // From yaw 3.0 to −3.0 is a 0.28 rad turn through ±π, not 6 rad.
+  const std::vector<Pose> path{poseAt(0, 3.0), poseAt(1, 3.1), poseAt(2, -3.0)};
+  const auto q = measurePlanQuality(path, {}, {});
+  EXPECT_LT(q.maxYawExcursion, 0.1);
+  EXPECT_NEAR(q.rotation, 2.0 * 3.141592653589793 - 6.0, 1e-9);
+}
+
+TEST(PlanQuality, APlanReportsItsQuality) {
+  const auto& scene = test::shippedPlanningScene("a");
+  PlanParams params;
+  params.threads = 1;
+  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  ASSERT_TRUE(r.solved()) << r.message;
+  const auto& q = r.quality;
+  EXPECT_GT(q.pathLength, 15.0);
+  EXPECT_GT(q.rotation, 0.0);
+  EXPECT_DOUBLE_EQ(q.executionSeconds, r.times.back());
+  EXPECT_LE(q.teamMetric.min, q.teamMetric.p5);
+  EXPECT_LE(q.teamMetric.p5, q.teamMetric.median);
+  ASSERT_EQ(q.robotMetric.size(), 2u);
+  for (const auto& robot : q.robotMetric) EXPECT_GE(robot.min, q.teamMetric.min);
+  // Bases keep the default clearance, and the validation says it checked it.
+  EXPECT_GE(r.validation.minBaseClearance, params.resolver.tracking.minBaseClearance);
+  bool checked = false;
+  for (const auto& c : r.validation.checks) checked = checked || (c.name == "base_clearance" && c.passed);
+  EXPECT_TRUE(checked);
+}
+
+TEST(BaseClearance, TheValidationRefusesABaseCloserThanTheMinimum) {
+  const auto& scene = test::shippedPlanningScene("a");
+  PlanParams params;
+  params.threads = 1;
+  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  ASSERT_TRUE(r.solved()) << r.message;
+  std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
+  for (std::size_t k = 0; k < r.objectPath.size(); ++k) {
+    for (const auto& t : r.trajectories) configurations[k].push_back(t.positions[k]);
+  }
+  auto limits = params.resolver.tracking;
+  limits.minBaseClearance = r.validation.minBaseClearance + 0.01;
+  const auto v = validateCompositePath(scene, r.objectPath, configurations, 0.005, limits);
+  EXPECT_FALSE(v.valid);
+  EXPECT_THAT(v.firstFailure, HasSubstr("from an obstacle or the workspace edge (minimum"));
+  EXPECT_THAT(v.firstFailure, HasSubstr("robot '"));
+}
+
+TEST(BaseClearance, AStartCloserThanTheMinimumIsAnInvalidStart) {
+  const auto& scene = test::shippedPlanningScene("a");
+  const auto& q = scene.problem->startConfigurations[0];
+  PlanParams params;
+  params.resolver.tracking.minBaseClearance = scene.checker->baseClearance(0, q[0], q[1], q[2]) + 0.01;
+  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  EXPECT_EQ(r.status, PlanStatus::InvalidStart);
+  EXPECT_THAT(r.message, HasSubstr("robot 'r1': the base is"));
+  EXPECT_THAT(r.message, HasSubstr("closer than min_base_clearance"));
+  params.resolver.tracking.minBaseClearance = 20.0;
+  EXPECT_THAT(params.validate(), HasSubstr("min_base_clearance"));
+}
+
+TEST(StrictThreshold, EveryWaypointBeatsTheThreshold) {
+  const auto& scene = test::shippedPlanningScene("a");
+  PlanParams params;
+  params.threads = 1;
+  params.strictThreshold = true;
+  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  ASSERT_TRUE(r.solved()) << r.message;
+  for (std::size_t k = 0; k < r.metrics.size(); ++k) {
+    for (const auto& m : r.metrics[k]) EXPECT_GT(m.value, 0.4) << "waypoint " << k;
+  }
+  EXPECT_GT(r.quality.teamMetric.min, 0.4);
+  EXPECT_TRUE(r.validation.valid);
+}
+
+TEST(StrictThreshold, AStartBelowTheThresholdIsAnInvalidStart) {
+  // Scene (e)'s r4 starts at f_RC 0.28: fine for SCHF, impossible for the strict bound.
+  const auto& scene = test::shippedPlanningScene("e");
+  PlanParams params;
+  params.strictThreshold = true;
+  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  EXPECT_EQ(r.status, PlanStatus::InvalidStart);
+  EXPECT_THAT(r.message, HasSubstr("robot 'r4': f_RC at the start is 0.28"));
+  EXPECT_THAT(r.message, HasSubstr("strict_threshold"));
+}
+
+}  // namespace
+}  // namespace m3plan::planning
