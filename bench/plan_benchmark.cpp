@@ -44,6 +44,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     if (options.guideRefresh >= 0) params.guideRefreshChecks = options.guideRefresh;
     params.strictThreshold = options.strictThreshold;
     params.optimizeTime = options.optimizeTime;
+    params.controlPeriod = options.controlPeriod;
     if (options.minBaseClearance >= 0.0) params.resolver.tracking.minBaseClearance = options.minBaseClearance;
     const auto r = planner.plan(params);
     const bool ok = r.solved() && r.validation.valid;
@@ -54,6 +55,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
       const auto& q = r.quality;
       for (const auto& [name, value] : {std::pair{"path_length", q.pathLength}, {"rotation", q.rotation},
                                         {"max_yaw_excursion", q.maxYawExcursion}, {"execution_time_s", q.executionSeconds},
+                                        {"velocity_limited_time_s", q.velocityLimitedSeconds},
                                         {"frc_min", q.teamMetric.min}, {"frc_p5", q.teamMetric.p5},
                                         {"frc_median", q.teamMetric.median}}) {
         quality[name].push_back(value);
@@ -81,10 +83,13 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
                     {"rotation", r.quality.rotation},
                     {"max_yaw_excursion", r.quality.maxYawExcursion},
                     {"execution_time_s", r.quality.executionSeconds},
+                    {"velocity_limited_time_s", r.quality.velocityLimitedSeconds},
                     {"frc_min", r.quality.teamMetric.min},
                     {"frc_p5", r.quality.teamMetric.p5},
                     {"frc_median", r.quality.teamMetric.median},
                     {"max_closed_chain_residual_m", r.validation.maxPositionResidual},
+                    {"resampled_max_residual_m", r.resampled ? r.resampled->maxPositionResidual : 0.0},
+                    {"resampled_max_residual_rad", r.resampled ? r.resampled->maxOrientationResidual : 0.0},
                     {"min_base_clearance_m", r.validation.minBaseClearance},
                     {"max_joint_step_rad", r.validation.maxJointStep}});
   }
@@ -103,6 +108,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
             {"time_limit_s", options.timeLimit},
             {"strict_threshold", options.strictThreshold},
             {"optimize_time_s", options.optimizeTime},
+            {"control_period_s", options.controlPeriod},
             {"sampler", samplerName},
             {"sampler_config", samplerConfig},
             {"metric", options.metric},

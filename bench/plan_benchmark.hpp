@@ -32,6 +32,7 @@ struct PlanBenchmarkOptions {
   double threshold = -1.0;          ///< thres of Eq. (15) added to the sampler's parameters; < 0: none
   bool strictThreshold = false;     ///< PlanParams::strictThreshold
   double optimizeTime = 0.0;        ///< PlanParams::optimizeTime [s]
+  double controlPeriod = 0.0;       ///< PlanParams::controlPeriod [s]; > 0 reports the resampled residual
   double minBaseClearance = -1.0;   ///< [m]; < 0 = the default
 };
 

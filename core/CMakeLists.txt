@@ -34,6 +34,8 @@ add_library(m3plan_core SHARED
   src/redundancy/nominal_formation.cpp
   src/redundancy/grasp_tracking.cpp
   src/redundancy/redundancy_resolver.cpp
+  src/redundancy/path_smoothing.cpp
+  src/redundancy/path_refinement.cpp
   src/planning/planning_scene.cpp
   src/planning/base_candidate.cpp
   src/planning/mobile_base_region.cpp
@@ -41,6 +43,8 @@ add_library(m3plan_core SHARED
   src/planning/path_validation.cpp
   src/planning/plan_types.cpp
   src/planning/plan_quality.cpp
+  src/trajectory/time_optimal_parameterization.cpp
+  src/trajectory/team_trajectory.cpp
   src/planning/ompl_object_space.cpp
   src/planning/corridor_guide.cpp
   src/planning/object_motion_planner.cpp

@@ -246,6 +246,20 @@ v1::PlanPhase toMessage(planning::PlanPhase phase) {
   return v1::PLAN_PHASE_UNSPECIFIED;
 }
 
+namespace {
+
+void writeTrajectoryPoint(const JointVector& q, const JointVector* velocity, const JointVector* acceleration, double time,
+                          v1::JointTrajectoryPoint* point) {
+  for (int j = 0; j < q.size(); ++j) point->add_positions(q[j]);
+  for (int j = 0; j < q.size(); ++j) point->add_velocities(velocity && velocity->size() == q.size() ? (*velocity)[j] : 0.0);
+  for (int j = 0; j < q.size(); ++j) {
+    point->add_accelerations(acceleration && acceleration->size() == q.size() ? (*acceleration)[j] : 0.0);
+  }
+  point->set_time_from_start_s(time);
+}
+
+}  // namespace
+
 void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* response) {
   response->set_status(toMessage(r.status));
   response->set_message(r.message);
@@ -272,16 +286,9 @@ void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* 
     out->set_robot(t.robot);
     for (const auto& name : t.jointNames) out->add_joint_names(name);
     for (std::size_t k = 0; k < t.positions.size(); ++k) {
-      auto* point = out->add_points();
-      const auto& q = t.positions[k];
-      for (int j = 0; j < q.size(); ++j) point->add_positions(q[j]);
-      // Central differences; rest at both ends.
-      const bool interior = k > 0 && k + 1 < t.positions.size() && k + 1 < r.times.size();
-      const double dt = interior ? r.times[k + 1] - r.times[k - 1] : 0.0;
-      for (int j = 0; j < q.size(); ++j) {
-        point->add_velocities(interior && dt > 0 ? (t.positions[k + 1][j] - t.positions[k - 1][j]) / dt : 0.0);
-      }
-      point->set_time_from_start_s(k < r.times.size() ? r.times[k] : 0.0);
+      writeTrajectoryPoint(t.positions[k], k < t.velocities.size() ? &t.velocities[k] : nullptr,
+                           k < t.accelerations.size() ? &t.accelerations[k] : nullptr, k < r.times.size() ? r.times[k] : 0.0,
+                           out->add_points());
     }
     auto* m = response->add_metrics();
     m->set_robot(t.robot);
@@ -292,6 +299,28 @@ void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* 
       m->set_min(r.quality.robotMetric[i].min);
       m->set_p5(r.quality.robotMetric[i].p5);
       m->set_median(r.quality.robotMetric[i].median);
+    }
+  }
+  response->set_velocity_limited_time_s(r.quality.velocityLimitedSeconds);
+  if (r.resampled) {
+    const auto& rs = *r.resampled;
+    auto* out = response->mutable_resampled();
+    out->set_period_s(rs.period);
+    out->set_max_closed_chain_residual_m(rs.maxPositionResidual);
+    out->set_max_closed_chain_residual_rad(rs.maxOrientationResidual);
+    for (std::size_t k = 0; k < rs.times.size(); ++k) {
+      auto* w = out->add_object_path();
+      writePose(rs.objectPoses[k], w->mutable_pose());
+      w->set_time_from_start_s(rs.times[k]);
+    }
+    for (std::size_t i = 0; i < r.trajectories.size(); ++i) {
+      auto* trajectory = out->add_trajectories();
+      trajectory->set_robot(r.trajectories[i].robot);
+      for (const auto& name : r.trajectories[i].jointNames) trajectory->add_joint_names(name);
+      for (std::size_t k = 0; k < rs.times.size(); ++k) {
+        writeTrajectoryPoint(rs.positions[k][i], &rs.velocities[k][i], &rs.accelerations[k][i], rs.times[k],
+                             trajectory->add_points());
+      }
     }
   }
   const auto& v = r.validation;

@@ -332,6 +332,19 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
         "min_base_clearance_m", "within [0, 10] m");
   if (tuning.has_min_base_clearance_m()) params.resolver.tracking.minBaseClearance = tuning.min_base_clearance_m();
   if (tuning.has_strict_threshold()) params.strictThreshold = tuning.strict_threshold();
+  check(std::isfinite(tuning.control_period_s()) && (tuning.control_period_s() == 0.0 ||
+                                                     (tuning.control_period_s() >= 0.001 && tuning.control_period_s() <= 1.0)),
+        "control_period_s", "0 or within [0.001, 1] s");
+  params.controlPeriod = tuning.control_period_s();
+  check(!tuning.has_velocity_scale() || (tuning.velocity_scale() > 0.0 && tuning.velocity_scale() <= 1.0), "velocity_scale",
+        "within (0, 1]");
+  check(!tuning.has_acceleration_scale() || (tuning.acceleration_scale() > 0.0 && tuning.acceleration_scale() <= 1.0),
+        "acceleration_scale", "within (0, 1]");
+  if (tuning.has_velocity_scale()) params.resolver.velocityScale = tuning.velocity_scale();
+  if (tuning.has_acceleration_scale()) params.resolver.accelerationScale = tuning.acceleration_scale();
+  check(std::isfinite(tuning.optimize_time_s()) && tuning.optimize_time_s() >= 0.0 && tuning.optimize_time_s() <= 600.0,
+        "optimize_time_s", "within [0, 600] s");
+  params.optimizeTime = tuning.optimize_time_s();
   if (const auto error = params.validate(); !error.empty()) fail(ErrorCode::InvalidArgument, "tuning: " + error);
   const std::string samplerName = plugin_host::frameworkSampler(
       !request.sampler().name().empty() ? request.sampler().name() : request.framework().empty() ? "schf" : request.framework());

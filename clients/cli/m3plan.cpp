@@ -30,6 +30,7 @@ struct PlanOptions {
   std::vector<std::string> pluginDirs;
   std::optional<double> threshold, minBaseClearance;
   bool strictThreshold = false;
+  double controlPeriod = 0.0, optimizeTime = 0.0;
   double time = 30.0;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -63,6 +64,8 @@ int plan(PlannerClient& client, const PlanOptions& o) {
   if (o.threshold) request.set_threshold(*o.threshold);
   if (o.minBaseClearance) request.mutable_tuning()->set_min_base_clearance_m(*o.minBaseClearance);
   if (o.strictThreshold) request.mutable_tuning()->set_strict_threshold(true);
+  request.mutable_tuning()->set_control_period_s(o.controlPeriod);
+  request.mutable_tuning()->set_optimize_time_s(o.optimizeTime);
   request.set_time_limit_s(o.time);
   request.set_seed(o.seed);
   request.set_threads(o.threads);
@@ -171,6 +174,8 @@ int main(int argc, char** argv) {
   planCmd->add_option("--threshold", o.threshold, "thres of Eq. (15), in [0, 1]");
   planCmd->add_flag("--strict-threshold", o.strictThreshold, "every waypoint beats the threshold, not only the checked states");
   planCmd->add_option("--min-base-clearance", o.minBaseClearance, "clearance of every base from obstacles [m] (default 0.05)");
+  planCmd->add_option("--control-period", o.controlPeriod, "also sample the trajectory every this many seconds (0.01 = 100 Hz)");
+  planCmd->add_option("--optimize-time", o.optimizeTime, "time to shorten the object path after the shortcuts [s]");
   planCmd->add_option("--time", o.time, "time limit [s]");
   planCmd->add_option("--seed", o.seed, "seed");
   planCmd->add_option("--threads", o.threads, "racing planner instances (0 = the server's default)");

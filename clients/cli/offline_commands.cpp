@@ -1,7 +1,9 @@
 #include "offline_commands.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <random>
 #include <iostream>
 
 #include "m3plan/collision/scene_collision_checker.hpp"
@@ -9,8 +11,11 @@
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/kinematics/inverse_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
+#include "m3plan/planning/base_candidate.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/planning/path_validation.hpp"
+#include "m3plan/redundancy/grasp_tracking.hpp"
+#include "m3plan/redundancy/metric_factors.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "m3plan/render/top_view.hpp"
 #include "m3plan/world/problem.hpp"
@@ -49,9 +54,14 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
     const auto bestStart = best->sample(scene, query(problem->startObjectPose), ws);
     const auto bestGoal = best->sample(scene, query(problem->goalObjectPose), ws);
     plannable = plannable && atGoal.nonEmpty;
-    std::printf("  %-6s (%s): goal ASR at threshold %.2f %s; best f_RC start %.3f, goal %.3f\n", member.name.c_str(),
-                member.robot->name().c_str(), schf->threshold(),
-                atGoal.nonEmpty ? "non-empty" : ("EMPTY (" + atGoal.reason + ")").c_str(),
+    // The start as given: its own f_RC,i (strict_threshold needs it above the threshold).
+    const JointVector& q = problem->startConfigurations[static_cast<std::size_t>(i)];
+    kinematics::computeFrames(*member.robot, q, ws.robots[static_cast<std::size_t>(i)]);
+    const auto atStart = planning::safeMetric(scene, i, q, problem->startObjectPose, ws.robots[static_cast<std::size_t>(i)]);
+    std::printf("  %-6s (%s): goal ASR at threshold %.2f %s; f_RC at the start %.3f%s; best f_RC start %.3f, goal %.3f\n",
+                member.name.c_str(), member.robot->name().c_str(), schf->threshold(),
+                atGoal.nonEmpty ? "non-empty" : ("EMPTY (" + atGoal.reason + ")").c_str(), atStart.ok ? atStart.value : 0.0,
+                atStart.ok && atStart.value > schf->threshold() ? "" : " (not above the threshold: --strict-threshold refuses it)",
                 bestStart.nonEmpty ? bestStart.metric.value : 0.0, bestGoal.nonEmpty ? bestGoal.metric.value : 0.0);
   }
   if (!plannable) std::cout << "the goal cannot be planned to at this threshold\n";
@@ -65,49 +75,90 @@ int renderScene(const std::string& path, const std::string& out) {
   return 0;
 }
 
-// Places each base behind its grasp along the approach direction (the tip's z axis projected on
-// the ground), facing it, at the shoulder-to-grasp distance in [0.35, 1.0] m whose IK solution is
-// collision-free and has the highest arm manipulability.
+// Places each base around its grasp — behind it along the approach direction (the tip's z axis
+// projected on the ground) ± 0.4 rad, facing it ± 0.4 rad, 0.35–1.0 m from the shoulder — and
+// solves the arm from the neutral and a few random seeds; of the collision-free solutions whose
+// base keeps the default clearance it keeps the best μ · B · L: the metric's dexterity and base
+// clearance factors (F is 1 at the start by definition: the start is the formation) and L, how far
+// the arm is from its joint limits (1 beyond 0.3 rad). A start near a limit or a singularity
+// leaves no room to move, and then no goal configuration beats the threshold.
 int solveStart(const std::string& path) {
   const auto problem = world::loadProblem(path);
   const auto checker = makeChecker(problem);
   const auto& team = *problem.team;
+  const double minClearance = redundancy::TrackingParams{}.minBaseClearance;
   std::vector<JointVector> solved;
   kinematics::IkParams ik;
   ik.tolerance = 1e-9;
-  ik.maxAttempts = 200;
+  ik.maxAttempts = 1;
+  ik.maxIterations = 200;
+  std::mt19937_64 rng(1);
   for (int i = 0; i < team.size(); ++i) {
     const auto& robot = *team.members[static_cast<std::size_t>(i)].robot;
     const Pose grasp = team.graspInWorld(i, problem.startObjectPose);
     Eigen::Vector2d approach = grasp.linear().col(2).head<2>();
     if (approach.norm() < 1e-6) approach = Eigen::Vector2d::UnitX();
     approach.normalize();
-    const double yaw = std::atan2(approach.y(), approach.x());
+    const double behind = std::atan2(approach.y(), approach.x());
     const double mount = robot.armJoints().front().origin.translation().x();
+    const double muMax = redundancy::estimateMaxManipulability(robot, 5000);
     kinematics::KinematicsWorkspace ws(robot);
-    double bestScore = -1.0;
+    std::vector<JointVector> seeds{robot.neutralConfiguration()};
+    for (int k = 0; k < 4; ++k) {
+      JointVector q = robot.neutralConfiguration();
+      robot.randomizeArm(q, rng);
+      seeds.push_back(q);
+    }
+    double bestScore = -1.0, bestMu = 0.0, bestB = 0.0, bestMargin = 0.0;
     JointVector best;
     for (double standoff = 0.35; standoff <= 1.0 + 1e-9; standoff += 0.05) {
-      const Eigen::Vector2d base = grasp.translation().head<2>() - approach * (standoff + mount);
-      const auto r = kinematics::solveIk(robot, grasp, robot.neutralConfiguration(base.x(), base.y(), yaw),
-                                         kinematics::IkMode::BaseFixed, ik, ws);
-      if (r.status != kinematics::IkStatus::Solved) continue;
-      kinematics::computeLinkPoses(robot, r.q, ws);
-      if (checker->robotEnvironmentContact(i, ws.linkPoses) || checker->selfContact(i, ws.linkPoses) ||
-          checker->robotObjectContact(i, ws.linkPoses, problem.startObjectPose)) {
-        continue;
-      }
-      const double score = kinematics::manipulability(robot, r.q, ws);
-      if (score > bestScore) {
-        bestScore = score;
-        best = r.q;
+      for (const double bearing : {0.0, -0.4, 0.4}) {
+        const Eigen::Vector2d direction(std::cos(behind + bearing), std::sin(behind + bearing));
+        const Eigen::Vector2d base = grasp.translation().head<2>() - direction * (standoff + mount);
+        for (const double turn : {0.0, -0.4, 0.4}) {
+          const double yaw = behind + bearing + turn;
+          const double clearance = checker->baseClearance(i, base.x(), base.y(), yaw);
+          if (clearance < minClearance) continue;
+          for (const auto& s : seeds) {
+            JointVector seed = s;
+            seed.head<3>() = Eigen::Vector3d(base.x(), base.y(), yaw);
+            const auto r = kinematics::solveIk(robot, grasp, seed, kinematics::IkMode::BaseFixed, ik, ws);
+            if (r.status != kinematics::IkStatus::Solved) continue;
+            kinematics::computeLinkPoses(robot, r.q, ws);
+            if (checker->robotEnvironmentContact(i, ws.linkPoses) || checker->selfContact(i, ws.linkPoses) ||
+                checker->robotObjectContact(i, ws.linkPoses, problem.startObjectPose)) {
+              continue;
+            }
+            double margin = 1e9;
+            for (int j = 0; j < robot.armDof(); ++j) {
+              const auto& joint = robot.armJoints()[static_cast<std::size_t>(j)];
+              if (joint.continuous) continue;
+              const double v = r.q[kBaseDof + j];
+              margin = std::min(margin, std::min(v - joint.lower, joint.upper - v));
+            }
+            const double mu = std::clamp(kinematics::manipulability(robot, r.q, ws) / muMax, 0.0, 1.0);
+            const double b = std::clamp(clearance / 0.5, 0.0, 1.0);
+            const double score = mu * b * std::clamp(margin / 0.3, 0.0, 1.0);
+            if (score > bestScore) {
+              bestScore = score;
+              best = r.q;
+              bestMu = mu;
+              bestB = b;
+              bestMargin = margin;
+            }
+          }
+        }
       }
     }
     if (bestScore < 0) {
       std::cerr << "robot '" << team.members[static_cast<std::size_t>(i)].name
-                << "': no collision-free IK solution behind its grasp\n";
+                << "': no collision-free IK solution around its grasp with the base " << minClearance
+                << " m clear of obstacles\n";
       return 1;
     }
+    std::printf("# %s: dexterity %.2f, base clearance factor %.2f, %.2f rad from the nearest joint limit%s\n",
+                team.members[static_cast<std::size_t>(i)].name.c_str(), bestMu, bestB, bestMargin,
+                bestMu * bestB > 0.5 ? "" : " (f_RC at the start below 0.5: little margin above the default threshold 0.4)");
     solved.push_back(best);
   }
   collision::TeamWorkspace tws(team);

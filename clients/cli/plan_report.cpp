@@ -42,9 +42,15 @@ void printPlanSummary(const v1::PlanObjectPathResponse& r, std::ostream& out) {
                 static_cast<long long>(t.asr_samples()), static_cast<long long>(t.ik_calls()), t.object_paths_found());
   if (r.status() != v1::PLAN_STATUS_SOLVED) return;
   const int n = r.object_path_size();
-  out << format("path: %d waypoints, %.2f m and %.2f rad of object motion (yaw at most %.2f rad off the straight turn), "
-                "%.1f s to execute\n",
-                n, r.path_length_m(), r.path_rotation_rad(), r.max_yaw_excursion_rad(), r.execution_time_s());
+  out << format("path: %d waypoints, %.2f m and %.2f rad of object motion (yaw at most %.2f rad off the straight turn)\n", n,
+                r.path_length_m(), r.path_rotation_rad(), r.max_yaw_excursion_rad());
+  out << format("timing: %.1f s to execute within the velocity and acceleration limits (velocity limits alone: %.1f s)\n",
+                r.execution_time_s(), r.velocity_limited_time_s());
+  if (r.has_resampled()) {
+    const auto& s = r.resampled();
+    out << format("resampled every %.3f s: %d samples, closed-chain residual at most %.2e m / %.2e rad\n", s.period_s(),
+                  s.object_path_size(), s.max_closed_chain_residual_m(), s.max_closed_chain_residual_rad());
+  }
   out << format("  team   min_i f_RC,i min %.3f, 5th percentile %.3f, median %.3f (threshold %.2f)\n", r.min_metric(),
                 r.team_metric_p5(), r.team_metric_median(), r.threshold());
   for (const auto& m : r.metrics()) {

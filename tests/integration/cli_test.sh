@@ -42,6 +42,21 @@ expect 0 "plan --local" "$cli" plan --local --scene "$src/configs/scenes/b.yaml"
 expect 0 "the uploaded problem is listed once" "$cli" problems
 [ "$(grep -c ' b ' "$scratch/out.txt")" -eq 1 ] || { echo "FAIL: problem b listed $(grep -c ' b ' "$scratch/out.txt") times"; failures=$((failures + 1)); }
 expect 0 "offline check" "$cli" check "$src/configs/scenes/b.yaml"
+grep -q "f_RC at the start" "$scratch/out.txt" || { echo "FAIL: check reports the start's f_RC"; failures=$((failures + 1)); }
+# Plan quality options: the strict threshold, the base clearance, 100 Hz resampling.
+expect 0 "plan --strict-threshold --control-period 0.01" "$cli" plan --local --scene "$src/configs/scenes/a.yaml" --time 30 \
+  --strict-threshold --control-period 0.01 --min-base-clearance 0.05
+grep -q "resampled every 0.010 s" "$scratch/out.txt" && grep -q "timing: .* s to execute within the velocity and acceleration limits" "$scratch/out.txt" ||
+  { echo "FAIL: plan report lacks the timing or the resampling"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 3 "a start whose robot is below the strict threshold" "$cli" plan --local --scene "$src/configs/scenes/e.yaml" --time 5 \
+  --strict-threshold
+grep -q "f_RC at the start is 0.28" "$scratch/out.txt" || { echo "FAIL: the strict start names the robot"; failures=$((failures + 1)); }
+expect 1 "a base clearance out of range" "$cli" plan --local --scene "$src/configs/scenes/a.yaml" --min-base-clearance 20
+grep -q "tuning.min_base_clearance_m: must be within \[0, 10\] m" "$scratch/out.txt" ||
+  { echo "FAIL: the clearance error names the field"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 0 "solve-start proposes a valid start" "$cli" solve-start "$src/configs/scenes/c.yaml"
+grep -q "# valid start" "$scratch/out.txt" && grep -q "from the nearest joint limit" "$scratch/out.txt" ||
+  { echo "FAIL: solve-start report"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # Robot descriptions: the shipped mesh robot checks, uploads with its meshes and SRDF, and plans.
 expect 0 "check-robot on the mesh robot" "$cli" check-robot "$src/configs/robots/ur5_omni_mesh.yaml" --samples 200 \
   --srdf-out "$scratch/written.srdf"

@@ -43,6 +43,7 @@ m3plan_unit_test(m3plan_redundancy_tests
   redundancy/metric_test.cpp
   redundancy/resolver_test.cpp
   redundancy/dynamic_obstacle_test.cpp
+  redundancy/path_postprocessing_test.cpp
 )
 m3plan_unit_test(m3plan_planning_tests
   planning/asr_sampler_test.cpp
@@ -55,3 +56,7 @@ m3plan_unit_test(m3plan_planning_tests
 # The object state space is internal to core (OMPL stays out of its public headers).
 target_include_directories(m3plan_planning_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(m3plan_planning_tests PRIVATE m3plan::ompl)
+m3plan_unit_test(m3plan_trajectory_tests
+  trajectory/time_optimal_parameterization_test.cpp
+  trajectory/team_trajectory_test.cpp
+)

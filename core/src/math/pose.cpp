@@ -85,4 +85,11 @@ Vector6 poseError(const Pose& target, const Pose& current) {
 
 bool isFinite(const Pose& pose) { return pose.matrix().allFinite(); }
 
+Pose interpolatePose(const Pose& a, const Pose& b, double f) {
+  Pose p = Pose::Identity();
+  p.translation() = (1.0 - f) * a.translation() + f * b.translation();
+  p.linear() = Eigen::Quaterniond(a.linear()).slerp(f, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  return p;
+}
+
 }  // namespace m3plan

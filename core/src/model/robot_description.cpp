@@ -26,7 +26,8 @@ RobotDescription parseRobotDescription(const std::string& yamlText, const std::f
 
     const YAML::Node base = reader.requireMap(root, "base", "");
     reader.rejectUnknownKeys(base, "'base'",
-                             {"planar_joint", "joints", "footprint", "max_linear_velocity", "max_angular_velocity"});
+                             {"planar_joint", "joints", "footprint", "max_linear_velocity", "max_angular_velocity",
+                              "max_linear_acceleration", "max_angular_acceleration"});
     if (base["planar_joint"] && base["joints"]) {
       reader.fail("'base' has both 'planar_joint' and 'joints': give exactly one");
     }
@@ -48,14 +49,23 @@ RobotDescription parseRobotDescription(const std::string& yamlText, const std::f
     d.footprintWidth = reader.positive(footprint, "width", "base.footprint.");
     d.maxLinearVelocity = reader.positive(base, "max_linear_velocity", "base.", 1.0);
     d.maxAngularVelocity = reader.positive(base, "max_angular_velocity", "base.", 1.0);
+    d.maxLinearAcceleration = reader.positive(base, "max_linear_acceleration", "base.", 0.5);
+    d.maxAngularAcceleration = reader.positive(base, "max_angular_acceleration", "base.", 1.0);
 
     const YAML::Node arm = reader.requireMap(root, "arm", "");
-    reader.rejectUnknownKeys(arm, "'arm'", {"root_link", "tip_link", "nominal_reach", "neutral"});
+    reader.rejectUnknownKeys(arm, "'arm'", {"root_link", "tip_link", "nominal_reach", "neutral", "max_joint_acceleration"});
     d.armRootLink = reader.requireString(arm, "root_link", "arm.");
     d.tipLink = reader.requireString(arm, "tip_link", "arm.");
     if (arm["nominal_reach"]) d.nominalReach = reader.positive(arm, "nominal_reach", "arm.");
     if (const YAML::Node neutral = arm["neutral"]) {
       d.neutral = reader.numbers(neutral, "arm.neutral");
+    }
+    if (const YAML::Node acceleration = arm["max_joint_acceleration"]) {
+      d.armAccelerations = acceleration.IsSequence() ? reader.numbers(acceleration, "arm.max_joint_acceleration")
+                                                     : std::vector<double>{reader.positive(arm, "max_joint_acceleration", "arm.")};
+      for (const double a : d.armAccelerations) {
+        if (!(a > 0.0) || !std::isfinite(a)) reader.fail("'arm.max_joint_acceleration' values must be finite and > 0");
+      }
     }
 
     if (const YAML::Node grasp = root["grasp_links"]) d.graspLinks = reader.strings(grasp, "grasp_links");

@@ -109,6 +109,8 @@ class Builder {
     parts_.footprintWidth = d_.footprintWidth;
     parts_.maxLinearVelocity = d_.maxLinearVelocity;
     parts_.maxAngularVelocity = d_.maxAngularVelocity;
+    parts_.maxLinearAcceleration = d_.maxLinearAcceleration;
+    parts_.maxAngularAcceleration = d_.maxAngularAcceleration;
     checkAllOrigins();
     resolveBase();
     resolveArmChain();
@@ -483,6 +485,14 @@ class Builder {
 
   void finishArm() {
     const int n = static_cast<int>(parts_.armJoints.size());
+    const auto& accelerations = d_.armAccelerations;
+    if (accelerations.size() > 1 && static_cast<int>(accelerations.size()) != n) {
+      fail("arm.max_joint_acceleration has " + std::to_string(accelerations.size()) + " values but the arm has " +
+           std::to_string(n) + " joints (give one value or one per joint)");
+    }
+    for (int k = 0; k < n && !accelerations.empty(); ++k) {
+      parts_.armJoints[static_cast<std::size_t>(k)].maxAcceleration = accelerations[accelerations.size() == 1 ? 0 : static_cast<std::size_t>(k)];
+    }
     parts_.neutral.resize(n);
     if (d_.neutral) {
       if (static_cast<int>(d_.neutral->size()) != n) {

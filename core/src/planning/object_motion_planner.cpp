@@ -544,6 +544,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   planner->setup();
   // The decentralized layer spreads the robots over the plan's threads (same result for any count).
   redundancy::ResolverParams resolver = params.strictThreshold ? strictResolverParams(params, sampler) : params.resolver;
+  resolver.smoothing.metricFloor = sampler.threshold();  // smoothing may not take f_RC,i below thres
   resolver.threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
   const bool refreshing = guided && params.guideRefreshChecks > 0;
@@ -627,7 +628,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     }
     reporter.enter(PlanPhase::Validating);
     t0 = Clock::now();
-    PathValidation validation = validateCompositePath(scene, dense, resolution.configurations,
+    PathValidation validation = validateCompositePath(scene, resolution.objectPath, resolution.configurations,
                                                       params.closedChainTolerance, params.resolver.tracking);
     c.validation += seconds(Clock::now() - t0);
     if (!validation.valid) {
@@ -641,8 +642,11 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     stop = true;
     PlanResult& r = outcome.result;
     r.status = PlanStatus::ExactSolution;
-    r.objectPath = dense;
+    r.objectPath = resolution.objectPath;
     r.times = resolution.times;
+    if (params.controlPeriod > 0.0) {
+      r.resampled = trajectory::resampleTeamPath(*problem.team, resolution.timing, resolution.objectPath, params.controlPeriod);
+    }
     r.metrics = resolution.metrics;
     r.validation = std::move(validation);
     const auto& team = *problem.team;
@@ -650,7 +654,11 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       RobotTrajectory t;
       t.robot = team.members[static_cast<std::size_t>(i)].name;
       t.jointNames = team.members[static_cast<std::size_t>(i)].robot->coordinateNames();
-      for (const auto& waypoint : resolution.configurations) t.positions.push_back(waypoint[static_cast<std::size_t>(i)]);
+      for (std::size_t k = 0; k < resolution.configurations.size(); ++k) {
+        t.positions.push_back(resolution.configurations[k][static_cast<std::size_t>(i)]);
+        t.velocities.push_back(resolution.timing.velocities[k][static_cast<std::size_t>(i)]);
+        t.accelerations.push_back(resolution.timing.accelerations[k][static_cast<std::size_t>(i)]);
+      }
       r.trajectories.push_back(std::move(t));
     }
     break;
@@ -791,6 +799,12 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   reportCounters(c, result.timing);
   if (outcome.solved) {
     result.quality = measurePlanQuality(result.objectPath, result.times, result.metrics);
+    std::vector<std::vector<JointVector>> configurations(result.objectPath.size());
+    for (const auto& t : result.trajectories) {
+      for (std::size_t k = 0; k < t.positions.size() && k < configurations.size(); ++k) configurations[k].push_back(t.positions[k]);
+    }
+    const auto before = redundancy::timeParameterize(*problem.team, configurations, params.resolver.velocityScale);
+    result.quality.velocityLimitedSeconds = before.empty() ? 0.0 : before.back();
     return finish(PlanStatus::ExactSolution,
                   "validated path with " + std::to_string(result.objectPath.size()) + " waypoints");
   }

@@ -19,8 +19,11 @@ std::string ResolverParams::validate() const {
   if (maxEvaluations < 0) return "resolver.max_evaluations must be ≥ 0";
   if (!(timeBudget >= 0.0)) return "resolver.time_budget must be ≥ 0";
   if (!(initialStep > 0.0)) return "resolver.initial_step must be > 0";
-  if (!(velocityScale > 0.0)) return "resolver.velocity_scale must be > 0";
+  if (!(velocityScale > 0.0 && velocityScale <= 1.0)) return "resolver.velocity_scale must be in (0, 1]";
+  if (!(accelerationScale > 0.0 && accelerationScale <= 1.0)) return "resolver.acceleration_scale must be in (0, 1]";
   if (threads < 1 || threads > 64) return "resolver.threads must be in [1, 64]";
+  if (const auto e = smoothing.validate(); !e.empty()) return "resolver." + e;
+  if (const auto e = refinement.validate(); !e.empty()) return "resolver." + e;
   if (!(dynamicSafeDistance > 0.0) || !std::isfinite(dynamicSafeDistance)) return "resolver.dynamic_safe_distance must be > 0";
   return tracking.validate();
 }
@@ -290,7 +293,18 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
     out.configurations.push_back(std::move(resolved));
     out.metrics.push_back(std::move(metrics));
   }
-  out.times = timeParameterize(team, out.configurations, params.velocityScale);
+  smoothJointPaths(scene, objectPath, out.configurations, out.metrics, params.tracking, params.smoothing, cancel);
+  if (cancel && cancel->load(std::memory_order_relaxed)) {
+    out.failure = "cancelled";
+    return out;
+  }
+  out.objectPath = objectPath;
+  refineCompositePath(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement);
+  trajectory::TeamTimingParams timingParams;
+  timingParams.velocityScale = params.velocityScale;
+  timingParams.accelerationScale = params.accelerationScale;
+  out.timing = trajectory::timeTeamPath(team, out.configurations, timingParams);
+  out.times = out.timing.times;
   out.ok = true;
   return out;
 }

@@ -42,6 +42,24 @@ TEST(RobotDescription, ParsesAndResolvesUrdfRelativeToTheFile) {
   EXPECT_FALSE(d.nominalReach.has_value());
 }
 
+TEST(RobotDescription, AccelerationLimitsHaveDefaultsAndCanBeGiven) {
+  const auto defaults = parseRobotDescription(kValid, "/robots", "r1.yaml");
+  EXPECT_DOUBLE_EQ(defaults.maxLinearAcceleration, 0.5);
+  EXPECT_DOUBLE_EQ(defaults.maxAngularAcceleration, 1.0);
+  EXPECT_TRUE(defaults.armAccelerations.empty());  // 2.0 rad/s² per joint
+  std::string text = kValid;
+  text.insert(text.find("  footprint"), "  max_linear_acceleration: 0.8\n  max_angular_acceleration: 1.5\n");
+  const auto one = parseRobotDescription(text + "  max_joint_acceleration: 3.0\n", "/robots", "r1.yaml");
+  EXPECT_DOUBLE_EQ(one.maxLinearAcceleration, 0.8);
+  EXPECT_DOUBLE_EQ(one.maxAngularAcceleration, 1.5);
+  EXPECT_EQ(one.armAccelerations, std::vector<double>{3.0});
+  const auto each = parseRobotDescription(text + "  max_joint_acceleration: [1, 2, 3]\n", "/robots", "r1.yaml");
+  EXPECT_EQ(each.armAccelerations, (std::vector<double>{1, 2, 3}));
+  EXPECT_THAT(parseError(std::string(kValid) + "  max_joint_acceleration: [1, -2]\n"),
+              HasSubstr("'arm.max_joint_acceleration' values must be finite and > 0"));
+  EXPECT_THAT(parseError(std::string(kValid) + "  max_joint_acceleration: 0\n"), HasSubstr("must be > 0"));
+}
+
 TEST(RobotDescription, ThreeJointBase) {
   std::string text = kValid;
   text.replace(text.find("planar_joint: base_planar"), 25, "joints: {x: bx, y: by, yaw: byaw}");

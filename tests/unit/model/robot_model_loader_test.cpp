@@ -131,6 +131,19 @@ TEST(RobotModelErrors, TinyRobotIsValid) {
   EXPECT_NEAR(m->nominalReach(), 0.5, 1e-12);  // 0.2 + 0.3 from the chain
 }
 
+TEST(RobotModelErrors, AccelerationLimitsPerJointOrForAll) {
+  auto d = tinyDescription();
+  const auto defaults = buildRobotModel(d, TinyRobot{}.urdf(), "tiny.urdf", FileRobotResources(".", {}));
+  EXPECT_DOUBLE_EQ(defaults->armJoints()[1].maxAcceleration, 2.0);
+  EXPECT_DOUBLE_EQ(defaults->maxLinearAcceleration(), 0.5);
+  d.armAccelerations = {1.5, 4.0};
+  const auto each = buildRobotModel(d, TinyRobot{}.urdf(), "tiny.urdf", FileRobotResources(".", {}));
+  EXPECT_DOUBLE_EQ(each->armJoints()[0].maxAcceleration, 1.5);
+  EXPECT_DOUBLE_EQ(each->armJoints()[1].maxAcceleration, 4.0);
+  d.armAccelerations = {1.0, 2.0, 3.0};
+  EXPECT_THAT(loadError(d, TinyRobot{}.urdf()), HasSubstr("arm.max_joint_acceleration has 3 values but the arm has 2 joints"));
+}
+
 TEST(RobotModelErrors, MissingTipLink) {
   auto d = tinyDescription();
   d.tipLink = "gripper";

@@ -66,11 +66,19 @@ TEST(PlanQuality, AWrappedTurnIsNotAnExcursion) {
   EXPECT_NEAR(q.rotation, 2.0 * 3.141592653589793 - 6.0, 1e-9);
 }
 
+/// One default plan on scene (a), shared by the tests that read it.
+const PlanResult& defaultPlanOnA() {
+  static const PlanResult result = [] {
+    PlanParams params;
+    params.threads = 1;
+    return ObjectMotionPlanner(test::shippedPlanningScene("a"), test::makeSampler("schf")).plan(params);
+  }();
+  return result;
+}
+
 TEST(PlanQuality, APlanReportsItsQuality) {
-  const auto& scene = test::shippedPlanningScene("a");
-  PlanParams params;
-  params.threads = 1;
-  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  const PlanParams params;
+  const auto& r = defaultPlanOnA();
   ASSERT_TRUE(r.solved()) << r.message;
   const auto& q = r.quality;
   EXPECT_GT(q.pathLength, 15.0);
@@ -89,9 +97,8 @@ TEST(PlanQuality, APlanReportsItsQuality) {
 
 TEST(BaseClearance, TheValidationRefusesABaseCloserThanTheMinimum) {
   const auto& scene = test::shippedPlanningScene("a");
-  PlanParams params;
-  params.threads = 1;
-  const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  const PlanParams params;
+  const auto& r = defaultPlanOnA();
   ASSERT_TRUE(r.solved()) << r.message;
   std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
   for (std::size_t k = 0; k < r.objectPath.size(); ++k) {

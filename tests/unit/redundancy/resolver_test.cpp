@@ -259,7 +259,7 @@ TEST(RedundancyResolution, OnlyEvaluationsUpToTheFirstFailureCount) {
 TEST(ResolverParams, ValidationNamesTheField) {
   ResolverParams p;
   p.velocityScale = 0.0;
-  EXPECT_EQ(p.validate(), "resolver.velocity_scale must be > 0");
+  EXPECT_EQ(p.validate(), "resolver.velocity_scale must be in (0, 1]");
   p = ResolverParams{};
   p.tracking.maxJointStep = -1.0;
   EXPECT_EQ(p.validate(), "tracking.max_joint_step must be > 0");

@@ -40,6 +40,10 @@ Eigen::Vector3d rotationLog(const Eigen::Matrix3d& rotation);
 /// This is the error the geometric Jacobian maps joint steps to, to first order.
 Vector6 poseError(const Pose& target, const Pose& current);
 
+/// \brief The pose a fraction f ∈ [0, 1] of the way from a to b: translation linear, rotation
+/// by slerp (the shorter way).
+Pose interpolatePose(const Pose& a, const Pose& b, double f);
+
 /// \brief True when every entry of the transform is finite.
 bool isFinite(const Pose& pose);
 

@@ -30,6 +30,8 @@ struct ArmJoint {
   double upper = 0.0;
   /// \brief Velocity limit [rad/s] from the URDF, > 0.
   double maxVelocity = 0.0;
+  /// \brief Acceleration limit [rad/s²] from the robot description (default 2.0), > 0.
+  double maxAcceleration = 2.0;
   /// \brief True for URDF `continuous` joints: positions wrap to [−π, π).
   bool continuous = false;
 };

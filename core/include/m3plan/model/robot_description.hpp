@@ -64,6 +64,13 @@ struct RobotDescription {
   double maxLinearVelocity = 1.0;
   /// \brief Base yaw-rate limit [rad/s]. Default 1.0.
   double maxAngularVelocity = 1.0;
+  /// \brief Base acceleration limit [m/s²] (norm of the planar acceleration). Default 0.5.
+  double maxLinearAcceleration = 0.5;
+  /// \brief Base yaw acceleration limit [rad/s²]. Default 1.0.
+  double maxAngularAcceleration = 1.0;
+  /// \brief Arm joint acceleration limits [rad/s²] (URDF has none): one value for every joint or
+  /// one per joint; empty = 2.0 for every joint.
+  std::vector<double> armAccelerations;
   /// \brief First link of the arm chain (the arm's mounting link).
   std::string armRootLink;
   /// \brief Last link of the arm chain (the end effector / grasp frame).

@@ -41,6 +41,8 @@ class RobotModel {
     double footprintWidth = 0.0;
     double maxLinearVelocity = 0.0;
     double maxAngularVelocity = 0.0;
+    double maxLinearAcceleration = 0.0;
+    double maxAngularAcceleration = 0.0;
     double nominalReach = 0.0;
     JointVector neutral;
     std::vector<int> graspLinks;
@@ -89,6 +91,10 @@ class RobotModel {
   double maxLinearVelocity() const { return parts_.maxLinearVelocity; }
   /// \brief Base yaw-rate limit [rad/s].
   double maxAngularVelocity() const { return parts_.maxAngularVelocity; }
+  /// \brief Base acceleration limit [m/s²] (norm of the planar acceleration).
+  double maxLinearAcceleration() const { return parts_.maxLinearAcceleration; }
+  /// \brief Base yaw acceleration limit [rad/s²].
+  double maxAngularAcceleration() const { return parts_.maxAngularAcceleration; }
   /// \brief Arm reach [m] (description value, or the chain's summed link lengths).
   double nominalReach() const { return parts_.nominalReach; }
   /// \brief Neutral arm configuration (size n_a), within limits.

@@ -55,6 +55,10 @@ struct PlanParams {
   /// refused (another object path is planned). Default false: the checked states and their
   /// witnesses beat thres, the trajectory between them is the decentralized layer's best.
   bool strictThreshold = false;
+  /// \brief Also sample the timed trajectory every controlPeriod seconds into
+  /// PlanResult::resampled (e.g. 0.01: 100 Hz), with the closed chain measured at every sample;
+  /// 0 = waypoints only. Default 0.
+  double controlPeriod = 0.0;
   /// \brief Closed-chain tolerance of the end-to-end validation (position [m] and orientation
   /// [rad]). Default 0.005 (paper).
   double closedChainTolerance = 0.005;

@@ -31,8 +31,11 @@ struct PlanQuality {
   /// interpolation at the same fraction of the path's translation [rad]: how far the object
   /// wheels away from the turn it needs.
   double maxYawExcursion = 0.0;
-  /// \brief Time from start of the last waypoint [s].
+  /// \brief Time from start of the last waypoint [s] (the team's time-optimal timing).
   double executionSeconds = 0.0;
+  /// \brief What the earlier timing (each waypoint at its slowest joint's full velocity, no
+  /// acceleration limit) gave for the same path [s], for comparison.
+  double velocityLimitedSeconds = 0.0;
   /// \brief Over waypoints of min_i f_RC,i: the team's redundancy, the quantity thres bounds.
   WaypointStatistics teamMetric;
   /// \brief Per robot (team order), over waypoints of f_RC,i.

@@ -3,11 +3,13 @@
 /// \brief What a planning call returns: status (separate from any transport), the object path,
 /// every robot's trajectory, metrics, validation and timing.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "m3plan/planning/path_validation.hpp"
 #include "m3plan/planning/plan_quality.hpp"
+#include "m3plan/trajectory/team_trajectory.hpp"
 #include "m3plan/redundancy/metric_value.hpp"
 
 namespace m3plan::planning {
@@ -31,6 +33,8 @@ struct RobotTrajectory {
   std::string robot;                    ///< team member name
   std::vector<std::string> jointNames;  ///< configuration order: base x, y, yaw, arm joints
   std::vector<JointVector> positions;   ///< one per waypoint
+  std::vector<JointVector> velocities;      ///< one per waypoint, of the team's time law [m/s, rad/s]
+  std::vector<JointVector> accelerations;   ///< one per waypoint [m/s², rad/s²]
 };
 
 /// \brief Where the time went and how much work was done.
@@ -73,6 +77,8 @@ struct PlanResult {
   PlanTiming timing;
   /// \brief Path length and rotation, execution time, f_RC along the path (solved plans).
   PlanQuality quality;
+  /// \brief The trajectory every PlanParams::controlPeriod seconds, when asked for.
+  std::optional<trajectory::ResampledTrajectory> resampled;
 
   /// \brief True for ExactSolution.
   bool solved() const { return status == PlanStatus::ExactSolution; }

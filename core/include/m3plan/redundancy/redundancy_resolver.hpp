@@ -11,6 +11,9 @@
 
 #include "m3plan/redundancy/grasp_tracking.hpp"
 #include "m3plan/redundancy/metric_value.hpp"
+#include "m3plan/redundancy/path_refinement.hpp"
+#include "m3plan/redundancy/path_smoothing.hpp"
+#include "m3plan/trajectory/team_trajectory.hpp"
 
 namespace m3plan::redundancy {
 
@@ -32,12 +35,19 @@ struct ResolverParams {
   double optimizeBelow = -1.0;
   /// \brief Tracking (and step limits) used for every evaluation.
   TrackingParams tracking;
-  /// \brief Seconds per waypoint of the time parameterisation are scaled by 1 / velocityScale
-  /// (1 = the URDF and description limits). Default 1.
+  /// \brief Fraction of the velocity limits (URDF, description) the timing uses, in (0, 1].
+  /// Default 1.
   double velocityScale = 1.0;
+  /// \brief Fraction of the acceleration limits (description) the timing uses, in (0, 1].
+  /// Default 1.
+  double accelerationScale = 1.0;
   /// \brief Dynamic obstacles: the clearance from the base footprint to the nearest one at which
   /// their factor of B saturates at 1 [m]. Default 1.0.
   double dynamicSafeDistance = 1.0;
+  /// \brief resolvePath smooths the joint paths before timing them (path_smoothing.hpp).
+  SmoothingParams smoothing;
+  /// \brief ... and refines intervals with large joint steps (path_refinement.hpp).
+  RefinementParams refinement;
   /// \brief Threads resolvePath spreads the robots over (each robot's chain depends only on its
   /// own previous configuration, so any count gives the same result). Default 1.
   int threads = 1;
@@ -67,11 +77,16 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
 /// \brief Every robot's joint trajectory along an object path.
 struct PathResolution {
   bool ok = false;
+  /// \brief The object at each waypoint: the input path with the waypoints refinement inserted.
+  std::vector<Pose> objectPath;
   /// \brief configurations[k][i]: robot i at waypoint k (waypoint 0 = the start).
   std::vector<std::vector<JointVector>> configurations;
   /// \brief metrics[k][i].
   std::vector<std::vector<MetricValue>> metrics;
-  /// \brief Time from start of each waypoint [s] (velocity-limited).
+  /// \brief The team's time-optimal timing (trajectory/team_trajectory.hpp): times, q̇ and q̈
+  /// per waypoint.
+  trajectory::TeamTiming timing;
+  /// \brief Time from start of each waypoint [s] (timing.times).
   std::vector<double> times;
   /// \brief Why it failed, naming the robot and the waypoint.
   std::string failure;
@@ -79,15 +94,19 @@ struct PathResolution {
 };
 
 /// \brief Resolves every waypoint of `objectPath` in order, each robot warm-started from the
-/// previous waypoint, and time-parameterises the result with the velocity limits. The robots are
+/// previous waypoint, smooths the joint paths (params.smoothing), refines intervals with large
+/// joint steps (params.refinement: the result's objectPath) and times the result for the
+/// team (time-optimal, velocity and acceleration limits). The robots are
 /// optimised independently; a robot–robot contact at a waypoint ends the resolution with a
 /// failure naming both robots (the planner then looks for another object path).
 PathResolution resolvePath(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
                            const std::vector<JointVector>& start, const ResolverParams& params,
                            const std::atomic<bool>* cancel = nullptr);
 
-/// \brief Times from start of a joint path under the velocity limits (arm URDF limits, base
-/// limits of the description), scaled by 1 / velocityScale.
+/// \brief Times from start of a joint path when each waypoint takes the time of its slowest
+/// joint at full velocity (arm URDF limits, base limits of the description), scaled by
+/// 1 / velocityScale: the timing before the time-optimal one, which ignored accelerations (the
+/// velocity jumps at every waypoint). Kept to compare execution times with.
 std::vector<double> timeParameterize(const model::Team& team, const std::vector<std::vector<JointVector>>& configurations,
                                      double velocityScale);
 

@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// \brief Refining a composite path where its joints take large steps, so that the closed chain
+/// also holds between waypoints. Between two waypoints an executed (interpolated) joint motion
+/// bends the tip away from the object's straight motion by about the arc's sagitta: up to 12 mm
+/// at the 0.15 rad step limit (scene (a), 100 Hz samples). Intervals whose yaw or arm joints move
+/// more than a bound get intermediate waypoints with the object interpolated and every arm
+/// solved by IK there (the grasp held exactly).
+
+#include <vector>
+
+#include "m3plan/planning/planning_scene.hpp"
+#include "m3plan/redundancy/grasp_tracking.hpp"
+#include "m3plan/redundancy/metric_value.hpp"
+
+namespace m3plan::redundancy {
+
+/// \brief Tunables of the refinement.
+struct RefinementParams {
+  /// \brief Largest step of a base yaw or an arm joint between waypoints after refinement [rad];
+  /// 0 = off. Default 0.04 (100 Hz residual ≤ 1 mm on scenes (a)–(f), docs/timing.md).
+  double maxAngleStep = 0.04;
+  /// \brief A base translation of this many metres counts as one radian [m/rad]. Default 1.
+  double baseStepPerAngle = 1.0;
+  /// \brief At most this many intermediate waypoints per interval. Default 8.
+  int maxInserted = 8;
+
+  /// \brief Empty when valid, else a message naming the bad field.
+  std::string validate() const;
+};
+
+/// \brief Inserts waypoints into objectPath / configurations[k][i] / metrics[k][i] where an
+/// interval needs them; an interval where some arm's IK fails stays as it was. Returns the
+/// number of waypoints inserted.
+long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
+                         std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
+                         const TrackingParams& tracking, const RefinementParams& params);
+
+}  // namespace m3plan::redundancy

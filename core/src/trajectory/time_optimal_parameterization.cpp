@@ -1,0 +1,315 @@
+// TOPP-RA on a cubic spline (see the header): a backward pass computes, at each grid point, the
+// largest ṡ² from which the end can still be reached at rest (the controllable set's upper end);
+// a forward pass then accelerates as hard as the constraints and that set allow.
+
+#include "m3plan/trajectory/time_optimal_parameterization.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace m3plan::trajectory {
+namespace {
+
+/// lo ≤ a·u + b·x ≤ hi on a stage's (u = s̈, x = ṡ²).
+struct StageConstraint {
+  double a, b, lo, hi;
+};
+
+/// The interval of u allowed at x by the stage's constraints and by 0 ≤ x + 2Δu ≤ xNext;
+/// empty (lo > hi) when none.
+std::pair<double, double> allowedU(const std::vector<StageConstraint>& constraints, double delta, double x, double xNext) {
+  double lo = -x / (2.0 * delta), hi = (xNext - x) / (2.0 * delta);
+  for (const auto& c : constraints) {
+    const double rest = c.b * x;
+    if (std::abs(c.a) < 1e-12) {
+      // u has no say: x itself must satisfy it (within round-off).
+      const double slack = 1e-9 * std::max(1.0, std::abs(c.hi));
+      if (rest > c.hi + slack || rest < c.lo - slack) return {1.0, -1.0};
+      continue;
+    }
+    double from = (c.lo - rest) / c.a, to = (c.hi - rest) / c.a;
+    if (c.a < 0.0) std::swap(from, to);
+    lo = std::max(lo, from);
+    hi = std::min(hi, to);
+  }
+  return {lo, hi};
+}
+
+/// The largest x in [0, xHigh] at which some u satisfies the stage's constraints and
+/// 0 ≤ x + 2Δu ≤ xNext (x = 0 always does). For each x the allowed u lie between the largest of
+/// the lower bounds and the smallest of the upper bounds, each affine in x; their gap g(x) is the
+/// minimum of affine functions, so concave. From x = xHigh, while g(x) < 0, x moves to the root
+/// of the affine function active at x (it lies above g, so the root lies between x* and x): each
+/// step activates another pair of bounds, and x* comes in a few steps.
+double largestFeasibleX(const std::vector<StageConstraint>& constraints, double delta, double xNext, double xHigh) {
+  double x = xHigh;
+  for (const auto& c : constraints) {
+    if (std::abs(c.a) >= 1e-12) continue;
+    // u has no say: b·x within [lo, hi], lo < 0 < hi, x ≥ 0.
+    if (c.b > 1e-15) x = std::min(x, c.hi / c.b);
+    if (c.b < -1e-15) x = std::min(x, c.lo / c.b);
+  }
+  const double inv = 1.0 / (2.0 * delta);
+  for (int step = 0; step < 200 && x > 0.0; ++step) {
+    // Lower bounds: u ≥ −x/(2Δ) and each constraint's; upper: u ≤ (xNext − x)/(2Δ) and each's.
+    double lowA = 0.0, lowB = -inv, highA = xNext * inv, highB = -inv;
+    double low = lowA + lowB * x, high = highA + highB * x;
+    for (const auto& c : constraints) {
+      if (std::abs(c.a) < 1e-12) continue;
+      const double beta = -c.b / c.a;
+      const double alphaLow = (c.a > 0.0 ? c.lo : c.hi) / c.a, alphaHigh = (c.a > 0.0 ? c.hi : c.lo) / c.a;
+      if (const double v = alphaLow + beta * x; v > low) {
+        low = v;
+        lowA = alphaLow;
+        lowB = beta;
+      }
+      if (const double v = alphaHigh + beta * x; v < high) {
+        high = v;
+        highA = alphaHigh;
+        highB = beta;
+      }
+    }
+    if (low <= high + 1e-12 * std::max(1.0, std::abs(high))) return x;
+    // Root of (highA + highB x) − (lowA + lowB x); it decreases at x (g(x) < 0 ≤ g(0)).
+    const double slope = highB - lowB;
+    const double root = slope < 0.0 ? (lowA - highA) / slope : 0.0;
+    x = std::clamp(root, 0.0, x * (1.0 - 1e-12));
+  }
+  return std::max(x, 0.0);
+}
+
+}  // namespace
+
+void TimedPath::evaluate(double s, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
+  const auto it = std::upper_bound(knots_.begin(), knots_.end(), s);
+  const std::size_t k = std::min<std::size_t>(coefficients_.size() - 1,
+                                              static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - knots_.begin() - 1)));
+  const double h = std::clamp(s - knots_[k], 0.0, knots_[k + 1] - knots_[k]);
+  const auto& c = coefficients_[k];
+  q = c.col(0) + h * (c.col(1) + h * (c.col(2) + h * c.col(3)));
+  dq = c.col(1) + h * (2.0 * c.col(2) + 3.0 * h * c.col(3));
+  ddq = 2.0 * c.col(2) + 6.0 * h * c.col(3);
+}
+
+void TimedPath::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const {
+  t = std::clamp(t, 0.0, duration());
+  const std::size_t stages = gridU_.size();
+  Eigen::VectorXd dq, ddq;
+  if (stages == 0) {
+    evaluate(knots_.front(), q, dq, ddq);
+    qd = Eigen::VectorXd::Zero(q.size());
+    qdd = Eigen::VectorXd::Zero(q.size());
+    return;
+  }
+  const auto it = std::upper_bound(stageTimes_.begin(), stageTimes_.end(), t);
+  const std::size_t i = std::min(stages - 1, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - stageTimes_.begin() - 1)));
+  const double tau = t - stageTimes_[i];
+  const double sd0 = std::sqrt(gridX_[i]), u = gridU_[i];
+  const double s = std::clamp(gridS_[i] + sd0 * tau + 0.5 * u * tau * tau, gridS_[i], gridS_[i + 1]);
+  const double sd = std::max(0.0, sd0 + u * tau);
+  evaluate(s, q, dq, ddq);
+  qd = dq * sd;
+  qdd = ddq * (sd * sd) + dq * u;
+}
+
+std::pair<std::size_t, double> TimedPath::intervalAt(double t) const {
+  const std::size_t count = waypointS_.size();
+  if (count < 2) return {0, 0.0};
+  t = std::clamp(t, 0.0, duration());
+  double s = gridS_.front();
+  if (!gridU_.empty()) {
+    const auto it = std::upper_bound(stageTimes_.begin(), stageTimes_.end(), t);
+    const std::size_t i = std::min(gridU_.size() - 1, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - stageTimes_.begin() - 1)));
+    const double tau = t - stageTimes_[i];
+    s = std::clamp(gridS_[i] + std::sqrt(gridX_[i]) * tau + 0.5 * gridU_[i] * tau * tau, gridS_[i], gridS_[i + 1]);
+  }
+  // The last waypoint whose parameter is ≤ s, but never the last one (an interval needs two).
+  const auto it = std::upper_bound(waypointS_.begin(), waypointS_.end(), s);
+  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - waypointS_.begin() - 1));
+  k = std::min(k, count - 2);
+  const double length = waypointS_[k + 1] - waypointS_[k];
+  return {k, length > 0.0 ? std::clamp((s - waypointS_[k]) / length, 0.0, 1.0) : 1.0};
+}
+
+TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints, const std::vector<CoordinateLimits>& limits,
+                                  const std::vector<PlanarSpeedLimit>& planar, const TimeOptimalParams& params) {
+  if (waypoints.empty()) throw std::invalid_argument("time parameterization: no waypoints");
+  const Eigen::Index n = waypoints.front().size();
+  if (n < 1 || static_cast<std::size_t>(n) != limits.size()) {
+    throw std::invalid_argument("time parameterization: " + std::to_string(limits.size()) + " limits for " +
+                                std::to_string(n) + " coordinates");
+  }
+  for (const auto& w : waypoints) {
+    if (w.size() != n || !w.allFinite()) throw std::invalid_argument("time parameterization: waypoints of unequal size or not finite");
+  }
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  for (const auto& l : limits) {
+    if (!positive(l.velocity) || !positive(l.acceleration)) throw std::invalid_argument("time parameterization: limits must be > 0");
+  }
+  for (const auto& p : planar) {
+    if (p.x < 0 || p.y < 0 || p.x >= n || p.y >= n || !positive(p.velocity) || !positive(p.acceleration)) {
+      throw std::invalid_argument("time parameterization: bad planar speed limit");
+    }
+  }
+  if (params.stagesPerSegment < 1 || params.stagesPerSegment > 64) {
+    throw std::invalid_argument("time parameterization: stages_per_segment must be in [1, 64]");
+  }
+
+  // Knots: chord length; a waypoint equal to the previous one shares its knot (and its time).
+  TimedPath path;
+  std::vector<Eigen::VectorXd> points{waypoints.front()};
+  std::vector<std::size_t> pointOf(waypoints.size(), 0);
+  path.knots_.push_back(0.0);
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    const double chord = (waypoints[k] - points.back()).norm();
+    if (chord > 1e-12) {
+      points.push_back(waypoints[k]);
+      path.knots_.push_back(path.knots_.back() + chord);
+    }
+    pointOf[k] = points.size() - 1;
+  }
+  const std::size_t m = points.size() - 1;
+  if (m == 0) {
+    Eigen::Matrix<double, Eigen::Dynamic, 4> c = Eigen::Matrix<double, Eigen::Dynamic, 4>::Zero(n, 4);
+    c.col(0) = points.front();
+    path.coefficients_.push_back(c);
+    path.knots_.push_back(1.0);
+    path.gridS_ = {0.0};
+    path.gridX_ = {0.0};
+    path.stageTimes_ = {0.0};
+    path.waypointTimes_.assign(waypoints.size(), 0.0);
+    path.waypointS_.assign(waypoints.size(), 0.0);
+    return path;
+  }
+  std::vector<double> h(m);
+  for (std::size_t k = 0; k < m; ++k) h[k] = path.knots_[k + 1] - path.knots_[k];
+  // Piecewise cubic Hermite with finite-difference tangents (Catmull–Rom on uneven knots): local,
+  // so an uneven waypoint does not ripple along the path the way a global spline's does.
+  std::vector<Eigen::VectorXd> tangents(m + 1);
+  tangents[0] = (points[1] - points[0]) / h[0];
+  tangents[m] = (points[m] - points[m - 1]) / h[m - 1];
+  for (std::size_t k = 1; k < m; ++k) tangents[k] = (points[k + 1] - points[k - 1]) / (h[k - 1] + h[k]);
+  for (std::size_t k = 0; k < m; ++k) {
+    Eigen::Matrix<double, Eigen::Dynamic, 4> c(n, 4);
+    const Eigen::VectorXd slope = (points[k + 1] - points[k]) / h[k];
+    c.col(0) = points[k];
+    c.col(1) = tangents[k];
+    c.col(2) = (3.0 * slope - 2.0 * tangents[k] - tangents[k + 1]) / h[k];
+    c.col(3) = (tangents[k] + tangents[k + 1] - 2.0 * slope) / (h[k] * h[k]);
+    path.coefficients_.push_back(std::move(c));
+  }
+
+  // The grid, and q′, q″ and the velocity bound on ṡ² at each of its points.
+  const int perSegment = params.stagesPerSegment;
+  const std::size_t stages = m * static_cast<std::size_t>(perSegment);
+  std::vector<Eigen::VectorXd> d1(stages + 1), d2(stages + 1);
+  std::vector<double> xVelocity(stages + 1);
+  std::vector<double> accelerationLimit(static_cast<std::size_t>(n));
+  for (Eigen::Index j = 0; j < n; ++j) accelerationLimit[static_cast<std::size_t>(j)] = limits[static_cast<std::size_t>(j)].acceleration;
+  for (const auto& p : planar) {
+    for (const int j : {p.x, p.y}) {
+      auto& a = accelerationLimit[static_cast<std::size_t>(j)];
+      a = std::min(a, p.acceleration);
+    }
+  }
+  path.gridS_.resize(stages + 1);
+  Eigen::VectorXd q;
+  for (std::size_t i = 0; i <= stages; ++i) {
+    const std::size_t segment = std::min(m - 1, i / static_cast<std::size_t>(perSegment));
+    const double fraction = static_cast<double>(i - segment * static_cast<std::size_t>(perSegment)) / perSegment;
+    const double s = i == stages ? path.knots_.back() : path.knots_[segment] + fraction * h[segment];
+    path.gridS_[i] = s;
+    path.evaluate(s, q, d1[i], d2[i]);
+    double bound = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double rate = std::abs(d1[i][j]);
+      if (rate > 1e-12) bound = std::min(bound, std::pow(limits[static_cast<std::size_t>(j)].velocity / rate, 2));
+    }
+    for (const auto& p : planar) {
+      const double rate = std::hypot(d1[i][p.x], d1[i][p.y]);
+      if (rate > 1e-12) bound = std::min(bound, std::pow(p.velocity / rate, 2));
+    }
+    xVelocity[i] = std::isfinite(bound) ? bound : 1e12;
+  }
+
+  // Each stage's constraints: the accelerations at five points of the stage, its ends included,
+  // with the stage's one s̈ (TOPP-RA's first-order interpolation: x at fraction f of the stage is
+  // x + 2fΔu). Within a stage the acceleration is quadratic in s (q″ and ṡ² both linear), so
+  // between the points it exceeds them by a fraction of a percent (the 100 Hz finite differences
+  // of the tests stay within 1 %). Each point takes q′ and q″ from the stage's own segment: q″
+  // jumps at knots (the path is C¹).
+  constexpr std::array<double, 5> kFractions{0.0, 0.25, 0.5, 0.75, 1.0};
+  constexpr auto kPoints = static_cast<Eigen::Index>(kFractions.size());
+  Eigen::MatrixXd firstAt(n, static_cast<Eigen::Index>(stages) * kPoints), secondAt(n, static_cast<Eigen::Index>(stages) * kPoints);
+  for (std::size_t i = 0; i < stages; ++i) {
+    const std::size_t segment = i / static_cast<std::size_t>(perSegment);
+    const auto& c = path.coefficients_[segment];
+    for (std::size_t f = 0; f < kFractions.size(); ++f) {
+      const double at = path.gridS_[i] + kFractions[f] * (path.gridS_[i + 1] - path.gridS_[i]) - path.knots_[segment];
+      const Eigen::Index column = static_cast<Eigen::Index>(i) * kPoints + static_cast<Eigen::Index>(f);
+      firstAt.col(column) = c.col(1) + at * (2.0 * c.col(2) + 3.0 * at * c.col(3));
+      secondAt.col(column) = 2.0 * c.col(2) + 6.0 * at * c.col(3);
+    }
+  }
+  const auto constraintsOf = [&](std::size_t i, std::vector<StageConstraint>& out) {
+    out.clear();
+    const double delta = path.gridS_[i + 1] - path.gridS_[i];
+    for (std::size_t f = 0; f < kFractions.size(); ++f) {
+      const Eigen::Index column = static_cast<Eigen::Index>(i) * kPoints + static_cast<Eigen::Index>(f);
+      const auto d1f = firstAt.col(column);
+      const auto d2f = secondAt.col(column);
+      const double reach = 2.0 * kFractions[f] * delta;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double a = accelerationLimit[static_cast<std::size_t>(j)];
+        out.push_back({d1f[j] + reach * d2f[j], d2f[j], -a, a});
+      }
+      // A planar acceleration's norm: its projections on four directions 45° apart, each within
+      // a·cos 22.5°, keep it inside the octagon inscribed in the circle of radius a.
+      for (const auto& p : planar) {
+        const double a = p.acceleration * std::cos(std::numbers::pi / 8.0);
+        for (int d = 0; d < 4; ++d) {
+          const double cx = std::cos(d * std::numbers::pi / 4.0), cy = std::sin(d * std::numbers::pi / 4.0);
+          const auto along = [&](const auto& v) { return cx * v[p.x] + cy * v[p.y]; };
+          out.push_back({along(d1f) + reach * along(d2f), along(d2f), -a, a});
+        }
+      }
+    }
+  };
+  std::vector<double> xMax(stages + 1, 0.0);  // the controllable set's upper ends; 0 at the end (rest)
+  std::vector<StageConstraint> constraints;
+  for (std::size_t i = stages; i-- > 0;) {
+    constraintsOf(i, constraints);
+    const double delta = path.gridS_[i + 1] - path.gridS_[i];
+    xMax[i] = largestFeasibleX(constraints, delta, xMax[i + 1], xVelocity[i]);
+  }
+  path.gridX_.assign(stages + 1, 0.0);
+  path.gridU_.assign(stages, 0.0);
+  path.stageTimes_.assign(stages + 1, 0.0);
+  for (std::size_t i = 0; i < stages; ++i) {
+    constraintsOf(i, constraints);
+    const double delta = path.gridS_[i + 1] - path.gridS_[i];
+    const double x = path.gridX_[i];
+    // The largest s̈ allowed (x lies in the controllable set, so the interval is not empty but
+    // for round-off; never decelerate past rest).
+    const double u = std::max(allowedU(constraints, delta, x, xMax[i + 1]).second, -x / (2.0 * delta));
+    const double next = std::clamp(x + 2.0 * delta * u, 0.0, xMax[i + 1]);
+    path.gridX_[i + 1] = next;
+    path.gridU_[i] = (next - x) / (2.0 * delta);
+    const double speeds = std::sqrt(x) + std::sqrt(next);
+    // Both ends at rest happens only on a degenerate grid; then cross it at the stage's s̈.
+    path.stageTimes_[i + 1] = path.stageTimes_[i] + (speeds > 1e-12 ? 2.0 * delta / speeds : std::sqrt(2.0 * delta / 1e-9));
+  }
+  path.waypointTimes_.resize(waypoints.size());
+  path.waypointS_.resize(waypoints.size());
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    path.waypointTimes_[k] = path.stageTimes_[pointOf[k] * static_cast<std::size_t>(perSegment)];
+    path.waypointS_[k] = path.knots_[pointOf[k]];
+  }
+  return path;
+}
+
+}  // namespace m3plan::trajectory

@@ -1,0 +1,125 @@
+// The team's timing on a real plan: one time law for every robot (they arrive together), limits
+// held by finite differences of the 100 Hz output, the closed chain between waypoints, and the
+// smoothing and refinement that feed it.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/test_planning.hpp"
+#include "m3plan/planning/object_motion_planner.hpp"
+#include "m3plan/trajectory/team_trajectory.hpp"
+
+namespace m3plan::trajectory {
+namespace {
+
+const planning::PlanResult& planOnA() {
+  static const planning::PlanResult result = [] {
+    planning::PlanParams params;
+    params.threads = 1;
+    params.controlPeriod = 0.01;
+    return planning::ObjectMotionPlanner(test::shippedPlanningScene("a"), test::makeSampler("schf")).plan(params);
+  }();
+  return result;
+}
+
+TEST(TeamTiming, EveryRobotFollowsOneTimeLawAndArrivesTogether) {
+  const auto& r = planOnA();
+  ASSERT_TRUE(r.solved()) << r.message;
+  ASSERT_EQ(r.times.size(), r.objectPath.size());
+  for (const auto& t : r.trajectories) {
+    ASSERT_EQ(t.velocities.size(), t.positions.size());
+    ASSERT_EQ(t.accelerations.size(), t.positions.size());
+    // Rest at both ends: the team starts and arrives together.
+    EXPECT_LT(t.velocities.front().cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT(t.velocities.back().cwiseAbs().maxCoeff(), 1e-9);
+  }
+  ASSERT_TRUE(r.resampled.has_value());
+  EXPECT_NEAR(r.resampled->times.back(), r.times.back(), 1e-9);
+  EXPECT_NEAR(r.quality.executionSeconds, r.times.back(), 1e-12);
+  // Accelerations cost time: more than the velocity-only timing, never less.
+  EXPECT_GE(r.quality.executionSeconds, r.quality.velocityLimitedSeconds - 1e-6);
+}
+
+TEST(TeamTiming, FiniteDifferencesAtOneHundredHertzStayWithinTheLimits) {
+  const auto& r = planOnA();
+  ASSERT_TRUE(r.solved() && r.resampled) << r.message;
+  const auto& s = *r.resampled;
+  const auto& team = *test::shippedPlanningScene("a").problem->team;
+  const double dt = s.period;
+  double worstVelocity = 0.0, worstAcceleration = 0.0, worstBaseSpeed = 0.0, worstBaseAcceleration = 0.0;
+  for (std::size_t k = 1; k + 1 < s.times.size(); ++k) {
+    if (s.times[k + 1] - s.times[k] < 0.5 * dt) continue;  // the last sample may come early
+    for (std::size_t i = 0; i < team.members.size(); ++i) {
+      const auto& robot = *team.members[i].robot;
+      const JointVector& a = s.positions[k - 1][i];
+      const JointVector& b = s.positions[k][i];
+      const JointVector& c = s.positions[k + 1][i];
+      const auto step = [](double from, double to, bool angle) { return angle ? std::remainder(to - from, 2 * std::numbers::pi) : to - from; };
+      for (int j = 0; j < robot.dof(); ++j) {
+        const bool angle = j == 2 || (j >= kBaseDof && robot.armJoints()[static_cast<std::size_t>(j - kBaseDof)].continuous);
+        const double v = step(a[j], b[j], angle) / dt;
+        const double acc = (step(b[j], c[j], angle) - step(a[j], b[j], angle)) / (dt * dt);
+        if (j < 2) continue;  // the base's x and y: by their norm, below
+        const double vMax = j == 2 ? robot.maxAngularVelocity() : robot.armJoints()[static_cast<std::size_t>(j - kBaseDof)].maxVelocity;
+        const double aMax = j == 2 ? robot.maxAngularAcceleration()
+                                   : robot.armJoints()[static_cast<std::size_t>(j - kBaseDof)].maxAcceleration;
+        worstVelocity = std::max(worstVelocity, std::abs(v) / vMax);
+        worstAcceleration = std::max(worstAcceleration, std::abs(acc) / aMax);
+      }
+      const Eigen::Vector2d v = (b.head<2>() - a.head<2>()) / dt;
+      const Eigen::Vector2d acc = (c.head<2>() - 2.0 * b.head<2>() + a.head<2>()) / (dt * dt);
+      worstBaseSpeed = std::max(worstBaseSpeed, v.norm() / robot.maxLinearVelocity());
+      worstBaseAcceleration = std::max(worstBaseAcceleration, acc.norm() / robot.maxLinearAcceleration());
+    }
+  }
+  EXPECT_LE(worstVelocity, 1.01);
+  EXPECT_LE(worstAcceleration, 1.01);
+  EXPECT_LE(worstBaseSpeed, 1.01);
+  EXPECT_LE(worstBaseAcceleration, 1.01);
+  EXPECT_GT(std::max({worstVelocity, worstAcceleration, worstBaseSpeed, worstBaseAcceleration}), 0.9);  // time-optimal
+}
+
+TEST(TeamTiming, TheClosedChainHoldsBetweenWaypoints) {
+  const auto& r = planOnA();
+  ASSERT_TRUE(r.solved() && r.resampled) << r.message;
+  // Measured on the 100 Hz samples against the interpolated object (docs/timing.md gives the
+  // numbers per scene); the bound here is the validation's tolerance.
+  EXPECT_LT(r.resampled->maxPositionResidual, 0.005);
+  EXPECT_LT(r.resampled->maxOrientationResidual, 0.005);
+  EXPECT_GT(r.resampled->maxPositionResidual, 0.0);
+}
+
+TEST(TeamTiming, BadParametersAreRefused) {
+  TeamTimingParams p;
+  p.velocityScale = 0.0;
+  EXPECT_THAT(p.validate(), ::testing::HasSubstr("velocity_scale"));
+  p = {};
+  p.accelerationScale = 1.5;
+  EXPECT_THAT(p.validate(), ::testing::HasSubstr("acceleration_scale"));
+  const auto& team = *test::shippedPlanningScene("a").problem->team;
+  EXPECT_THROW(timeTeamPath(team, {}), std::invalid_argument);
+  EXPECT_THROW(timeTeamPath(team, {{JointVector::Zero(3)}}), std::invalid_argument);
+}
+
+TEST(TeamTiming, SlowerLimitsTakeLonger) {
+  const auto& r = planOnA();
+  ASSERT_TRUE(r.solved()) << r.message;
+  std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
+  for (const auto& t : r.trajectories) {
+    for (std::size_t k = 0; k < t.positions.size(); ++k) configurations[k].push_back(t.positions[k]);
+  }
+  const auto& team = *test::shippedPlanningScene("a").problem->team;
+  const auto full = timeTeamPath(team, configurations);
+  TeamTimingParams half;
+  half.velocityScale = 0.5;
+  half.accelerationScale = 0.25;
+  const auto slow = timeTeamPath(team, configurations, half);
+  // Halving every velocity and quartering every acceleration stretches time exactly by 2.
+  EXPECT_NEAR(slow.times.back(), 2.0 * full.times.back(), 1e-3 * full.times.back());
+}
+
+}  // namespace
+}  // namespace m3plan::trajectory
