@@ -481,6 +481,12 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
                                            " waypoints, the server returns at most " + std::to_string(limits.maxWaypoints) +
                                            " (limits.max_waypoints; a coarser tuning.edge_resolution_m helps)");
   }
+  if (result.resampled && static_cast<std::int64_t>(result.resampled->times.size()) > limits.maxWaypoints) {
+    fail(ErrorCode::ResourceExhausted, "the trajectory resampled every " + number(result.resampled->period) + " s has " +
+                                           std::to_string(result.resampled->times.size()) +
+                                           " samples, the server returns at most " + std::to_string(limits.maxWaypoints) +
+                                           " (limits.max_waypoints; a longer tuning.control_period_s helps)");
+  }
   if (result.status == planning::PlanStatus::InvalidParameters) fail(ErrorCode::InvalidArgument, result.message);
   if (result.status == planning::PlanStatus::Cancelled) {
     result.message = cancelAll_ ? "cancelled: the server is shutting down" : "cancelled by the client";

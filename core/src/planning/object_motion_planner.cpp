@@ -392,6 +392,7 @@ struct RaceOutcome {
   bool solved = false;
   PlanResult result;
   std::string lastFailure;
+  std::string resamplingFailure;
   Counters total;
 
   /// Lets the other racers wait while one turns its object path into a plan.
@@ -645,7 +646,11 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     r.objectPath = resolution.objectPath;
     r.times = resolution.times;
     if (params.controlPeriod > 0.0) {
-      r.resampled = trajectory::resampleTeamPath(*problem.team, resolution.timing, resolution.objectPath, params.controlPeriod);
+      try {
+        r.resampled = trajectory::resampleTeamPath(*problem.team, resolution.timing, resolution.objectPath, params.controlPeriod);
+      } catch (const std::invalid_argument& e) {
+        outcome.resamplingFailure = e.what();  // too many samples: the plan stands without them
+      }
     }
     r.metrics = resolution.metrics;
     r.validation = std::move(validation);
@@ -806,7 +811,8 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
     const auto before = redundancy::timeParameterize(*problem.team, configurations, params.resolver.velocityScale);
     result.quality.velocityLimitedSeconds = before.empty() ? 0.0 : before.back();
     return finish(PlanStatus::ExactSolution,
-                  "validated path with " + std::to_string(result.objectPath.size()) + " waypoints");
+                  "validated path with " + std::to_string(result.objectPath.size()) + " waypoints" +
+                      (outcome.resamplingFailure.empty() ? "" : " (not resampled: " + outcome.resamplingFailure + ")"));
   }
   if (cancel && cancel->load()) return finish(PlanStatus::Cancelled, "cancelled by the caller");
   if (c.objectPathsFound > 0) {

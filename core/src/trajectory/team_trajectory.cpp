@@ -110,7 +110,10 @@ ResampledTrajectory resampleTeamPath(const model::Team& team, const TeamTiming& 
   if (!(period > 0.0) || !std::isfinite(period)) throw std::invalid_argument("resampling: the period must be > 0 s");
   const double duration = timing.path->duration();
   const double count = std::floor(duration / period) + 2.0;
-  if (count > 1e6) throw std::invalid_argument("resampling: more than 10^6 samples (a longer period is needed)");
+  if (count > 2e5) {
+    throw std::invalid_argument("resampling every " + std::to_string(period) + " s would give " +
+                                std::to_string(static_cast<long long>(count)) + " samples, more than 200000: a longer period is needed");
+  }
   if (objectPath.size() != timing.times.size()) throw std::invalid_argument("resampling: one object pose per waypoint needed");
   const auto start = offsetsOf(team);
   ResampledTrajectory out;

@@ -119,6 +119,10 @@ TEST(TeamTiming, SlowerLimitsTakeLonger) {
   const auto slow = timeTeamPath(team, configurations, half);
   // Halving every velocity and quartering every acceleration stretches time exactly by 2.
   EXPECT_NEAR(slow.times.back(), 2.0 * full.times.back(), 1e-3 * full.times.back());
+  // Resampling refuses what would not fit in memory, and needs one object pose per waypoint.
+  EXPECT_THROW(resampleTeamPath(team, full, r.objectPath, 1e-5), std::invalid_argument);
+  EXPECT_THROW(resampleTeamPath(team, full, {}, 0.01), std::invalid_argument);
+  EXPECT_THROW(resampleTeamPath(team, full, r.objectPath, 0.0), std::invalid_argument);
 }
 
 }  // namespace

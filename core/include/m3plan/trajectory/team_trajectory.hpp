@@ -61,7 +61,7 @@ struct ResampledTrajectory {
   double maxOrientationResidual = 0.0;
 };
 
-/// \brief Samples `timing` every `period` seconds (> 0; at most 10⁶ samples, else
+/// \brief Samples `timing` every `period` seconds (> 0; at most 200 000 samples, else
 /// std::invalid_argument). `objectPath` is the plan's object pose per waypoint.
 ResampledTrajectory resampleTeamPath(const model::Team& team, const TeamTiming& timing, const std::vector<Pose>& objectPath,
                                      double period);
