@@ -52,6 +52,7 @@ TeamTiming timeTeamPath(const model::Team& team, const std::vector<std::vector<J
   // The composite path, each angle unwrapped against the previous waypoint (a continuous joint
   // stepping from π − ε to −π + ε moves 2ε, not 2π − 2ε).
   std::vector<Eigen::VectorXd> composite;
+  composite.reserve(configurations.size());  // no reallocation: see parameterizeTimeOptimal's points
   TeamTiming timing;
   for (std::size_t k = 0; k < configurations.size(); ++k) {
     if (configurations[k].size() != team.members.size()) throw std::invalid_argument("team timing: a waypoint lacks robots");

@@ -161,7 +161,14 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
 
   // Knots: chord length; a waypoint equal to the previous one shares its knot (and its time).
   TimedPath path;
-  std::vector<Eigen::VectorXd> points{waypoints.front()};
+  // Reserved: a growing std::vector<VectorXd> reallocates through std::vector's out-of-line
+  // _M_realloc_insert, which the dynamic linker may take from libompl (it exports that
+  // instantiation); under ASan, Eigen's allocation scheme differs between instrumented and
+  // uninstrumented code (__SANITIZE_ADDRESS__ switches Eigen to its own aligned malloc), and an
+  // element allocated there and freed here was a heap-buffer-overflow report.
+  std::vector<Eigen::VectorXd> points;
+  points.reserve(waypoints.size());
+  points.push_back(waypoints.front());
   std::vector<std::size_t> pointOf(waypoints.size(), 0);
   path.knots_.push_back(0.0);
   for (std::size_t k = 1; k < waypoints.size(); ++k) {
