@@ -210,10 +210,9 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
     path.coefficients_.push_back(std::move(c));
   }
 
-  // The grid, and q′, q″ and the velocity bound on ṡ² at each of its points.
+  // The grid, and the velocity bound on ṡ² at each of its points.
   const int perSegment = params.stagesPerSegment;
   const std::size_t stages = m * static_cast<std::size_t>(perSegment);
-  std::vector<Eigen::VectorXd> d1(stages + 1), d2(stages + 1);
   std::vector<double> xVelocity(stages + 1);
   std::vector<double> accelerationLimit(static_cast<std::size_t>(n));
   for (Eigen::Index j = 0; j < n; ++j) accelerationLimit[static_cast<std::size_t>(j)] = limits[static_cast<std::size_t>(j)].acceleration;
@@ -224,20 +223,20 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
     }
   }
   path.gridS_.resize(stages + 1);
-  Eigen::VectorXd q;
+  Eigen::VectorXd q, d1, d2;  // q, q′, q″ at each grid point (q′ bounds ṡ² by the velocity limits)
   for (std::size_t i = 0; i <= stages; ++i) {
     const std::size_t segment = std::min(m - 1, i / static_cast<std::size_t>(perSegment));
     const double fraction = static_cast<double>(i - segment * static_cast<std::size_t>(perSegment)) / perSegment;
     const double s = i == stages ? path.knots_.back() : path.knots_[segment] + fraction * h[segment];
     path.gridS_[i] = s;
-    path.evaluate(s, q, d1[i], d2[i]);
+    path.evaluate(s, q, d1, d2);
     double bound = std::numeric_limits<double>::infinity();
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double rate = std::abs(d1[i][j]);
+      const double rate = std::abs(d1[j]);
       if (rate > 1e-12) bound = std::min(bound, std::pow(limits[static_cast<std::size_t>(j)].velocity / rate, 2));
     }
     for (const auto& p : planar) {
-      const double rate = std::hypot(d1[i][p.x], d1[i][p.y]);
+      const double rate = std::hypot(d1[p.x], d1[p.y]);
       if (rate > 1e-12) bound = std::min(bound, std::pow(p.velocity / rate, 2));
     }
     xVelocity[i] = std::isfinite(bound) ? bound : 1e12;
