@@ -300,6 +300,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   }
   out.objectPath = objectPath;
   refineCompositePath(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement);
+  refineInterpolation(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement);
   trajectory::TeamTimingParams timingParams;
   timingParams.velocityScale = params.velocityScale;
   timingParams.accelerationScale = params.accelerationScale;

@@ -33,27 +33,19 @@ std::vector<bool> wrappingCoordinates(const model::Team& team) {
   return wraps;
 }
 
-}  // namespace
-
-std::string TeamTimingParams::validate() const {
-  if (!(velocityScale > 0.0 && velocityScale <= 1.0)) return "velocity_scale must be in (0, 1]";
-  if (!(accelerationScale > 0.0 && accelerationScale <= 1.0)) return "acceleration_scale must be in (0, 1]";
-  if (grid.stagesPerSegment < 1 || grid.stagesPerSegment > 64) return "stages_per_segment must be in [1, 64]";
-  return {};
-}
-
-TeamTiming timeTeamPath(const model::Team& team, const std::vector<std::vector<JointVector>>& configurations,
-                        const TeamTimingParams& params) {
-  if (const auto error = params.validate(); !error.empty()) throw std::invalid_argument("team timing: " + error);
+/// The composite path (robots' coordinates concatenated), each angle unwrapped against the
+/// previous waypoint (a continuous joint stepping from π − ε to −π + ε moves 2ε, not 2π − 2ε);
+/// offsets[k]: what unwrapping added at waypoint k.
+std::vector<Eigen::VectorXd> compositePath(const model::Team& team, const std::vector<std::vector<JointVector>>& configurations,
+                                           std::vector<Eigen::VectorXd>& offsets) {
   if (configurations.empty()) throw std::invalid_argument("team timing: no waypoints");
   const auto start = offsetsOf(team);
   const Eigen::Index n = start.back();
   const auto wraps = wrappingCoordinates(team);
-  // The composite path, each angle unwrapped against the previous waypoint (a continuous joint
-  // stepping from π − ε to −π + ε moves 2ε, not 2π − 2ε).
   std::vector<Eigen::VectorXd> composite;
   composite.reserve(configurations.size());  // no reallocation: see parameterizeTimeOptimal's points
-  TeamTiming timing;
+  offsets.clear();
+  offsets.reserve(configurations.size());
   for (std::size_t k = 0; k < configurations.size(); ++k) {
     if (configurations[k].size() != team.members.size()) throw std::invalid_argument("team timing: a waypoint lacks robots");
     Eigen::VectorXd c(n);
@@ -72,8 +64,27 @@ TeamTiming timeTeamPath(const model::Team& team, const std::vector<std::vector<J
       }
     }
     composite.push_back(std::move(c));
-    timing.offsets.push_back(std::move(offset));
+    offsets.push_back(std::move(offset));
   }
+  return composite;
+}
+
+}  // namespace
+
+std::string TeamTimingParams::validate() const {
+  if (!(velocityScale > 0.0 && velocityScale <= 1.0)) return "velocity_scale must be in (0, 1]";
+  if (!(accelerationScale > 0.0 && accelerationScale <= 1.0)) return "acceleration_scale must be in (0, 1]";
+  if (grid.stagesPerSegment < 1 || grid.stagesPerSegment > 64) return "stages_per_segment must be in [1, 64]";
+  return {};
+}
+
+TeamTiming timeTeamPath(const model::Team& team, const std::vector<std::vector<JointVector>>& configurations,
+                        const TeamTimingParams& params) {
+  if (const auto error = params.validate(); !error.empty()) throw std::invalid_argument("team timing: " + error);
+  if (configurations.empty()) throw std::invalid_argument("team timing: no waypoints");
+  const auto start = offsetsOf(team);
+  TeamTiming timing;
+  const std::vector<Eigen::VectorXd> composite = compositePath(team, configurations, timing.offsets);
   std::vector<CoordinateLimits> limits;
   std::vector<PlanarSpeedLimit> planar;
   const double vs = params.velocityScale, as = params.accelerationScale;
@@ -147,6 +158,24 @@ ResampledTrajectory resampleTeamPath(const model::Team& team, const TeamTiming& 
     out.velocities.push_back(std::move(velocities));
     out.accelerations.push_back(std::move(accelerations));
     if (t >= duration) break;
+  }
+  return out;
+}
+
+std::vector<std::vector<JointVector>> teamPointsWithinIntervals(const model::Team& team,
+                                                                const std::vector<std::vector<JointVector>>& configurations,
+                                                                double fraction) {
+  std::vector<Eigen::VectorXd> offsets;
+  const std::vector<Eigen::VectorXd> composite = compositePath(team, configurations, offsets);
+  const auto start = offsetsOf(team);
+  std::vector<std::vector<JointVector>> out;
+  const std::vector<Eigen::VectorXd> points = pointsWithinIntervals(composite, fraction);
+  out.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::VectorXd q = points[k] - offsets[k];  // back to waypoint k's convention for wrapped angles
+    std::vector<JointVector> robots;
+    for (std::size_t i = 0; i < team.members.size(); ++i) robots.push_back(q.segment(start[i], team.members[i].robot->dof()));
+    out.push_back(std::move(robots));
   }
   return out;
 }

@@ -82,6 +82,67 @@ double largestFeasibleX(const std::vector<StageConstraint>& constraints, double 
   return std::max(x, 0.0);
 }
 
+/// The chord-length cubic Hermite spline through the waypoints that the parameterization times:
+/// knots at the cumulative chord length (a waypoint equal to the previous one shares its knot
+/// and its time: pointOf maps waypoints to distinct points), finite-difference tangents
+/// (Catmull–Rom on uneven knots) — local, so an uneven waypoint does not ripple along the path
+/// the way a global spline's does. One point only: a constant segment on [0, 1].
+struct HermiteSpline {
+  std::vector<double> knots;
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> coefficients;
+  std::vector<std::size_t> pointOf;
+  bool singlePoint = false;
+};
+
+HermiteSpline hermiteThrough(const std::vector<Eigen::VectorXd>& waypoints) {
+  HermiteSpline spline;
+  const Eigen::Index n = waypoints.front().size();
+  // Reserved: a growing std::vector<VectorXd> reallocates through std::vector's out-of-line
+  // _M_realloc_insert, which the dynamic linker may take from libompl (it exports that
+  // instantiation); under ASan, Eigen's allocation scheme differs between instrumented and
+  // uninstrumented code (__SANITIZE_ADDRESS__ switches Eigen to its own aligned malloc), and an
+  // element allocated there and freed here was a heap-buffer-overflow report.
+  std::vector<Eigen::VectorXd> points;
+  points.reserve(waypoints.size());
+  points.push_back(waypoints.front());
+  spline.pointOf.assign(waypoints.size(), 0);
+  spline.knots.push_back(0.0);
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    const double chord = (waypoints[k] - points.back()).norm();
+    if (chord > 1e-12) {
+      points.push_back(waypoints[k]);
+      spline.knots.push_back(spline.knots.back() + chord);
+    }
+    spline.pointOf[k] = points.size() - 1;
+  }
+  const std::size_t m = points.size() - 1;
+  if (m == 0) {
+    Eigen::Matrix<double, Eigen::Dynamic, 4> c = Eigen::Matrix<double, Eigen::Dynamic, 4>::Zero(n, 4);
+    c.col(0) = points.front();
+    spline.coefficients.push_back(c);
+    spline.knots.push_back(1.0);
+    spline.singlePoint = true;
+    return spline;
+  }
+  std::vector<double> h(m);
+  for (std::size_t k = 0; k < m; ++k) h[k] = spline.knots[k + 1] - spline.knots[k];
+  std::vector<Eigen::VectorXd> tangents(m + 1);
+  tangents[0] = (points[1] - points[0]) / h[0];
+  tangents[m] = (points[m] - points[m - 1]) / h[m - 1];
+  for (std::size_t k = 1; k < m; ++k) tangents[k] = (points[k + 1] - points[k - 1]) / (h[k - 1] + h[k]);
+  spline.coefficients.reserve(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    Eigen::Matrix<double, Eigen::Dynamic, 4> c(n, 4);
+    const Eigen::VectorXd slope = (points[k + 1] - points[k]) / h[k];
+    c.col(0) = points[k];
+    c.col(1) = tangents[k];
+    c.col(2) = (3.0 * slope - 2.0 * tangents[k] - tangents[k + 1]) / h[k];
+    c.col(3) = (tangents[k] + tangents[k + 1] - 2.0 * slope) / (h[k] * h[k]);
+    spline.coefficients.push_back(std::move(c));
+  }
+  return spline;
+}
+
 }  // namespace
 
 void TimedPath::evaluate(double s, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
@@ -159,55 +220,21 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
     throw std::invalid_argument("time parameterization: stages_per_segment must be in [1, 64]");
   }
 
-  // Knots: chord length; a waypoint equal to the previous one shares its knot (and its time).
   TimedPath path;
-  // Reserved: a growing std::vector<VectorXd> reallocates through std::vector's out-of-line
-  // _M_realloc_insert, which the dynamic linker may take from libompl (it exports that
-  // instantiation); under ASan, Eigen's allocation scheme differs between instrumented and
-  // uninstrumented code (__SANITIZE_ADDRESS__ switches Eigen to its own aligned malloc), and an
-  // element allocated there and freed here was a heap-buffer-overflow report.
-  std::vector<Eigen::VectorXd> points;
-  points.reserve(waypoints.size());
-  points.push_back(waypoints.front());
-  std::vector<std::size_t> pointOf(waypoints.size(), 0);
-  path.knots_.push_back(0.0);
-  for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    const double chord = (waypoints[k] - points.back()).norm();
-    if (chord > 1e-12) {
-      points.push_back(waypoints[k]);
-      path.knots_.push_back(path.knots_.back() + chord);
-    }
-    pointOf[k] = points.size() - 1;
-  }
-  const std::size_t m = points.size() - 1;
-  if (m == 0) {
-    Eigen::Matrix<double, Eigen::Dynamic, 4> c = Eigen::Matrix<double, Eigen::Dynamic, 4>::Zero(n, 4);
-    c.col(0) = points.front();
-    path.coefficients_.push_back(c);
-    path.knots_.push_back(1.0);
+  HermiteSpline spline = hermiteThrough(waypoints);
+  const std::size_t m = spline.coefficients.size();
+  path.knots_ = std::move(spline.knots);
+  path.coefficients_ = std::move(spline.coefficients);
+  const std::vector<std::size_t>& pointOf = spline.pointOf;
+  std::vector<double> h(m);
+  for (std::size_t k = 0; k < m; ++k) h[k] = path.knots_[k + 1] - path.knots_[k];
+  if (spline.singlePoint) {
     path.gridS_ = {0.0};
     path.gridX_ = {0.0};
     path.stageTimes_ = {0.0};
     path.waypointTimes_.assign(waypoints.size(), 0.0);
     path.waypointS_.assign(waypoints.size(), 0.0);
     return path;
-  }
-  std::vector<double> h(m);
-  for (std::size_t k = 0; k < m; ++k) h[k] = path.knots_[k + 1] - path.knots_[k];
-  // Piecewise cubic Hermite with finite-difference tangents (Catmull–Rom on uneven knots): local,
-  // so an uneven waypoint does not ripple along the path the way a global spline's does.
-  std::vector<Eigen::VectorXd> tangents(m + 1);
-  tangents[0] = (points[1] - points[0]) / h[0];
-  tangents[m] = (points[m] - points[m - 1]) / h[m - 1];
-  for (std::size_t k = 1; k < m; ++k) tangents[k] = (points[k + 1] - points[k - 1]) / (h[k - 1] + h[k]);
-  for (std::size_t k = 0; k < m; ++k) {
-    Eigen::Matrix<double, Eigen::Dynamic, 4> c(n, 4);
-    const Eigen::VectorXd slope = (points[k + 1] - points[k]) / h[k];
-    c.col(0) = points[k];
-    c.col(1) = tangents[k];
-    c.col(2) = (3.0 * slope - 2.0 * tangents[k] - tangents[k + 1]) / h[k];
-    c.col(3) = (tangents[k] + tangents[k + 1] - 2.0 * slope) / (h[k] * h[k]);
-    path.coefficients_.push_back(std::move(c));
   }
 
   // The grid, and the velocity bound on ṡ² at each of its points.
@@ -316,6 +343,25 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
     path.waypointS_[k] = path.knots_[pointOf[k]];
   }
   return path;
+}
+
+std::vector<Eigen::VectorXd> pointsWithinIntervals(const std::vector<Eigen::VectorXd>& waypoints, double fraction) {
+  std::vector<Eigen::VectorXd> out;
+  if (waypoints.size() < 2) return out;
+  const HermiteSpline spline = hermiteThrough(waypoints);
+  const double f = std::clamp(fraction, 0.0, 1.0);
+  out.reserve(waypoints.size() - 1);
+  for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
+    const std::size_t a = spline.pointOf[k];
+    if (spline.pointOf[k + 1] == a) {  // no motion between the two
+      out.push_back(waypoints[k]);
+      continue;
+    }
+    const auto& c = spline.coefficients[a];
+    const double h = f * (spline.knots[a + 1] - spline.knots[a]);
+    out.push_back(c.col(0) + h * (c.col(1) + h * (c.col(2) + h * c.col(3))));
+  }
+  return out;
 }
 
 }  // namespace m3plan::trajectory

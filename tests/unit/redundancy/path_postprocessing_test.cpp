@@ -11,11 +11,12 @@
 #include "m3plan/redundancy/path_refinement.hpp"
 #include "m3plan/redundancy/path_smoothing.hpp"
 #include "m3plan/redundancy/redundancy_resolver.hpp"
+#include "m3plan/trajectory/team_trajectory.hpp"
 
 namespace m3plan::redundancy {
 namespace {
 
-/// A resolved path on scene (a): 1.2 m forward while turning 0.3 rad, smoothing and refinement off.
+/// A resolved path on scene (a): 1.2 m forward while turning 0.3 rad, smoothing and refinements off.
 PathResolution rawPath(const planning::PlanningScene& s) {
   std::vector<Pose> path;
   for (int k = 0; k <= 30; ++k) {
@@ -27,6 +28,7 @@ PathResolution rawPath(const planning::PlanningScene& s) {
   ResolverParams params;
   params.smoothing.passes = 0;
   params.refinement.maxAngleStep = 0.0;
+  params.refinement.interpolationTolerance = 0.0;
   params.optimizeOnlyWhenDegraded = false;  // Eq. (13) at every waypoint: the zigzag smoothing removes
   auto r = resolvePath(s, path, s.problem->startConfigurations, params);
   r.objectPath = path;
@@ -106,6 +108,40 @@ TEST(PathRefinement, BoundsTheJointStepsWithExactWaypoints) {
   EXPECT_LE(longest, 2.0 * params.maxAngleStep);
   RefinementParams bad;
   bad.maxInserted = 0;
+  EXPECT_FALSE(bad.validate().empty());
+}
+
+/// The worst tip-to-grasp distance halfway along the timed interpolation of each interval.
+double worstHalfwayResidual(const planning::PlanningScene& s, const std::vector<Pose>& path,
+                            const std::vector<std::vector<JointVector>>& q) {
+  const auto& team = *s.problem->team;
+  const auto halfway = trajectory::teamPointsWithinIntervals(team, q, 0.5);
+  std::vector<Pose> objects;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) objects.push_back(interpolatePose(path[k], path[k + 1], 0.5));
+  return worstResidual(s, objects, halfway);
+}
+
+TEST(PathRefinement, WaypointsWhereTheInterpolationLeavesTheClosedChain) {
+  const auto& s = test::shippedPlanningScene("a");
+  auto r = rawPath(s);
+  ASSERT_TRUE(r.ok) << r.failure;
+  RefinementParams params;
+  params.interpolationTolerance = 2e-4;
+  const double before = worstHalfwayResidual(s, r.objectPath, r.configurations);
+  ASSERT_GT(before, params.interpolationTolerance);  // else this test proves nothing
+  const std::size_t count = r.configurations.size();
+  const long inserted = refineInterpolation(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params);
+  EXPECT_GT(inserted, 0);
+  EXPECT_EQ(r.configurations.size(), count + static_cast<std::size_t>(inserted));
+  EXPECT_EQ(r.objectPath.size(), r.configurations.size());
+  EXPECT_EQ(r.metrics.size(), r.configurations.size());
+  EXPECT_LT(worstResidual(s, r.objectPath, r.configurations), 1e-3);  // new waypoints hold the grasp (IK)
+  EXPECT_LE(worstHalfwayResidual(s, r.objectPath, r.configurations), params.interpolationTolerance);
+  // Off: nothing changes.
+  params.interpolationTolerance = 0.0;
+  EXPECT_EQ(refineInterpolation(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params), 0);
+  RefinementParams bad;
+  bad.interpolationRounds = -1;
   EXPECT_FALSE(bad.validate().empty());
 }
 

@@ -86,10 +86,48 @@ TEST(TeamTiming, TheClosedChainHoldsBetweenWaypoints) {
   const auto& r = planOnA();
   ASSERT_TRUE(r.solved() && r.resampled) << r.message;
   // Measured on the 100 Hz samples against the interpolated object (docs/timing.md gives the
-  // numbers per scene); the bound here is the validation's tolerance.
-  EXPECT_LT(r.resampled->maxPositionResidual, 0.005);
-  EXPECT_LT(r.resampled->maxOrientationResidual, 0.005);
+  // numbers per scene): within 1 mm, since every interval whose interpolation leaves the chain
+  // by more than refinement.interpolationTolerance halfway got a waypoint there.
+  EXPECT_LT(r.resampled->maxPositionResidual, 0.001);
+  EXPECT_LT(r.resampled->maxOrientationResidual, 0.001);
   EXPECT_GT(r.resampled->maxPositionResidual, 0.0);
+}
+
+TEST(TeamTiming, PointsWithinIntervalsFollowTheTimedInterpolation) {
+  const auto& r = planOnA();
+  ASSERT_TRUE(r.solved()) << r.message;
+  std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
+  for (const auto& t : r.trajectories) {
+    for (std::size_t k = 0; k < t.positions.size(); ++k) configurations[k].push_back(t.positions[k]);
+  }
+  const auto& team = *test::shippedPlanningScene("a").problem->team;
+  const auto timing = timeTeamPath(team, configurations);
+  // At the ends of each interval the points are the waypoints; halfway, what the time law
+  // passes when intervalAt says it is halfway.
+  const auto starts = teamPointsWithinIntervals(team, configurations, 0.0);
+  const auto ends = teamPointsWithinIntervals(team, configurations, 1.0);
+  ASSERT_EQ(starts.size(), configurations.size() - 1);
+  for (std::size_t k = 0; k + 1 < configurations.size(); ++k) {
+    for (std::size_t i = 0; i < team.members.size(); ++i) {
+      EXPECT_LT((starts[k][i] - configurations[k][i]).cwiseAbs().maxCoeff(), 1e-9) << k;
+      // Wrapped angles keep waypoint k's convention, so compare modulo 2π.
+      const JointVector d = ends[k][i] - configurations[k + 1][i];
+      for (Eigen::Index j = 0; j < d.size(); ++j) EXPECT_LT(std::abs(std::remainder(d[j], 2 * std::numbers::pi)), 1e-9) << k;
+    }
+  }
+  const auto halfway = teamPointsWithinIntervals(team, configurations, 0.5);
+  Eigen::VectorXd q, qd, qdd;
+  int compared = 0;
+  for (double t = 0.0; t < timing.times.back(); t += 0.01) {
+    const auto [k, f] = timing.path->intervalAt(t);
+    if (std::abs(f - 0.5) > 1e-3) continue;
+    timing.path->sample(t, q, qd, qdd);
+    // Robot 0's base x and y (never wrapped): within what 1e-3 of the interval moves them.
+    const double span = (configurations[k + 1][0].head<2>() - configurations[k][0].head<2>()).norm();
+    EXPECT_LT((q.head<2>() - halfway[k][0].head<2>()).norm(), 2e-3 * span + 1e-9);
+    ++compared;
+  }
+  EXPECT_GT(compared, 0);
 }
 
 TEST(TeamTiming, BadParametersAreRefused) {

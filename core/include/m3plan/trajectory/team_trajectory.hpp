@@ -46,6 +46,13 @@ struct TeamTiming {
 TeamTiming timeTeamPath(const model::Team& team, const std::vector<std::vector<JointVector>>& configurations,
                         const TeamTimingParams& params = {});
 
+/// \brief Each robot's configuration where the team's timed path passes at `fraction` of each
+/// waypoint interval ([k][i] for the interval from waypoint k to k + 1): the interpolation that
+/// timeTeamPath's time law follows, so the closed chain can be checked between waypoints.
+std::vector<std::vector<JointVector>> teamPointsWithinIntervals(const model::Team& team,
+                                                                const std::vector<std::vector<JointVector>>& configurations,
+                                                                double fraction);
+
 /// \brief The team's trajectory sampled every `period` seconds, from 0 to its end (the end
 /// always included), with the closed chain measured at every sample.
 struct ResampledTrajectory {

@@ -74,4 +74,10 @@ class TimedPath {
 TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints, const std::vector<CoordinateLimits>& limits,
                                   const std::vector<PlanarSpeedLimit>& planar = {}, const TimeOptimalParams& params = {});
 
+/// \brief Where the path through `waypoints` — the spline parameterizeTimeOptimal times — passes
+/// at `fraction` ∈ [0, 1] of each waypoint interval by path parameter (what TimedPath::intervalAt
+/// reports): one point per interval, waypoints.size() − 1 of them; a zero-length interval gives
+/// its waypoint. Lets a caller check the path between waypoints before timing it.
+std::vector<Eigen::VectorXd> pointsWithinIntervals(const std::vector<Eigen::VectorXd>& waypoints, double fraction);
+
 }  // namespace m3plan::trajectory
