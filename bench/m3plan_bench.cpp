@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   planCommand->add_option("--guide-refresh", plan.guideRefresh, "validity checks before a new guide, 0 = never");
   planCommand->add_option("--thres", plan.threshold, "fRC threshold of the ASR (Eq. 15)");
   planCommand->add_flag("--strict-threshold", plan.strictThreshold, "every waypoint must beat the threshold");
-  planCommand->add_option("--optimize-time", plan.optimizeTime, "anytime path improvement after the shortcuts [s]");
+  planCommand->add_option("--optimize-time", plan.optimizeTime, "anytime path improvement [s]: an optimal planner's search, else more shortcuts");
   planCommand->add_option("--control-period", plan.controlPeriod, "resample the trajectory at this period [s]");
   planCommand->add_option("--min-base-clearance", plan.minBaseClearance, "base clearance from obstacles [m]");
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");

@@ -46,6 +46,7 @@ add_library(m3plan_core SHARED
   src/trajectory/time_optimal_parameterization.cpp
   src/trajectory/team_trajectory.cpp
   src/planning/ompl_object_space.cpp
+  src/planning/partial_shortcuts.cpp
   src/planning/corridor_guide.cpp
   src/planning/object_motion_planner.cpp
   src/plugin_host/plugin_registry.cpp

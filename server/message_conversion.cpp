@@ -229,6 +229,7 @@ v1::PlanStatus toMessage(planning::PlanStatus status) {
     case planning::PlanStatus::InvalidGoal: return v1::PLAN_STATUS_INVALID_GOAL;
     case planning::PlanStatus::Cancelled: return v1::PLAN_STATUS_CANCELLED;
     case planning::PlanStatus::InvalidParameters: break;  // refused before planning (INVALID_ARGUMENT)
+    case planning::PlanStatus::PlannerError: break;       // a fault (INTERNAL)
   }
   return v1::PLAN_STATUS_UNSPECIFIED;
 }

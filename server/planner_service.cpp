@@ -488,6 +488,7 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
                                            " (limits.max_waypoints; a longer tuning.control_period_s helps)");
   }
   if (result.status == planning::PlanStatus::InvalidParameters) fail(ErrorCode::InvalidArgument, result.message);
+  if (result.status == planning::PlanStatus::PlannerError) fail(ErrorCode::Internal, result.message);
   if (result.status == planning::PlanStatus::Cancelled) {
     result.message = cancelAll_ ? "cancelled: the server is shutting down" : "cancelled by the client";
   }

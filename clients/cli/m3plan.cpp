@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
   planCmd->add_flag("--strict-threshold", o.strictThreshold, "every waypoint beats the threshold, not only the checked states");
   planCmd->add_option("--min-base-clearance", o.minBaseClearance, "clearance of every base from obstacles [m] (default 0.05)");
   planCmd->add_option("--control-period", o.controlPeriod, "also sample the trajectory every this many seconds (0.01 = 100 Hz)");
-  planCmd->add_option("--optimize-time", o.optimizeTime, "time to shorten the object path after the shortcuts [s]");
+  planCmd->add_option("--optimize-time", o.optimizeTime, "anytime path improvement [s]: an optimal planner's search (RRTstar, BITstar, …), else more shortcuts");
   planCmd->add_option("--time", o.time, "time limit [s]");
   planCmd->add_option("--seed", o.seed, "seed");
   planCmd->add_option("--threads", o.threads, "racing planner instances (0 = the server's default)");

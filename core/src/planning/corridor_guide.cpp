@@ -1,4 +1,5 @@
 #include "corridor_guide.hpp"
+#include "partial_shortcuts.hpp"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -203,6 +204,19 @@ std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
   SeededSimplifier simplifier(si, seed);
   simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+  // The samples follow the guide, so its swings become the plan's: relaxed checks are cheap, so
+  // the guide is straightened hard — partial shortcuts of rotation and translation, then full ones
+  // over the whole path.
+  const StretchCheck edgewise = [&si](const std::vector<const ob::State*>& stretch) {
+    for (std::size_t m = 0; m + 1 < stretch.size(); ++m) {
+      if (!si->checkMotion(stretch[m], stretch[m + 1])) return false;
+    }
+    return true;
+  };
+  subdividePath(path, *si, params.straighteningSegment);
+  shortcutPartially(path, *si, edgewise, seed, {params.straighteningAttempts, 100});
+  simplifier.reduceVertices(path, 0, 0, 1.0);
+  simplifier.shortcutPath(path, 0, 0, 1.0, 0.005);
 
   std::vector<MinimalPose> dense;
   ob::State* tmp = space->allocState();

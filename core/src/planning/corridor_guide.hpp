@@ -78,6 +78,10 @@ struct GuideParams {
   /// Guide points are drawn with density ∝ 1 / (densityOffset + room) [m]: narrow stretches,
   /// where uniform samples rarely pass, get more of them. 0 = uniform in length. Default 1.0.
   double densityOffset = 1.0;
+  /// Straightening of the relaxed path (partial shortcuts, see partial_shortcuts.hpp): longest
+  /// edge before it, in state-space distance, and attempts per vertex. Defaults 0.5 and 4.
+  double straighteningSegment = 0.5;
+  double straighteningAttempts = 4.0;
 };
 
 /// Moves every pose but the first and last, by steps in x, y and yaw, towards `centringRoom` for

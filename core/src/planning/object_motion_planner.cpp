@@ -9,9 +9,11 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
@@ -19,9 +21,12 @@
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 #include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
@@ -34,6 +39,7 @@
 #include <map>
 #include <sstream>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <unordered_map>
 
@@ -44,6 +50,7 @@
 #include "edge_steps.hpp"
 #include "finishing_gate.hpp"
 #include "ompl_object_space.hpp"
+#include "partial_shortcuts.hpp"
 #include "seeded_ompl.hpp"
 
 namespace m3plan::planning {
@@ -60,11 +67,19 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
 
-const std::map<std::string, PlannerFactory>& plannerFactories() {
-  static const std::map<std::string, PlannerFactory> factories = [] {
-    std::map<std::string, PlannerFactory> f;
-    auto add = [&f]<typename P>(const char* name, P*) {
-      f[name] = [](const ob::SpaceInformationPtr& si, std::uint32_t seed) { return std::make_shared<Seeded<P>>(si, seed); };
+/// A registered planner: how to make one, and whether it is asymptotically optimal (then
+/// PlanParams::optimizeTime lets its search go on improving the path it found).
+struct PlannerEntry {
+  PlannerFactory make;
+  bool optimal = false;
+};
+
+const std::map<std::string, PlannerEntry>& plannerFactories() {
+  static const std::map<std::string, PlannerEntry> factories = [] {
+    std::map<std::string, PlannerEntry> f;
+    auto add = [&f]<typename P>(const char* name, P*, bool optimal = false) {
+      f[name] = {[](const ob::SpaceInformationPtr& si, std::uint32_t seed) { return std::make_shared<Seeded<P>>(si, seed); },
+                 optimal};
     };
     add("RRT", static_cast<og::RRT*>(nullptr));
     add("RRTConnect", static_cast<og::RRTConnect*>(nullptr));
@@ -80,9 +95,41 @@ const std::map<std::string, PlannerFactory>& plannerFactories() {
     add("LazyRRT", static_cast<og::LazyRRT*>(nullptr));
     add("TRRT", static_cast<og::TRRT*>(nullptr));
     add("PDST", static_cast<og::PDST*>(nullptr));
+    add("RRTstar", static_cast<og::RRTstar*>(nullptr), true);
+    add("RRTsharp", static_cast<og::RRTsharp*>(nullptr), true);
+    add("PRMstar", static_cast<og::PRMstar*>(nullptr), true);
+    // BIT* draws its samples from the state space's sampler, which is seeded here already; its
+    // default k-nearest variant is OMPL's "kBITstar".
+    f["BITstar"] = {[](const ob::SpaceInformationPtr& si, std::uint32_t) { return std::make_shared<og::BITstar>(si, "kBITstar"); },
+                    true};
     return f;
   }();
   return factories;
+}
+
+/// Path length in the state space's distance, with informed sampling by rejection: OMPL's direct
+/// informed sampler takes only real-vector and SE(2)/SE(3) spaces, not this compound one, and
+/// BIT* asks for one.
+class PathLengthWithRejectionSampling : public ob::PathLengthOptimizationObjective {
+ public:
+  using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
+  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& problem,
+                                                   unsigned int maxCalls) const override {
+    return std::make_shared<ob::RejectionInfSampler>(problem, maxCalls);
+  }
+};
+
+/// Whether an asymptotically optimal planner has a solution yet, read from its "best cost"
+/// progress property (RRT*, PRM*, BIT* publish one; infinite until the first solution).
+bool hasFoundSolution(const ob::Planner& planner) {
+  for (const auto& [name, property] : planner.getPlannerProgressProperties()) {
+    if (name.rfind("best cost", 0) != 0) continue;
+    const std::string value = property();
+    char* end = nullptr;
+    const double cost = std::strtod(value.c_str(), &end);
+    return end != value.c_str() && std::isfinite(cost);
+  }
+  return false;
 }
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
@@ -211,40 +258,11 @@ class PlannerInstance {
   /// valid fraction in `lastValid`.
   bool checkEdge(const ob::State* s1, const ob::State* s2, double* lastValid) {
     ++counters_.motionChecks;
-    const auto& space = *si_->getStateSpace();
-    const Pose p1 = detail::stateToPose(s1), p2 = detail::stateToPose(s2);
-    const int steps = edgeSteps(p1, p2, radius_, params_.edgeResolution);
-    std::vector<Pose> poses(static_cast<std::size_t>(steps) + 1);
-    poses[0] = p1;
-    poses.back() = p2;
-    ob::State* tmp = space.allocState();
-    for (int k = 1; k < steps; ++k) {
-      space.interpolate(s1, s2, static_cast<double>(k) / steps, tmp);
-      poses[static_cast<std::size_t>(k)] = detail::stateToPose(tmp);
-    }
-    space.freeState(tmp);
-    int lastFree = steps;
-    // A pose the distance field proves free with margin m vouches for the following poses whose
-    // points are all within m of it: |Δt| + r·‖ΔR‖_F bounds how far any point of the object
-    // moved (r its bounding radius), and the edge's small steps mostly stay within it.
-    const double radius = scene_.checker->objectRadius();
-    const Pose* proven = nullptr;
-    double margin = 0.0;
-    for (int k = 1; k <= steps; ++k) {
-      const Pose& pose = poses[static_cast<std::size_t>(k)];
-      if (proven && (pose.translation() - proven->translation()).norm() +
-                            radius * (pose.linear() - proven->linear()).norm() < margin) {
-        continue;
-      }
-      proven = nullptr;
-      if (scene_.checker->objectCollides(pose, margin)) {
-        lastFree = k - 1;
-        break;
-      }
-      if (margin > 0.0) proven = &pose;
-    }
-    if (lastFree < steps) {
-      if (lastValid) *lastValid = static_cast<double>(lastFree) / steps;
+    std::vector<Pose> poses = edgePoses(s1, s2);
+    const std::size_t steps = poses.size() - 1;
+    const auto fraction = [steps](std::size_t k) { return static_cast<double>(k) / static_cast<double>(steps); };
+    if (const std::size_t lastFree = objectFreeUntil(poses); lastFree < steps) {
+      if (lastValid) *lastValid = fraction(lastFree);
       return false;
     }
     if (!sampler_.checksRobots()) {
@@ -266,58 +284,133 @@ class PlannerInstance {
       return false;
     }
     if (!validChecking(s2, nullptr, s1)) {
-      if (lastValid) *lastValid = static_cast<double>(steps - 1) / steps;
+      if (lastValid) *lastValid = fraction(steps - 1);
       return false;
     }
     if (!forward) std::reverse(poses.begin(), poses.end());
-    const ob::State* from = forward ? s1 : s2;
-    const ob::State* to = forward ? s2 : s1;
-    std::vector<JointVector> q = cache_.at(keyOf(from));
-    const auto& team = *scene_.problem->team;
-    const int n = team.size();
-    const double threshold = sampler_.threshold();
-    for (int k = 1; k <= steps; ++k) {
-      const Pose& prevPose = poses[static_cast<std::size_t>(k - 1)];
-      const Pose& pose = poses[static_cast<std::size_t>(k)];
-      for (int i = 0; i < n; ++i) {
-        bool ok = false;
-        if (params_.strictThreshold) {
-          // The decentralized layer's strict step (Eq. (13) where tracking falls to thres; see
-          // strictResolverParams), so that resolving the path in order repeats what the edges
-          // verified; every step must beat thres.
-          const auto r = redundancy::resolveRedundancy(scene_, i, q[static_cast<std::size_t>(i)], prevPose, pose,
-                                                       strictResolver_, ws_);
-          counters_.resolverEvaluations += r.evaluations;
-          ok = r.ok && r.metric.value > threshold;
-          if (ok) q[static_cast<std::size_t>(i)] = r.q;
-        } else {
-          const auto r = redundancy::trackGrasp(scene_, i, q[static_cast<std::size_t>(i)], team.graspInWorld(i, prevPose),
-                                                team.graspInWorld(i, pose), pose, nominal_[static_cast<std::size_t>(i)],
-                                                params_.resolver.tracking, ws_);
-          ok = r.ok;
-          if (ok) q[static_cast<std::size_t>(i)] = r.q;
-        }
-        ++counters_.ikCalls;
-        if (!ok) {
-          if (lastValid) *lastValid = static_cast<double>(k - 1) / steps;
-          return false;
-        }
-      }
-      if (collision::firstRobotPairContact(*scene_.checker, q, ws_)) {
-        if (lastValid) *lastValid = static_cast<double>(k - 1) / steps;
-        return false;
-      }
+    std::vector<JointVector> q = cache_.at(keyOf(forward ? s1 : s2));
+    if (const std::size_t reached = follow(poses, q); reached < steps) {
+      if (lastValid) *lastValid = fraction(reached);
+      return false;
     }
     // The far end's witness becomes the configuration followed into it, so that along a tree the
     // witnesses form one continuous motion from its root.
-    setWitness(to, std::move(q));
+    setWitness(forward ? s2 : s1, std::move(q));
     ++counters_.validMotions;
+    return true;
+  }
+
+  /// A stretch of consecutive edges checked as one motion: the object free along every edge, the
+  /// ends valid (validChecking), the robots following from the first state's witness through all
+  /// of them without stopping. The interior states need no ASR of their own — like the points
+  /// inside an edge — and get the followed configurations as witnesses, as the last state does.
+  bool checkStretch(const std::vector<const ob::State*>& states) {
+    counters_.motionChecks += static_cast<long>(states.size()) - 1;
+    std::vector<Pose> poses{detail::stateToPose(states.front())};
+    std::vector<std::size_t> vertexPoses{0};
+    for (std::size_t m = 0; m + 1 < states.size(); ++m) {
+      const std::vector<Pose> edge = edgePoses(states[m], states[m + 1]);
+      poses.insert(poses.end(), edge.begin() + 1, edge.end());
+      vertexPoses.push_back(poses.size() - 1);
+    }
+    if (objectFreeUntil(poses) < poses.size() - 1) return false;
+    if (sampler_.checksRobots()) {
+      if (!validChecking(states.front()) || !validChecking(states.back(), nullptr, states.front())) return false;
+      std::vector<JointVector> q = cache_.at(keyOf(states.front()));
+      std::vector<std::vector<JointVector>> atVertices;
+      if (follow(poses, q, &vertexPoses, &atVertices) < poses.size() - 1) return false;
+      for (std::size_t m = 1; m < states.size(); ++m) setWitness(states[m], std::move(atVertices[m]));
+    }
+    counters_.validMotions += static_cast<long>(states.size()) - 1;
     return true;
   }
 
   void attach(const ob::SpaceInformationPtr& si) { si_ = si; }
 
  private:
+  /// The poses an edge is checked at, both ends included: edgeSteps' cut of the interpolation.
+  std::vector<Pose> edgePoses(const ob::State* s1, const ob::State* s2) const {
+    const auto& space = *si_->getStateSpace();
+    const Pose p1 = detail::stateToPose(s1), p2 = detail::stateToPose(s2);
+    const int steps = edgeSteps(p1, p2, radius_, params_.edgeResolution);
+    std::vector<Pose> poses(static_cast<std::size_t>(steps) + 1);
+    poses.front() = p1;
+    poses.back() = p2;
+    ob::State* tmp = space.allocState();
+    for (int k = 1; k < steps; ++k) {
+      space.interpolate(s1, s2, static_cast<double>(k) / steps, tmp);
+      poses[static_cast<std::size_t>(k)] = detail::stateToPose(tmp);
+    }
+    space.freeState(tmp);
+    return poses;
+  }
+
+  /// The index of the last pose before the first one where the object collides (the last index
+  /// when none does); poses[0] is taken as checked.
+  std::size_t objectFreeUntil(const std::vector<Pose>& poses) const {
+    // A pose the distance field proves free with margin m vouches for the following poses whose
+    // points are all within m of it: |Δt| + r·‖ΔR‖_F bounds how far any point of the object
+    // moved (r its bounding radius), and the edge's small steps mostly stay within it.
+    const double radius = scene_.checker->objectRadius();
+    const Pose* proven = nullptr;
+    double margin = 0.0;
+    for (std::size_t k = 1; k < poses.size(); ++k) {
+      const Pose& pose = poses[k];
+      if (proven && (pose.translation() - proven->translation()).norm() +
+                            radius * (pose.linear() - proven->linear()).norm() < margin) {
+        continue;
+      }
+      proven = nullptr;
+      if (scene_.checker->objectCollides(pose, margin)) return k - 1;
+      if (margin > 0.0) proven = &pose;
+    }
+    return poses.size() - 1;
+  }
+
+  /// Every robot follows the object from poses[0] (configurations q) through the poses: plain
+  /// tracking, or with strict_threshold the decentralized layer's strict step, which must beat
+  /// thres (see strictResolverParams); no two robots may touch. Returns the index of the last
+  /// pose reached (q is the configuration there); with `keep` (sorted pose indices), the
+  /// configurations at those poses go to `kept`.
+  std::size_t follow(const std::vector<Pose>& poses, std::vector<JointVector>& q, const std::vector<std::size_t>* keep = nullptr,
+                     std::vector<std::vector<JointVector>>* kept = nullptr) {
+    const auto& team = *scene_.problem->team;
+    const int n = team.size();
+    const double threshold = sampler_.threshold();
+    std::size_t nextKept = 0;
+    const auto record = [&](std::size_t k) {
+      if (keep && nextKept < keep->size() && (*keep)[nextKept] == k) {
+        kept->push_back(q);
+        ++nextKept;
+      }
+    };
+    record(0);
+    for (std::size_t k = 1; k < poses.size(); ++k) {
+      const Pose& prevPose = poses[k - 1];
+      const Pose& pose = poses[k];
+      for (int i = 0; i < n; ++i) {
+        auto& qi = q[static_cast<std::size_t>(i)];
+        bool ok = false;
+        if (params_.strictThreshold) {
+          const auto r = redundancy::resolveRedundancy(scene_, i, qi, prevPose, pose, strictResolver_, ws_);
+          counters_.resolverEvaluations += r.evaluations;
+          ok = r.ok && r.metric.value > threshold;
+          if (ok) qi = r.q;
+        } else {
+          const auto r = redundancy::trackGrasp(scene_, i, qi, team.graspInWorld(i, prevPose), team.graspInWorld(i, pose), pose,
+                                                nominal_[static_cast<std::size_t>(i)], params_.resolver.tracking, ws_);
+          ok = r.ok;
+          if (ok) qi = r.q;
+        }
+        ++counters_.ikCalls;
+        if (!ok) return k - 1;
+      }
+      if (collision::firstRobotPairContact(*scene_.checker, q, ws_)) return k - 1;
+      record(k);
+    }
+    return poses.size() - 1;
+  }
+
   const PlanningScene& scene_;
   const AsrSampler& sampler_;
   const PlanParams& params_;
@@ -393,6 +486,7 @@ struct RaceOutcome {
   PlanResult result;
   std::string lastFailure;
   std::string resamplingFailure;
+  std::string fault;  ///< what a racer threw (the first one), which ends the race
   Counters total;
 
   /// Lets the other racers wait while one turns its object path into a plan.
@@ -533,11 +627,16 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   detail::poseToState(problem.goalObjectPose, goal.get());
   instance.setWitness(start.get(), problem.startConfigurations);
   pdef->setStartAndGoalStates(start, goal, 1e-9);
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-  objective->setCostThreshold(objective->infiniteCost());  // stop at the first solution
+  const PlannerEntry& entry = plannerFactories().at(params.planner);
+  // An asymptotically optimal planner given optimize_time searches that long (and at least until
+  // its first solution), improving the path's state-space length — rotation weighted at the
+  // object's half length — and keeps the best; any other planner stops at its first solution.
+  const bool anytime = entry.optimal && params.optimizeTime > 0.0;
+  auto objective = std::make_shared<PathLengthWithRejectionSampling>(si);
+  objective->setCostThreshold(anytime ? ob::Cost(0.0) : objective->infiniteCost());  // 0: never good enough
   pdef->setOptimizationObjective(objective);
 
-  auto planner = plannerFactories().at(params.planner)(si, static_cast<std::uint32_t>(seed));
+  auto planner = entry.make(si, static_cast<std::uint32_t>(seed));
   if (params.range > 0.0 && planner->params().hasParam("range")) {
     planner->params().setParam("range", std::to_string(params.range));
   }
@@ -551,14 +650,21 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   const bool refreshing = guided && params.guideRefreshChecks > 0;
   long refreshAt = c.validityChecks + params.guideRefreshChecks;
   double waited = 0.0;  // in solve(), while another racer finished (not centralized work)
+  Clock::time_point solveStart;
+  const auto improvedLongEnough = [&] {
+    return anytime && seconds(Clock::now() - solveStart) - waited >= params.optimizeTime && hasFoundSolution(*planner);
+  };
   const ob::PlannerTerminationCondition ptc([&] {
     reporter.publish();
     waited += outcome.finishing.waitWhileFinishing(stopRequested);
-    return stopRequested() || (refreshing && c.validityChecks >= refreshAt);
+    if (stopRequested() || improvedLongEnough()) return true;
+    // A guide refresh would interrupt an anytime search that has a path already.
+    return refreshing && c.validityChecks >= refreshAt && !(anytime && hasFoundSolution(*planner));
   });
 
   while (!stopRequested()) {
     auto t0 = Clock::now();
+    solveStart = t0;
     waited = 0.0;
     reporter.enter(PlanPhase::Centralized);
     const ob::PlannerStatus status = planner->solve(ptc);
@@ -579,6 +685,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     planner->clear();
     pdef->clearSolutionPaths();
+    std::optional<og::PathGeometric> unstraightened;  // the path before partial shortcuts, if any ran
     if (params.simplify) {
       reporter.enter(PlanPhase::Simplifying);
       // Shortcuts are validated by checkEdge (the robots must follow them); step counts, not a
@@ -587,30 +694,57 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       SeededSimplifier simplifier(si, static_cast<std::uint32_t>(mix(seed, static_cast<std::uint64_t>(c.objectPathsFound))));
       simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
       simplifier.reduceVertices(path, 0, 0, 0.33);
-      if (params.optimizeTime > 0.0) {
+      // Straightening the translation, tilt or yaw alone removes the swings full shortcuts cannot,
+      // where the straight translation would meet an obstacle (its stretches are checked from the
+      // witnesses, like OMPL's shortcuts; see the fallback below).
+      std::uint32_t round = 0;
+      const auto straighten = [&] {
+        if (!sampler.checksRobots()) return false;
+        if (!unstraightened) unstraightened = path;
+        detail::subdividePath(path, *si, 1.0);
+        const auto partialSeed = static_cast<std::uint32_t>(mix(seed, 0x70617274ULL + ++round + 1000ULL * c.objectPathsFound));
+        const bool changed = detail::shortcutPartially(
+            path, *si, [&](const std::vector<const ob::State*>& stretch) { return instance.checkStretch(stretch); }, partialSeed);
+        simplifier.reduceVertices(path, 0, 0, 0.33);
+        return changed;
+      };
+      straighten();
+      if (params.optimizeTime > 0.0 && !anytime) {
         const auto until = Clock::now() + std::chrono::duration<double>(params.optimizeTime);
         // Shortcuts and vertex reduction only: OMPL's simplify() also smooths with B-splines and
         // perturbs states, which on this state space traded translation for rotation (scene (c),
         // 1 s: total rotation 8.7 → 11.2 rad) and lowered f_RC along the path.
         while (!stopRequested() && Clock::now() < until) {
           const bool shorter = simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+          const bool straighter = straighten();
           const bool fewer = simplifier.reduceVertices(path, 0, 0, 0.33);
-          if (!shorter && !fewer) break;
+          if (!shorter && !straighter && !fewer) break;
         }
       }
       c.simplification += seconds(Clock::now() - t0);
     }
-    const std::vector<Pose> dense = densify(path, instance.radius(), params.edgeResolution);
     reporter.enter(PlanPhase::Decentralized);
     t0 = Clock::now();
-    auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop);
-    if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {
-      // The optimised configurations can drift where the next waypoint is out of reach; plain
-      // tracking is what the edge checks verified, so try it before planning again.
-      redundancy::ResolverParams tracking = resolver;
-      tracking.maxEvaluations = 0;
-      auto tracked = redundancy::resolvePath(scene, dense, problem.startConfigurations, tracking, &stop);
-      if (tracked.ok) resolution = std::move(tracked);
+    const auto resolve = [&](const og::PathGeometric& objectPath) {
+      const std::vector<Pose> dense = densify(objectPath, instance.radius(), params.edgeResolution);
+      auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop);
+      if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {
+        // The optimised configurations can drift where the next waypoint is out of reach; plain
+        // tracking is what the edge checks verified, so try it before planning again.
+        redundancy::ResolverParams tracking = resolver;
+        tracking.maxEvaluations = 0;
+        auto tracked = redundancy::resolvePath(scene, dense, problem.startConfigurations, tracking, &stop);
+        if (tracked.ok) resolution = std::move(tracked);
+      }
+      return resolution;
+    };
+    auto resolution = resolve(path);
+    if (!resolution.ok && unstraightened && !stopRequested()) {
+      // The checks follow each stretch from its witnesses, the decentralized layer from the start:
+      // a straightened path it cannot follow falls back to the path before straightening, which
+      // costs one resolution rather than a new object path.
+      auto before = resolve(*unstraightened);
+      if (before.ok) resolution = std::move(before);
     }
     if (resolution.ok && params.strictThreshold) {
       if (auto below = firstBelowThreshold(problem, resolution, sampler.threshold()); !below.empty()) {
@@ -677,7 +811,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
 
 std::vector<std::string> availablePlanners() {
   std::vector<std::string> names;
-  for (const auto& [name, factory] : plannerFactories()) names.push_back(name);
+  for (const auto& [name, entry] : plannerFactories()) names.push_back(name);
   return names;
 }
 
@@ -786,11 +920,20 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   });
+  // A racer that throws (an OMPL planner refusing the problem, say) must not take the process
+  // down with it: its message ends the race and becomes the result.
+  const auto guardedRace = [&](int index) {
+    try {
+      race(scene_, *sampler_, params, index, stopRequested, stop, outcome, progress);
+    } catch (const std::exception& e) {
+      std::lock_guard lock(outcome.mutex);
+      if (outcome.fault.empty()) outcome.fault = e.what();
+      stop = true;
+    }
+  };
   std::vector<std::thread> racers;
-  for (int t = 1; t < threads; ++t) {
-    racers.emplace_back([&, t] { race(scene_, *sampler_, params, t, stopRequested, stop, outcome, progress); });
-  }
-  race(scene_, *sampler_, params, 0, stopRequested, stop, outcome, progress);
+  for (int t = 1; t < threads; ++t) racers.emplace_back(guardedRace, t);
+  guardedRace(0);
   for (auto& r : racers) r.join();
   racing = false;
   watcher.join();
@@ -814,6 +957,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
                   "validated path with " + std::to_string(result.objectPath.size()) + " waypoints" +
                       (outcome.resamplingFailure.empty() ? "" : " (not resampled: " + outcome.resamplingFailure + ")"));
   }
+  if (!outcome.fault.empty()) return finish(PlanStatus::PlannerError, "planner " + params.planner + " failed: " + outcome.fault);
   if (cancel && cancel->load()) return finish(PlanStatus::Cancelled, "cancelled by the caller");
   if (c.objectPathsFound > 0) {
     return finish(PlanStatus::NotFollowable, std::to_string(c.objectPathsFound) +

@@ -15,6 +15,7 @@ const char* toString(PlanStatus status) {
     case PlanStatus::InvalidGoal: return "invalid_goal";
     case PlanStatus::InvalidParameters: return "invalid_parameters";
     case PlanStatus::Cancelled: return "cancelled";
+    case PlanStatus::PlannerError: return "planner_error";
   }
   return "unknown";
 }

@@ -164,6 +164,24 @@ TEST(Planner, ThresholdOneFailsAsThePaperSays) {
   EXPECT_THAT(r.message, HasSubstr("no configuration above the metric threshold"));
 }
 
+TEST(Planner, AnAsymptoticallyOptimalPlannerSearchesForTheOptimizeTime) {
+  const auto& scene = test::shippedPlanningScene("a");
+  for (const char* planner : {"RRTstar", "BITstar"}) {
+    PlanParams params;
+    params.planner = planner;
+    params.threads = 1;
+    params.timeLimit = 60.0;
+    params.optimizeTime = 1.0;
+    const auto r = planOn(scene, "schf", params);
+    ASSERT_TRUE(r.solved()) << planner << ": " << r.message;
+    EXPECT_TRUE(r.validation.valid) << r.validation.firstFailure;
+    // It went on after its first solution (found in well under a second on this scene) ...
+    EXPECT_GE(r.timing.centralizedSeconds, 0.95) << planner;
+    // ... and stopped once the time was up, not at the time limit.
+    EXPECT_LT(r.timing.totalSeconds, 30.0) << planner;
+  }
+}
+
 TEST(Planner, UnknownPlannerIsAnInvalidParameterListingTheValidOnes) {
   PlanParams params;
   params.planner = "RRTSharpest";

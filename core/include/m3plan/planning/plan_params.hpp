@@ -44,10 +44,13 @@ struct PlanParams {
   /// \brief Shortcut the object path before the decentralized layer (OMPL's shortcutting and
   /// vertex reduction, every shortcut checked like an edge). Default true.
   bool simplify = true;
-  /// \brief Anytime improvement of the object path after the shortcuts [s]: OMPL's simplifier
-  /// (vertex reduction, shortcuts, perturbation; every change checked like an edge) until it
-  /// stops improving or this time has passed, within timeLimit. A clock bounds it, so results
-  /// then depend on the machine's speed. Default 0 (off).
+  /// \brief Anytime improvement of the object path [s]. With an asymptotically optimal planner
+  /// (RRTstar, RRTsharp, PRMstar, BITstar) its search goes on this long (and at least
+  /// until its first solution), shortening the path in state-space distance (rotation weighted
+  /// at the object's half length), and keeps the best path; with any other planner, rounds of
+  /// shortcuts and vertex reduction after the first ones until they stop improving or this time
+  /// has passed. Every change is checked like an edge, all within timeLimit. A clock bounds it,
+  /// so results then depend on the machine's speed. Default 0 (off).
   double optimizeTime = 0.0;
   /// \brief The threshold as a guarantee of the returned trajectory: every waypoint has
   /// f_RC,i > thres for every robot (Eq. (15) at the edge resolution, not only at the checked

@@ -23,6 +23,7 @@ enum class PlanStatus {
   InvalidGoal,        ///< the goal object pose is in collision or some robot cannot hold it
   InvalidParameters,  ///< a parameter is out of range (message names it)
   Cancelled,          ///< the caller cancelled
+  PlannerError,       ///< the OMPL planner (or another part) threw: a fault, message says what
 };
 
 /// \brief snake_case name of a status (stable; used on the wire).

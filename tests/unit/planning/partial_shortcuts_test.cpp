@@ -1,0 +1,104 @@
+// Partial shortcuts of an object path: the yaw (or tilt, or translation) of a stretch replaced by
+// its straight interpolation when the stretch check accepts it, nothing changed when it refuses.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <ompl/geometric/PathGeometric.h>
+
+#include "planning/ompl_object_space.hpp"
+#include "planning/partial_shortcuts.hpp"
+
+namespace m3plan::planning::detail {
+namespace {
+
+namespace og = ompl::geometric;
+
+world::PoseBounds bounds() {
+  world::PoseBounds b;
+  b.lower << 0.0, 0.0, 0.5, -0.25, -0.25, -std::numbers::pi;
+  b.upper << 20.0, 10.0, 1.5, 0.25, 0.25, std::numbers::pi;
+  return b;
+}
+
+/// Along x at constant height, the yaw swinging 0 → 1.2 → −0.8 → 1.2 → 0 and the roll wobbling.
+og::PathGeometric swingingPath(const ompl::base::SpaceInformationPtr& si) {
+  og::PathGeometric path(si);
+  const double yaws[] = {0.0, 1.2, -0.8, 1.2, 0.0};
+  const double rolls[] = {0.0, 0.2, -0.2, 0.2, 0.0};
+  for (int k = 0; k < 5; ++k) {
+    MinimalPose m;
+    m << 2.0 + 3.0 * k, 5.0, 1.0, rolls[k], 0.0, yaws[k];
+    ompl::base::State* s = si->allocState();
+    poseToState(fromMinimalPose(m), s);
+    path.append(s);
+    si->freeState(s);
+  }
+  return path;
+}
+
+double turning(const og::PathGeometric& path) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < path.getStateCount(); ++k) {
+    const MinimalPose a = stateToMinimal(path.getState(k - 1)), b = stateToMinimal(path.getState(k));
+    sum += std::abs(std::remainder(b[5] - a[5], 2.0 * std::numbers::pi)) + std::abs(b[3] - a[3]);
+  }
+  return sum;
+}
+
+class PartialShortcutsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    si->setStateValidityChecker([](const ompl::base::State*) { return true; });
+    si->setup();
+  }
+  ompl::base::SpaceInformationPtr si = std::make_shared<ompl::base::SpaceInformation>(makeObjectStateSpace(bounds(), 1.0));
+};
+
+TEST_F(PartialShortcutsTest, StraightensTheRotationWhereTheCheckAccepts) {
+  og::PathGeometric path = swingingPath(si);
+  const double before = turning(path), length = path.length();
+  subdividePath(path, *si, 1.0);
+  EXPECT_GT(path.getStateCount(), 5u);
+  EXPECT_NEAR(path.length(), length, 1e-9);  // new vertices lie on the edges
+  long checked = 0;
+  const bool changed = shortcutPartially(
+      path, *si, [&](const std::vector<const ompl::base::State*>& stretch) { return ++checked, stretch.size() >= 3; }, 5);
+  EXPECT_TRUE(changed);
+  EXPECT_GT(checked, 0);
+  EXPECT_LT(path.length(), length);
+  EXPECT_LT(turning(path), 0.5 * before);
+  // The ends and the ground track stay: only parts of a stretch are straightened.
+  const MinimalPose first = stateToMinimal(path.getState(0)), last = stateToMinimal(path.getState(path.getStateCount() - 1));
+  EXPECT_NEAR(first[0], 2.0, 1e-12);
+  EXPECT_NEAR(last[0], 14.0, 1e-12);
+  EXPECT_NEAR(last[5], 0.0, 1e-12);
+  for (std::size_t k = 0; k < path.getStateCount(); ++k) EXPECT_NEAR(stateToMinimal(path.getState(k))[1], 5.0, 1e-9);
+}
+
+TEST_F(PartialShortcutsTest, ChangesNothingTheCheckRefuses) {
+  og::PathGeometric path = swingingPath(si);
+  subdividePath(path, *si, 1.0);
+  og::PathGeometric copy(path);
+  const bool changed = shortcutPartially(path, *si, [](const std::vector<const ompl::base::State*>&) { return false; }, 5);
+  EXPECT_FALSE(changed);
+  ASSERT_EQ(path.getStateCount(), copy.getStateCount());
+  for (std::size_t k = 0; k < path.getStateCount(); ++k) EXPECT_EQ(si->distance(path.getState(k), copy.getState(k)), 0.0);
+}
+
+TEST_F(PartialShortcutsTest, IsReproducibleForASeed) {
+  const auto run = [&](std::uint32_t seed) {
+    og::PathGeometric path = swingingPath(si);
+    subdividePath(path, *si, 1.0);
+    shortcutPartially(path, *si, [](const std::vector<const ompl::base::State*>&) { return true; }, seed);
+    return path;
+  };
+  const og::PathGeometric a = run(9), b = run(9);
+  ASSERT_EQ(a.getStateCount(), b.getStateCount());
+  for (std::size_t k = 0; k < a.getStateCount(); ++k) EXPECT_EQ(si->distance(a.getState(k), b.getState(k)), 0.0);
+}
+
+}  // namespace
+}  // namespace m3plan::planning::detail
