@@ -57,7 +57,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
                                         {"max_yaw_excursion", q.maxYawExcursion}, {"execution_time_s", q.executionSeconds},
                                         {"velocity_limited_time_s", q.velocityLimitedSeconds},
                                         {"frc_min", q.teamMetric.min}, {"frc_p5", q.teamMetric.p5},
-                                        {"frc_median", q.teamMetric.median}}) {
+                                        {"frc_median", q.teamMetric.median}, {"frc_checked_min", q.checkedStateMetric.min}}) {
         quality[name].push_back(value);
       }
     }
@@ -87,6 +87,9 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
                     {"frc_min", r.quality.teamMetric.min},
                     {"frc_p5", r.quality.teamMetric.p5},
                     {"frc_median", r.quality.teamMetric.median},
+                    {"checked_states", r.quality.checkedStates},
+                    {"checked_states_not_above_thres", r.quality.checkedStatesNotAboveThreshold},
+                    {"frc_checked_min", r.quality.checkedStateMetric.min},
                     {"max_closed_chain_residual_m", r.validation.maxPositionResidual},
                     {"resampled_max_residual_m", r.resampled ? r.resampled->maxPositionResidual : 0.0},
                     {"resampled_max_residual_rad", r.resampled ? r.resampled->maxOrientationResidual : 0.0},
@@ -98,6 +101,14 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
   for (const auto& [name, values] : quality) qualitySummary["median_" + name] = summarize(values).median;
   qualitySummary["min_frc_min"] =
       quality.count("frc_min") ? *std::min_element(quality["frc_min"].begin(), quality["frc_min"].end()) : 0.0;
+  long checked = 0, notAbove = 0;
+  for (const auto& run : runs) {
+    if (!run["success"].get<bool>()) continue;
+    checked += run["checked_states"].get<long>();
+    notAbove += run["checked_states_not_above_thres"].get<long>();
+  }
+  qualitySummary["checked_states"] = checked;  // over the successful runs
+  qualitySummary["checked_states_not_above_thres"] = notAbove;
   nlohmann::json result = {{"benchmark", "plan"},
           {"runs", runs},
           {"summary",

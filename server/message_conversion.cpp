@@ -275,6 +275,9 @@ void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* 
   response->set_team_metric_median(r.quality.teamMetric.median);
   response->set_max_yaw_excursion_rad(r.quality.maxYawExcursion);
   response->set_execution_time_s(r.quality.executionSeconds);
+  for (const std::size_t k : r.checkedWaypoints) response->add_checked_waypoints(static_cast<std::uint32_t>(k));
+  response->set_checked_metric_min(r.quality.checkedStateMetric.min);
+  response->set_checked_not_above_threshold(r.quality.checkedStatesNotAboveThreshold);
   const std::size_t n = r.objectPath.size();
   for (std::size_t k = 0; k < n; ++k) {
     auto* w = response->add_object_path();

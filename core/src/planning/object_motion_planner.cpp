@@ -242,9 +242,38 @@ class PlannerInstance {
         witnesses[static_cast<std::size_t>(i)] = r.witness;
       }
     }
+    if (sampler_.checksRobots()) {
+      // The ASR witnesses stay apart from the followed configurations that replace them in the
+      // cache: followed motions ease toward their offsets from the grasps (see follow), and the
+      // decentralized layer takes them where it can (PathHints), so that robots arrive at a
+      // checked state near its good configuration.
+      Witness& w = asrWitnesses_[key];
+      w.configurations = witnesses;
+      const auto& team = *scene_.problem->team;
+      for (int i = 0; i < team.size(); ++i) {
+        const JointVector& q = witnesses[static_cast<std::size_t>(i)];
+        w.offsets.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, pose), q[0], q[1], q[2]));
+      }
+    }
     cache_.emplace(key, std::move(witnesses));
     ++counters_.validStates;
     return true;
+  }
+
+  /// The ASR witnesses that made state s valid, and each robot's base offset in them
+  /// (NominalFormation::relativeBase).
+  struct Witness {
+    std::vector<JointVector> configurations;
+    std::vector<Eigen::Vector3d> offsets;
+  };
+  /// State s's ASR witness, or null when s has none (the start, states inside a followed stretch).
+  const Witness* asrWitness(const ob::State* s) const {
+    const auto it = asrWitnesses_.find(keyOf(s));
+    return it == asrWitnesses_.end() ? nullptr : &it->second;
+  }
+  const std::vector<Eigen::Vector3d>* witnessOffsets(const ob::State* s) const {
+    const Witness* w = asrWitness(s);
+    return w ? &w->offsets : nullptr;
   }
 
   /// Sets (or replaces) the witness of a state: the start's is the problem's start configuration.
@@ -289,7 +318,7 @@ class PlannerInstance {
     }
     if (!forward) std::reverse(poses.begin(), poses.end());
     std::vector<JointVector> q = cache_.at(keyOf(forward ? s1 : s2));
-    if (const std::size_t reached = follow(poses, q); reached < steps) {
+    if (const std::size_t reached = follow(poses, q, witnessOffsets(forward ? s2 : s1)); reached < steps) {
       if (lastValid) *lastValid = fraction(reached);
       return false;
     }
@@ -318,7 +347,7 @@ class PlannerInstance {
       if (!validChecking(states.front()) || !validChecking(states.back(), nullptr, states.front())) return false;
       std::vector<JointVector> q = cache_.at(keyOf(states.front()));
       std::vector<std::vector<JointVector>> atVertices;
-      if (follow(poses, q, &vertexPoses, &atVertices) < poses.size() - 1) return false;
+      if (follow(poses, q, witnessOffsets(states.back()), &vertexPoses, &atVertices) < poses.size() - 1) return false;
       for (std::size_t m = 1; m < states.size(); ++m) setWitness(states[m], std::move(atVertices[m]));
     }
     counters_.validMotions += static_cast<long>(states.size()) - 1;
@@ -368,12 +397,14 @@ class PlannerInstance {
   }
 
   /// Every robot follows the object from poses[0] (configurations q) through the poses: plain
-  /// tracking, or with strict_threshold the decentralized layer's strict step, which must beat
-  /// thres (see strictResolverParams); no two robots may touch. Returns the index of the last
-  /// pose reached (q is the configuration there); with `keep` (sorted pose indices), the
-  /// configurations at those poses go to `kept`.
-  std::size_t follow(const std::vector<Pose>& poses, std::vector<JointVector>& q, const std::vector<std::size_t>* keep = nullptr,
-                     std::vector<std::vector<JointVector>>* kept = nullptr) {
+  /// tracking, the base easing toward `toward` (the ASR witness's offsets at the end followed
+  /// to; the start formation when null), or with strict_threshold the decentralized layer's
+  /// strict step, which must beat thres (see strictResolverParams); no two robots may touch.
+  /// Returns the index of the last pose reached (q is the configuration there); with `keep`
+  /// (sorted pose indices), the configurations at those poses go to `kept`.
+  std::size_t follow(const std::vector<Pose>& poses, std::vector<JointVector>& q, const std::vector<Eigen::Vector3d>* toward,
+                     const std::vector<std::size_t>* keep = nullptr, std::vector<std::vector<JointVector>>* kept = nullptr) {
+    const std::vector<Eigen::Vector3d>& formation = toward ? *toward : nominal_;
     const auto& team = *scene_.problem->team;
     const int n = team.size();
     const double threshold = sampler_.threshold();
@@ -392,13 +423,14 @@ class PlannerInstance {
         auto& qi = q[static_cast<std::size_t>(i)];
         bool ok = false;
         if (params_.strictThreshold) {
-          const auto r = redundancy::resolveRedundancy(scene_, i, qi, prevPose, pose, strictResolver_, ws_);
+          const auto r = redundancy::resolveRedundancy(scene_, i, qi, prevPose, pose, strictResolver_, ws_, {},
+                                                       &formation[static_cast<std::size_t>(i)]);
           counters_.resolverEvaluations += r.evaluations;
           ok = r.ok && r.metric.value > threshold;
           if (ok) qi = r.q;
         } else {
           const auto r = redundancy::trackGrasp(scene_, i, qi, team.graspInWorld(i, prevPose), team.graspInWorld(i, pose), pose,
-                                                nominal_[static_cast<std::size_t>(i)], params_.resolver.tracking, ws_);
+                                                formation[static_cast<std::size_t>(i)], params_.resolver.tracking, ws_);
           ok = r.ok;
           if (ok) qi = r.q;
         }
@@ -420,6 +452,7 @@ class PlannerInstance {
   double radius_;
   std::vector<Eigen::Vector3d> nominal_;
   std::unordered_map<StateKey, std::vector<JointVector>, StateKeyHash> cache_;
+  std::unordered_map<StateKey, Witness, StateKeyHash> asrWitnesses_;
   int lastFailed_ = 0;
   Counters counters_;
   ob::SpaceInformationPtr si_;
@@ -461,9 +494,12 @@ class FollowingMotionValidator : public ob::MotionValidator {
   PlannerInstance& instance_;
 };
 
-/// Dense object path: every edge cut like checkEdge cuts it.
-std::vector<Pose> densify(const og::PathGeometric& path, double radius, double resolution) {
+/// Dense object path: every edge cut like checkEdge cuts it. `edgeEnds[k]`: the path vertex that
+/// waypoint k's edge leads to (waypoint k lies after the previous vertex, up to and including
+/// that one).
+std::vector<Pose> densify(const og::PathGeometric& path, double radius, double resolution, std::vector<std::size_t>& edgeEnds) {
   std::vector<Pose> poses;
+  edgeEnds.clear();
   const auto& space = *path.getSpaceInformation()->getStateSpace();
   ob::State* tmp = space.allocState();
   for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
@@ -473,9 +509,11 @@ std::vector<Pose> densify(const og::PathGeometric& path, double radius, double r
     for (int s = 0; s < steps; ++s) {
       space.interpolate(a, b, static_cast<double>(s) / steps, tmp);
       poses.push_back(detail::stateToPose(tmp));
+      edgeEnds.push_back(s == 0 ? k : k + 1);
     }
   }
   poses.push_back(detail::stateToPose(path.getState(path.getStateCount() - 1)));
+  edgeEnds.push_back(path.getStateCount() - 1);
   space.freeState(tmp);
   return poses;
 }
@@ -651,8 +689,9 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   long refreshAt = c.validityChecks + params.guideRefreshChecks;
   double waited = 0.0;  // in solve(), while another racer finished (not centralized work)
   Clock::time_point solveStart;
+  double searchTime = params.optimizeTime;  // of this anytime solve() (see below for the later ones)
   const auto improvedLongEnough = [&] {
-    return anytime && seconds(Clock::now() - solveStart) - waited >= params.optimizeTime && hasFoundSolution(*planner);
+    return anytime && seconds(Clock::now() - solveStart) - waited >= searchTime && hasFoundSolution(*planner);
   };
   const ob::PlannerTerminationCondition ptc([&] {
     reporter.publish();
@@ -683,7 +722,14 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     ++c.objectPathsFound;
     const detail::FinishingScope finishing(outcome.finishing);  // the others wait until this iteration ends
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-    planner->clear();
+    // An anytime search keeps its graph: if the robots cannot follow this path, the search goes on
+    // for a tenth of optimize_time and offers its best path then (rewiring leaves witnesses that
+    // do not chain from the start, so its paths are less often followable than a tree's).
+    if (anytime) {
+      searchTime = 0.1 * params.optimizeTime;
+    } else {
+      planner->clear();
+    }
     pdef->clearSolutionPaths();
     std::optional<og::PathGeometric> unstraightened;  // the path before partial shortcuts, if any ran
     if (params.simplify) {
@@ -726,25 +772,51 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     reporter.enter(PlanPhase::Decentralized);
     t0 = Clock::now();
     const auto resolve = [&](const og::PathGeometric& objectPath) {
-      const std::vector<Pose> dense = densify(objectPath, instance.radius(), params.edgeResolution);
-      auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop);
+      std::vector<std::size_t> edgeEnds;
+      const std::vector<Pose> dense = densify(objectPath, instance.radius(), params.edgeResolution, edgeEnds);
+      // Each waypoint's tracking eases toward the ASR witness of the next checked vertex, as the
+      // edge checks did (PlannerInstance::follow), and a checked vertex's witness is taken where
+      // it scores higher: robots arrive at the checked states near or at their witnesses.
+      std::vector<const PlannerInstance::Witness*> ahead(objectPath.getStateCount(), nullptr);
+      for (std::size_t v = objectPath.getStateCount(); v-- > 0;) {
+        ahead[v] = instance.asrWitness(objectPath.getState(v));
+        if (!ahead[v] && v + 1 < ahead.size()) ahead[v] = ahead[v + 1];
+      }
+      redundancy::PathHints hints;
+      hints.threshold = sampler.threshold();
+      hints.formation.reserve(dense.size());
+      hints.witnesses.resize(dense.size());
+      for (std::size_t k = 0; k < dense.size(); ++k) {
+        const std::size_t end = edgeEnds[k];
+        hints.formation.push_back(ahead[end] ? ahead[end]->offsets : instance.nominalOffsets());
+        // Vertex `end` is the last waypoint its edge leads to (the start keeps its configuration).
+        const bool atVertex = k > 0 && (k + 1 == dense.size() || edgeEnds[k + 1] != end);
+        if (const auto* own = atVertex ? instance.asrWitness(objectPath.getState(end)) : nullptr) {
+          hints.witnesses[k] = own->configurations;
+        }
+      }
+      auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop, &hints);
       if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {
         // The optimised configurations can drift where the next waypoint is out of reach; plain
         // tracking is what the edge checks verified, so try it before planning again.
         redundancy::ResolverParams tracking = resolver;
         tracking.maxEvaluations = 0;
-        auto tracked = redundancy::resolvePath(scene, dense, problem.startConfigurations, tracking, &stop);
+        auto tracked = redundancy::resolvePath(scene, dense, problem.startConfigurations, tracking, &stop, &hints);
         if (tracked.ok) resolution = std::move(tracked);
       }
       return resolution;
     };
     auto resolution = resolve(path);
+    const og::PathGeometric* resolvedPath = &path;
     if (!resolution.ok && unstraightened && !stopRequested()) {
       // The checks follow each stretch from its witnesses, the decentralized layer from the start:
       // a straightened path it cannot follow falls back to the path before straightening, which
       // costs one resolution rather than a new object path.
       auto before = resolve(*unstraightened);
-      if (before.ok) resolution = std::move(before);
+      if (before.ok) {
+        resolution = std::move(before);
+        resolvedPath = &*unstraightened;
+      }
     }
     if (resolution.ok && params.strictThreshold) {
       if (auto below = firstBelowThreshold(problem, resolution, sampler.threshold()); !below.empty()) {
@@ -779,6 +851,14 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     r.status = PlanStatus::ExactSolution;
     r.objectPath = resolution.objectPath;
     r.times = resolution.times;
+    // The checked vertices among the waypoints: their poses are copied exactly into the dense and
+    // the refined path, in order.
+    for (std::size_t v = 1, k = 0; v < resolvedPath->getStateCount(); ++v) {
+      if (!instance.asrWitness(resolvedPath->getState(v))) continue;
+      const Pose vertex = detail::stateToPose(resolvedPath->getState(v));
+      while (k < r.objectPath.size() && !r.objectPath[k].isApprox(vertex, 1e-12)) ++k;
+      if (k < r.objectPath.size()) r.checkedWaypoints.push_back(k);
+    }
     if (params.controlPeriod > 0.0) {
       try {
         r.resampled = trajectory::resampleTeamPath(*problem.team, resolution.timing, resolution.objectPath, params.controlPeriod);
@@ -946,7 +1026,8 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   result.threads = threads;
   reportCounters(c, result.timing);
   if (outcome.solved) {
-    result.quality = measurePlanQuality(result.objectPath, result.times, result.metrics);
+    result.quality =
+        measurePlanQuality(result.objectPath, result.times, result.metrics, result.checkedWaypoints, sampler_->threshold());
     std::vector<std::vector<JointVector>> configurations(result.objectPath.size());
     for (const auto& t : result.trajectories) {
       for (std::size_t k = 0; k < t.positions.size() && k < configurations.size(); ++k) configurations[k].push_back(t.positions[k]);

@@ -29,7 +29,8 @@ WaypointStatistics waypointStatistics(std::vector<double> values) {
 }
 
 PlanQuality measurePlanQuality(const std::vector<Pose>& objectPath, const std::vector<double>& times,
-                               const std::vector<std::vector<redundancy::MetricValue>>& metrics) {
+                               const std::vector<std::vector<redundancy::MetricValue>>& metrics,
+                               const std::vector<std::size_t>& checkedWaypoints, double threshold) {
   PlanQuality q;
   if (!times.empty()) q.executionSeconds = times.back();
   const std::size_t n = objectPath.size();
@@ -64,6 +65,16 @@ PlanQuality measurePlanQuality(const std::vector<Pose>& objectPath, const std::v
     }
     team.push_back(least);
   }
+  std::vector<double> checked;
+  for (const std::size_t k : checkedWaypoints) {
+    if (k >= metrics.size() || metrics[k].empty()) continue;
+    double least = 1.0;
+    for (const auto& m : metrics[k]) least = std::min(least, m.value);
+    checked.push_back(least);
+    if (!(least > threshold)) ++q.checkedStatesNotAboveThreshold;
+  }
+  q.checkedStates = static_cast<int>(checked.size());
+  q.checkedStateMetric = waypointStatistics(std::move(checked));
   q.teamMetric = waypointStatistics(std::move(team));
   for (auto& values : robots) q.robotMetric.push_back(waypointStatistics(std::move(values)));
   return q;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <numbers>
 #include <thread>
 
 #include "m3plan/kinematics/forward_kinematics.hpp"
@@ -100,12 +101,12 @@ double callObjective(unsigned n, const double* x, double* grad, void* data) {
 ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                                         const Pose& previousObjectPose, const Pose& objectPose,
                                         const ResolverParams& params, collision::TeamWorkspace& ws,
-                                        std::span<const collision::DynamicObstacle> dynamic) {
+                                        std::span<const collision::DynamicObstacle> dynamic, const Eigen::Vector3d* formation) {
   ResolvedConfiguration out;
   const auto& team = *scene.problem->team;
   const Pose grasp = team.graspInWorld(robot, objectPose);
   const TrackResult tracked = trackGrasp(scene, robot, previous, team.graspInWorld(robot, previousObjectPose), grasp,
-                                         objectPose, nominalOffset(scene, robot), params.tracking, ws, dynamic);
+                                         objectPose, formation ? *formation : nominalOffset(scene, robot), params.tracking, ws, dynamic);
   if (!tracked.ok) {
     out.reason = tracked.reason;
     return out;
@@ -187,14 +188,74 @@ struct RobotChain {
   std::vector<MetricValue> metrics;   // same indexing
   std::vector<int> evaluations;       // same indexing
   std::size_t failedAt = 0;           // waypoint that failed, 0 = none
+  std::size_t lastAnchor = 0;         // the last checked state (PathHints::witnesses) passed
   std::string reason;
 };
+
+/// At a checked state (waypoint k), robot i's ASR witness w there (valid, f_RC,i > thres): taken
+/// when it scores higher than the resolved r and lies one step from the previous waypoint; else,
+/// when r does not beat `threshold`, an approach over the last few waypoints — the base moved
+/// evenly from where it was toward w's place relative to the grasp, the arm by IK (tracking's
+/// checks: step limits, collision, clearance) — replaces the chain there if it reaches w.
+void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<Pose>& objectPath, std::size_t k,
+                 const JointVector& w, double threshold, const std::vector<JointVector>& start, const TrackingParams& tracking,
+                 collision::TeamWorkspace& ws, RobotChain& chain, ResolvedConfiguration& r) {
+  const auto& team = *scene.problem->team;
+  const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
+  auto& kws = ws.robots[static_cast<std::size_t>(i)];
+  const auto at = [&](std::size_t waypoint) -> const JointVector& {
+    return waypoint == 0 ? start[static_cast<std::size_t>(i)] : chain.q[waypoint - 1];
+  };
+  kinematics::computeFrames(model, w, kws);
+  const MetricValue witness = planning::safeMetric(scene, i, w, objectPath[k], kws);
+  if (!witness.ok || !(witness.value > r.metric.value)) return;
+  if (withinStepLimits(at(k - 1), w, tracking)) {
+    r.q = w;
+    r.metric = witness;
+    return;
+  }
+  if (r.metric.value > threshold) return;
+  // Steps the approach needs at the step limits, with a margin; never back past the start.
+  const JointVector d = w - r.q;
+  double steps = std::max(d.head<2>().norm() / tracking.maxBaseStep, std::abs(std::remainder(d[2], 2.0 * std::numbers::pi)) / tracking.maxJointStep);
+  if (d.size() > kBaseDof) steps = std::max(steps, d.tail(d.size() - kBaseDof).cwiseAbs().maxCoeff() / tracking.maxJointStep);
+  // Never back past the previous checked state: the approach must not undo its witness.
+  const std::size_t window = std::min<std::size_t>(k - chain.lastAnchor, static_cast<std::size_t>(std::ceil(2.0 * steps)) + 2);
+  if (window < 2) return;
+  const std::size_t from = k - window;
+  const Eigen::Vector3d offsetFrom = NominalFormation::relativeBase(team.graspInWorld(i, objectPath[from]), at(from)[0], at(from)[1], at(from)[2]);
+  const Eigen::Vector3d offsetTo = NominalFormation::relativeBase(team.graspInWorld(i, objectPath[k]), w[0], w[1], w[2]);
+  TrackingParams approach = tracking;
+  approach.recentering = 1.0;  // to the scheduled offset at each waypoint
+  std::vector<JointVector> moved;
+  std::vector<MetricValue> scores;
+  JointVector q = at(from);
+  for (std::size_t j = from + 1; j < k; ++j) {
+    const double t = static_cast<double>(j - from) / static_cast<double>(window);
+    Eigen::Vector3d offset = offsetFrom + t * (offsetTo - offsetFrom);
+    offset.z() = offsetFrom.z() + t * std::remainder(offsetTo.z() - offsetFrom.z(), 2.0 * std::numbers::pi);
+    const TrackResult step = trackGrasp(scene, i, q, team.graspInWorld(i, objectPath[j - 1]), team.graspInWorld(i, objectPath[j]),
+                                        objectPath[j], offset, approach, ws);
+    if (!step.ok) return;
+    q = step.q;
+    kinematics::computeFrames(model, q, kws);
+    moved.push_back(q);
+    scores.push_back(planning::safeMetric(scene, i, q, objectPath[j], kws));
+  }
+  if (!withinStepLimits(q, w, tracking)) return;
+  for (std::size_t j = from + 1; j < k; ++j) {
+    chain.q[j - 1] = std::move(moved[j - from - 1]);
+    chain.metrics[j - 1] = scores[j - from - 1];
+  }
+  r.q = w;
+  r.metric = witness;
+}
 
 }  // namespace
 
 PathResolution resolvePath(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
                            const std::vector<JointVector>& start, const ResolverParams& params,
-                           const std::atomic<bool>* cancel) {
+                           const std::atomic<bool>* cancel, const PathHints* hints) {
   PathResolution out;
   const auto& team = *scene.problem->team;
   const int n = team.size();
@@ -202,6 +263,11 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   if (objectPath.empty()) {
     out.failure = "empty object path";
     return out;
+  }
+  const bool guided = hints && !hints->formation.empty();
+  const bool anchored = hints && !hints->witnesses.empty();
+  if ((guided && hints->formation.size() != objectPath.size()) || (anchored && hints->witnesses.size() != objectPath.size())) {
+    throw std::invalid_argument("resolvePath: hints need one entry per waypoint");
   }
   out.configurations.push_back(start);
   std::vector<MetricValue> startMetrics;
@@ -228,7 +294,13 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
         JointVector previous = start[static_cast<std::size_t>(i)];
         for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
           if (cancel && cancel->load(std::memory_order_relaxed)) break;  // assembly reports it
-          const auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], params, workspace);
+          auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], params, workspace, {},
+                                     guided ? &hints->formation[k][static_cast<std::size_t>(i)] : nullptr);
+          if (r.ok && anchored && !hints->witnesses[k].empty()) {
+            takeWitness(scene, i, objectPath, k, hints->witnesses[k][static_cast<std::size_t>(i)], hints->threshold, start,
+                        params.tracking, workspace, chain, r);
+            chain.lastAnchor = k;
+          }
           chain.evaluations.push_back(r.evaluations);
           if (!r.ok) {
             chain.failedAt = k;

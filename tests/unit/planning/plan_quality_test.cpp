@@ -58,6 +58,18 @@ TEST(PlanQuality, LengthRotationAndYawExcursionOfAKnownPath) {
   EXPECT_DOUBLE_EQ(q.robotMetric[1].median, 0.6);
 }
 
+TEST(PlanQuality, TheCheckedStatesAreCountedAgainstTheThreshold) {
+  const std::vector<Pose> path{poseAt(0, 0), poseAt(1, 0), poseAt(2, 0), poseAt(3, 0)};
+  const std::vector<std::vector<redundancy::MetricValue>> metrics{
+      {metric(0.9), metric(0.7)}, {metric(0.2), metric(0.6)}, {metric(0.8), metric(0.5)}, {metric(0.4), metric(0.9)}};
+  // Waypoints 1 and 3 are checked states: min_i 0.2 and 0.4, neither above 0.4; 2 would be.
+  const auto q = measurePlanQuality(path, {}, metrics, {1, 3, 7}, 0.4);  // 7: past the end, ignored
+  EXPECT_EQ(q.checkedStates, 2);
+  EXPECT_EQ(q.checkedStatesNotAboveThreshold, 2);
+  EXPECT_DOUBLE_EQ(q.checkedStateMetric.min, 0.2);
+  EXPECT_EQ(measurePlanQuality(path, {}, metrics, {2}, 0.4).checkedStatesNotAboveThreshold, 0);
+}
+
 TEST(PlanQuality, AWrappedTurnIsNotAnExcursion) {
   // From yaw 3.0 to −3.0 is a 0.28 rad turn through ±π, not 6 rad.
   const std::vector<Pose> path{poseAt(0, 3.0), poseAt(1, 3.1), poseAt(2, -3.0)};
@@ -93,6 +105,13 @@ TEST(PlanQuality, APlanReportsItsQuality) {
   bool checked = false;
   for (const auto& c : r.validation.checks) checked = checked || (c.name == "base_clearance" && c.passed);
   EXPECT_TRUE(checked);
+  // The checked states are waypoints in order, the goal (checked by validChecking) the last.
+  ASSERT_FALSE(r.checkedWaypoints.empty());
+  for (std::size_t j = 1; j < r.checkedWaypoints.size(); ++j) EXPECT_GT(r.checkedWaypoints[j], r.checkedWaypoints[j - 1]);
+  EXPECT_EQ(r.checkedWaypoints.back(), r.objectPath.size() - 1);
+  EXPECT_GT(r.checkedWaypoints.front(), 0u);  // not the start
+  EXPECT_EQ(q.checkedStates, static_cast<int>(r.checkedWaypoints.size()));
+  EXPECT_LE(q.checkedStatesNotAboveThreshold, q.checkedStates);
 }
 
 TEST(BaseClearance, TheValidationRefusesABaseCloserThanTheMinimum) {
@@ -136,6 +155,7 @@ TEST(StrictThreshold, EveryWaypointBeatsTheThreshold) {
     for (const auto& m : r.metrics[k]) EXPECT_GT(m.value, 0.4) << "waypoint " << k;
   }
   EXPECT_GT(r.quality.teamMetric.min, 0.4);
+  EXPECT_EQ(r.quality.checkedStatesNotAboveThreshold, 0);
   EXPECT_TRUE(r.validation.valid);
 }
 

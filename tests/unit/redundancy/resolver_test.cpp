@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "common/test_planning.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/kinematics/inverse_kinematics.hpp"
+#include "m3plan/planning/base_candidate.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
 #include "m3plan/redundancy/redundancy_resolver.hpp"
 
@@ -163,6 +167,121 @@ TEST(RedundancyResolution, PathIsResolvedAndTimeParameterised) {
   }
   // 0.8 m at the 1 m/s base limit takes at least 0.8 s.
   EXPECT_GE(r.times.back(), 0.8 - 1e-9);
+}
+
+/// One configuration per waypoint: smoothing and both refinements off.
+ResolverParams unrefined() {
+  ResolverParams p;
+  p.smoothing.passes = 0;
+  p.refinement.maxAngleStep = 0.0;
+  p.refinement.interpolationTolerance = 0.0;
+  return p;
+}
+
+TEST(RedundancyResolution, FormationHintsPullTheBases) {
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  std::vector<Pose> path;
+  for (int k = 0; k <= 30; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += 0.04 * k;
+    path.push_back(p);
+  }
+  ResolverParams tracking = unrefined();  // the easing is tracking's; Eq. (13) would move the bases too
+  tracking.maxEvaluations = 0;
+  const auto plain = resolvePath(s, path, s.problem->startConfigurations, tracking);
+  ASSERT_TRUE(plain.ok) << plain.failure;
+  // Ask each base to stand 0.2 rad turned from where it ended, relative to its grasp.
+  PathHints hints;
+  std::vector<Eigen::Vector3d> target;
+  for (int i = 0; i < team.size(); ++i) {
+    const JointVector& q = plain.configurations.back()[static_cast<std::size_t>(i)];
+    target.push_back(NominalFormation::relativeBase(team.graspInWorld(i, path.back()), q[0], q[1], q[2]) +
+                     Eigen::Vector3d(0.0, 0.0, 0.2));
+  }
+  hints.formation.assign(path.size(), target);
+  const auto pulled = resolvePath(s, path, s.problem->startConfigurations, tracking, nullptr, &hints);
+  ASSERT_TRUE(pulled.ok) << pulled.failure;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto yawOffset = [&](const PathResolution& r) {
+      const JointVector& q = r.configurations.back()[static_cast<std::size_t>(i)];
+      return NominalFormation::relativeBase(team.graspInWorld(i, path.back()), q[0], q[1], q[2]).z();
+    };
+    const double goal = target[static_cast<std::size_t>(i)].z();
+    EXPECT_LT(std::abs(std::remainder(yawOffset(pulled) - goal, 2 * std::numbers::pi)),
+              0.5 * std::abs(std::remainder(yawOffset(plain) - goal, 2 * std::numbers::pi)))
+        << "robot " << i << ": " << yawOffset(plain) << " → " << yawOffset(pulled) << ", asked " << goal;
+  }
+  // Hints of the wrong length are a programming error.
+  hints.formation.pop_back();
+  EXPECT_THROW(resolvePath(s, path, s.problem->startConfigurations, tracking, nullptr, &hints), std::invalid_argument);
+}
+
+TEST(RedundancyResolution, AWitnessOneStepAwayIsTakenWhereItScoresHigher) {
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  std::vector<Pose> path;
+  for (int k = 0; k <= 6; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += 0.04 * k;
+    path.push_back(p);
+  }
+  ResolverParams tracking = unrefined();
+  tracking.maxEvaluations = 0;
+  const auto tracked = resolvePath(s, path, s.problem->startConfigurations, tracking);
+  ASSERT_TRUE(tracked.ok) << tracked.failure;
+  // Candidate witnesses at the last waypoint: the base moved 3 cm in each of eight directions,
+  // the arm solved by IK to hold the grasp; the best and the worst of them against tracking's.
+  const std::size_t last = path.size() - 1;
+  collision::TeamWorkspace ws(team);
+  std::vector<JointVector> best, worst;
+  std::vector<double> bestValue, worstValue;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
+    auto& kws = ws.robots[static_cast<std::size_t>(i)];
+    const JointVector& q = tracked.configurations[last][static_cast<std::size_t>(i)];
+    best.push_back(q);
+    worst.push_back(q);
+    bestValue.push_back(-1.0);
+    worstValue.push_back(2.0);
+    for (int d = 0; d < 8; ++d) {
+      JointVector seed = q;
+      seed[0] += 0.03 * std::cos(d * std::numbers::pi / 4);
+      seed[1] += 0.03 * std::sin(d * std::numbers::pi / 4);
+      const auto ik = kinematics::solveIk(model, team.graspInWorld(i, path[last]), seed, kinematics::IkMode::BaseFixed,
+                                          TrackingParams{}.ik, kws);
+      if (ik.status != kinematics::IkStatus::Solved) continue;
+      kinematics::computeFrames(model, ik.q, kws);
+      const double value = planning::safeMetric(s, i, ik.q, path[last], kws).value;
+      if (value > bestValue.back()) best.back() = ik.q, bestValue.back() = value;
+      if (value < worstValue.back()) worst.back() = ik.q, worstValue.back() = value;
+    }
+  }
+  const auto resolveWith = [&](const std::vector<JointVector>& witnesses) {
+    PathHints hints;
+    hints.witnesses.resize(path.size());
+    hints.witnesses[last] = witnesses;
+    return resolvePath(s, path, s.problem->startConfigurations, tracking, nullptr, &hints);
+  };
+  int taken = 0, refused = 0;
+  for (const auto* candidates : {&best, &worst}) {
+    const auto hinted = resolveWith(*candidates);
+    ASSERT_TRUE(hinted.ok) << hinted.failure;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const JointVector& w = (*candidates)[i];
+      kinematics::computeFrames(*team.members[i].robot, w, ws.robots[i]);
+      const bool better = planning::safeMetric(s, static_cast<int>(i), w, path[last], ws.robots[i]).value >
+                          tracked.metrics[last][i].value;
+      const bool near = withinStepLimits(tracked.configurations[last - 1][i], w, tracking.tracking);
+      const bool isWitness = (hinted.configurations[last][i] - w).cwiseAbs().maxCoeff() < 1e-12;
+      EXPECT_EQ(isWitness, better && near) << "robot " << i;
+      taken += isWitness;
+      refused += !isWitness;
+      EXPECT_GE(hinted.metrics[last][i].value, tracked.metrics[last][i].value);  // never worse
+    }
+  }
+  EXPECT_GT(taken, 0);  // else this test proves nothing
+  EXPECT_GT(refused, 0);
 }
 
 /// Scene (c)'s three robots along a short turning path; `jumpAt` > 0 teleports the object there.

@@ -40,11 +40,18 @@ struct PlanQuality {
   WaypointStatistics teamMetric;
   /// \brief Per robot (team order), over waypoints of f_RC,i.
   std::vector<WaypointStatistics> robotMetric;
+  /// \brief Over the waypoints that are checked states of the centralized layer (their ASR
+  /// witnesses beat thres), of min_i f_RC,i; and how many of those waypoints do not beat thres.
+  WaypointStatistics checkedStateMetric;
+  int checkedStates = 0;
+  int checkedStatesNotAboveThreshold = 0;
 };
 
-/// \brief Quality of a path: object poses per waypoint, their times (may be empty) and
-/// metrics[k][i] of robot i at waypoint k.
+/// \brief Quality of a path: object poses per waypoint, their times (may be empty),
+/// metrics[k][i] of robot i at waypoint k, the indices of the checked states among the waypoints
+/// and the threshold they should beat.
 PlanQuality measurePlanQuality(const std::vector<Pose>& objectPath, const std::vector<double>& times,
-                               const std::vector<std::vector<redundancy::MetricValue>>& metrics);
+                               const std::vector<std::vector<redundancy::MetricValue>>& metrics,
+                               const std::vector<std::size_t>& checkedWaypoints = {}, double threshold = 0.0);
 
 }  // namespace m3plan::planning

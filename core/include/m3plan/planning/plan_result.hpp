@@ -69,6 +69,10 @@ struct PlanResult {
   std::vector<Pose> objectPath;
   /// \brief Time from start of every waypoint [s].
   std::vector<double> times;
+  /// \brief The waypoints that are checked states of the centralized layer: object path
+  /// vertices that passed Alg. 1's validChecking, whose ASR witnesses beat thres (the goal among
+  /// them; not the start, nor the vertices inside a partial shortcut's stretch).
+  std::vector<std::size_t> checkedWaypoints;
   /// \brief One trajectory per robot, in team order.
   std::vector<RobotTrajectory> trajectories;
   /// \brief metrics[k][i]: f_RC,i with μ, F, B at waypoint k.

@@ -69,10 +69,13 @@ struct ResolvedConfiguration {
 /// at the previous waypoint). Never returns a configuration worse than plain tracking.
 /// `dynamic` obstacles (e.g. a pedestrian) must not touch any link, and multiply B (and f_RC)
 /// by clamp(d / dynamicSafeDistance, 0, 1), d the base footprint's distance to the nearest one.
+/// `formation`: the base offset from the grasp (NominalFormation::relativeBase) the tracking
+/// eases toward; null = the robot's place in the start formation.
 ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                                         const Pose& previousObjectPose, const Pose& objectPose,
                                         const ResolverParams& params, collision::TeamWorkspace& ws,
-                                        std::span<const collision::DynamicObstacle> dynamic = {});
+                                        std::span<const collision::DynamicObstacle> dynamic = {},
+                                        const Eigen::Vector3d* formation = nullptr);
 
 /// \brief Every robot's joint trajectory along an object path.
 struct PathResolution {
@@ -93,15 +96,33 @@ struct PathResolution {
   long evaluations = 0;
 };
 
+/// \brief What the centralized layer knows of a path it hands to resolvePath: the ASR witnesses
+/// of its checked states (Alg. 1: each beats thres). Both vectors have one entry per waypoint.
+struct PathHints {
+  /// \brief formation[k][i]: the base offset from the grasp (NominalFormation::relativeBase)
+  /// robot i's tracking eases toward at waypoint k — the witness offsets of the next checked
+  /// state, so that robots arrive there near their witnesses. Empty: the start formation.
+  std::vector<std::vector<Eigen::Vector3d>> formation;
+  /// \brief witnesses[k]: at a waypoint that is a checked state, every robot's ASR witness
+  /// there; empty elsewhere. A robot whose resolved configuration scores lower takes its witness
+  /// when that is within the step limits of the previous waypoint; one that does not beat
+  /// `threshold` there moves toward it over the waypoints before (base evenly toward the
+  /// witness's place, arm by IK) where that reaches it.
+  std::vector<std::vector<JointVector>> witnesses;
+  /// \brief The f_RC threshold the witnesses beat. Default 0 (no approach moves).
+  double threshold = 0.0;
+};
+
 /// \brief Resolves every waypoint of `objectPath` in order, each robot warm-started from the
 /// previous waypoint, smooths the joint paths (params.smoothing), refines intervals with large
 /// joint steps (params.refinement: the result's objectPath) and times the result for the
 /// team (time-optimal, velocity and acceleration limits). The robots are
 /// optimised independently; a robot–robot contact at a waypoint ends the resolution with a
 /// failure naming both robots (the planner then looks for another object path).
+/// `hints` (optional): what the centralized layer knows of the path (see PathHints).
 PathResolution resolvePath(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
                            const std::vector<JointVector>& start, const ResolverParams& params,
-                           const std::atomic<bool>* cancel = nullptr);
+                           const std::atomic<bool>* cancel = nullptr, const PathHints* hints = nullptr);
 
 /// \brief Times from start of a joint path when each waypoint takes the time of its slowest
 /// joint at full velocity (arm URDF limits, base limits of the description), scaled by
