@@ -276,6 +276,42 @@ class PlannerInstance {
     return w ? &w->offsets : nullptr;
   }
 
+  /// What the decentralized layer should know of `path`, densified with `edgeEnds` (see densify):
+  /// each waypoint's tracking eases toward the ASR witness of the next checked vertex, as the
+  /// edge checks did (follow), and a checked vertex's witness is taken where it scores higher.
+  redundancy::PathHints hintsFor(const og::PathGeometric& path, const std::vector<std::size_t>& edgeEnds) const {
+    std::vector<const Witness*> ahead(path.getStateCount(), nullptr);
+    for (std::size_t v = path.getStateCount(); v-- > 0;) {
+      ahead[v] = asrWitness(path.getState(v));
+      if (!ahead[v] && v + 1 < ahead.size()) ahead[v] = ahead[v + 1];
+    }
+    redundancy::PathHints hints;
+    hints.threshold = sampler_.threshold();
+    hints.formation.reserve(edgeEnds.size());
+    hints.witnesses.resize(edgeEnds.size());
+    for (std::size_t k = 0; k < edgeEnds.size(); ++k) {
+      const std::size_t end = edgeEnds[k];
+      hints.formation.push_back(ahead[end] ? ahead[end]->offsets : nominal_);
+      // Vertex `end` is the last waypoint its edge leads to (the start keeps its configuration).
+      const bool atVertex = k > 0 && (k + 1 == edgeEnds.size() || edgeEnds[k + 1] != end);
+      if (const Witness* own = atVertex ? asrWitness(path.getState(end)) : nullptr) hints.witnesses[k] = own->configurations;
+    }
+    return hints;
+  }
+
+  /// The waypoints of a resolved `objectPath` that are checked vertices of `path` (their poses
+  /// are copied exactly into the dense and the refined path, in order).
+  std::vector<std::size_t> checkedWaypoints(const og::PathGeometric& path, const std::vector<Pose>& objectPath) const {
+    std::vector<std::size_t> out;
+    for (std::size_t v = 1, k = 0; v < path.getStateCount(); ++v) {
+      if (!asrWitness(path.getState(v))) continue;
+      const Pose vertex = detail::stateToPose(path.getState(v));
+      while (k < objectPath.size() && !objectPath[k].isApprox(vertex, 1e-12)) ++k;
+      if (k < objectPath.size()) out.push_back(k);
+    }
+    return out;
+  }
+
   /// Sets (or replaces) the witness of a state: the start's is the problem's start configuration.
   void setWitness(const ob::State* s, std::vector<JointVector> configurations) {
     cache_[keyOf(s)] = std::move(configurations);
@@ -774,27 +810,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     const auto resolve = [&](const og::PathGeometric& objectPath) {
       std::vector<std::size_t> edgeEnds;
       const std::vector<Pose> dense = densify(objectPath, instance.radius(), params.edgeResolution, edgeEnds);
-      // Each waypoint's tracking eases toward the ASR witness of the next checked vertex, as the
-      // edge checks did (PlannerInstance::follow), and a checked vertex's witness is taken where
-      // it scores higher: robots arrive at the checked states near or at their witnesses.
-      std::vector<const PlannerInstance::Witness*> ahead(objectPath.getStateCount(), nullptr);
-      for (std::size_t v = objectPath.getStateCount(); v-- > 0;) {
-        ahead[v] = instance.asrWitness(objectPath.getState(v));
-        if (!ahead[v] && v + 1 < ahead.size()) ahead[v] = ahead[v + 1];
-      }
-      redundancy::PathHints hints;
-      hints.threshold = sampler.threshold();
-      hints.formation.reserve(dense.size());
-      hints.witnesses.resize(dense.size());
-      for (std::size_t k = 0; k < dense.size(); ++k) {
-        const std::size_t end = edgeEnds[k];
-        hints.formation.push_back(ahead[end] ? ahead[end]->offsets : instance.nominalOffsets());
-        // Vertex `end` is the last waypoint its edge leads to (the start keeps its configuration).
-        const bool atVertex = k > 0 && (k + 1 == dense.size() || edgeEnds[k + 1] != end);
-        if (const auto* own = atVertex ? instance.asrWitness(objectPath.getState(end)) : nullptr) {
-          hints.witnesses[k] = own->configurations;
-        }
-      }
+      const redundancy::PathHints hints = instance.hintsFor(objectPath, edgeEnds);
       auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop, &hints);
       if (!resolution.ok && params.resolver.maxEvaluations > 0 && !stopRequested()) {
         // The optimised configurations can drift where the next waypoint is out of reach; plain
@@ -851,14 +867,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     r.status = PlanStatus::ExactSolution;
     r.objectPath = resolution.objectPath;
     r.times = resolution.times;
-    // The checked vertices among the waypoints: their poses are copied exactly into the dense and
-    // the refined path, in order.
-    for (std::size_t v = 1, k = 0; v < resolvedPath->getStateCount(); ++v) {
-      if (!instance.asrWitness(resolvedPath->getState(v))) continue;
-      const Pose vertex = detail::stateToPose(resolvedPath->getState(v));
-      while (k < r.objectPath.size() && !r.objectPath[k].isApprox(vertex, 1e-12)) ++k;
-      if (k < r.objectPath.size()) r.checkedWaypoints.push_back(k);
-    }
+    r.checkedWaypoints = instance.checkedWaypoints(*resolvedPath, r.objectPath);
     if (params.controlPeriod > 0.0) {
       try {
         r.resampled = trajectory::resampleTeamPath(*problem.team, resolution.timing, resolution.objectPath, params.controlPeriod);
