@@ -22,6 +22,54 @@ std::string RefinementParams::validate() const {
   return {};
 }
 
+namespace {
+
+/// A waypoint inserted between waypoints k and k + 1 (`before`, `after`): the object at `object`,
+/// every arm solved by IK from its seed with the base where the seed puts it (the grasp held
+/// exactly). The solution must lie within the step limits of both neighbours — between them, not
+/// on another IK branch. False when some arm fails.
+bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& object, const std::vector<JointVector>& seeds,
+                           const std::vector<JointVector>& before, const std::vector<JointVector>& after,
+                           const TrackingParams& tracking, collision::TeamWorkspace& ws, std::vector<JointVector>& configurations,
+                           std::vector<MetricValue>& metrics) {
+  const auto& team = *scene.problem->team;
+  configurations.clear();
+  metrics.clear();
+  for (int i = 0; i < team.size(); ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    const auto& model = *team.members[index].robot;
+    const auto ik = kinematics::solveIk(model, team.graspInWorld(i, object), seeds[index], kinematics::IkMode::BaseFixed,
+                                        tracking.ik, ws.robots[index]);
+    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(before[index], ik.q, tracking) ||
+        !withinStepLimits(ik.q, after[index], tracking)) {
+      return false;
+    }
+    kinematics::computeFrames(model, ik.q, ws.robots[index]);
+    metrics.push_back(planning::safeMetric(scene, i, ik.q, object, ws.robots[index]));
+    configurations.push_back(ik.q);
+  }
+  return true;
+}
+
+/// A composite path being rebuilt waypoint by waypoint, then swapped in for the old one.
+struct RebuiltPath {
+  std::vector<Pose> poses;
+  std::vector<std::vector<JointVector>> configurations;
+  std::vector<std::vector<MetricValue>> metrics;
+  void add(const Pose& pose, std::vector<JointVector> q, std::vector<MetricValue> m) {
+    poses.push_back(pose);
+    configurations.push_back(std::move(q));
+    metrics.push_back(std::move(m));
+  }
+  void replace(std::vector<Pose>& objectPath, std::vector<std::vector<JointVector>>& q, std::vector<std::vector<MetricValue>>& m) {
+    objectPath = std::move(poses);
+    q = std::move(configurations);
+    m = std::move(metrics);
+  }
+};
+
+}  // namespace
+
 long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
                          std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
                          const TrackingParams& tracking, const RefinementParams& params) {
@@ -29,9 +77,8 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   const auto& team = *scene.problem->team;
   collision::TeamWorkspace ws(team);
-  std::vector<Pose> poses{objectPath.front()};
-  std::vector<std::vector<JointVector>> refined{configurations.front()};
-  std::vector<std::vector<MetricValue>> refinedMetrics{metrics.front()};
+  RebuiltPath rebuilt;
+  rebuilt.add(objectPath.front(), configurations.front(), metrics.front());
   long inserted = 0;
   for (std::size_t k = 0; k + 1 < configurations.size(); ++k) {
     double largest = 0.0;
@@ -43,49 +90,33 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
       if (a.size() > kBaseDof) largest = std::max(largest, (b.tail(b.size() - kBaseDof) - a.tail(a.size() - kBaseDof)).cwiseAbs().maxCoeff());
     }
     const int pieces = std::min(params.maxInserted + 1, static_cast<int>(std::ceil(largest / params.maxAngleStep - 1e-9)));
-    std::vector<Pose> newPoses;
-    std::vector<std::vector<JointVector>> newConfigurations;
-    std::vector<std::vector<MetricValue>> newMetrics;
+    RebuiltPath added;
     bool solved = pieces > 1;
     for (int p = 1; p < pieces && solved; ++p) {
       const double f = static_cast<double>(p) / pieces;
       const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], f);
+      std::vector<JointVector> seeds;
+      for (std::size_t i = 0; i < configurations[k].size(); ++i) {
+        const JointVector& a = configurations[k][i];
+        const JointVector& b = configurations[k + 1][i];
+        seeds.push_back((1.0 - f) * a + f * b);
+        seeds.back()[2] = a[2] + f * std::remainder(b[2] - a[2], kTwoPi);
+      }
       std::vector<JointVector> atWaypoint;
       std::vector<MetricValue> metricsAtWaypoint;
-      for (int i = 0; i < team.size() && solved; ++i) {
-        const auto index = static_cast<std::size_t>(i);
-        const auto& model = *team.members[index].robot;
-        const JointVector& a = configurations[k][index];
-        const JointVector& b = configurations[k + 1][index];
-        JointVector seed = (1.0 - f) * a + f * b;
-        seed[2] = a[2] + f * std::remainder(b[2] - a[2], kTwoPi);
-        const auto ik = kinematics::solveIk(model, team.graspInWorld(i, object), seed, kinematics::IkMode::BaseFixed,
-                                            tracking.ik, ws.robots[index]);
-        // The solution must lie between its neighbours, not on another IK branch.
-        solved = ik.status == kinematics::IkStatus::Solved && withinStepLimits(a, ik.q, tracking) &&
-                 withinStepLimits(ik.q, b, tracking);
-        if (!solved) break;
-        kinematics::computeFrames(model, ik.q, ws.robots[index]);
-        metricsAtWaypoint.push_back(planning::safeMetric(scene, i, ik.q, object, ws.robots[index]));
-        atWaypoint.push_back(ik.q);
-      }
-      newPoses.push_back(object);
-      newConfigurations.push_back(std::move(atWaypoint));
-      newMetrics.push_back(std::move(metricsAtWaypoint));
+      solved = solveInsertedWaypoint(scene, object, seeds, configurations[k], configurations[k + 1], tracking, ws, atWaypoint,
+                                     metricsAtWaypoint);
+      added.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
     }
     if (solved) {
-      inserted += static_cast<long>(newPoses.size());
-      poses.insert(poses.end(), newPoses.begin(), newPoses.end());
-      refined.insert(refined.end(), std::make_move_iterator(newConfigurations.begin()), std::make_move_iterator(newConfigurations.end()));
-      refinedMetrics.insert(refinedMetrics.end(), std::make_move_iterator(newMetrics.begin()), std::make_move_iterator(newMetrics.end()));
+      inserted += static_cast<long>(added.poses.size());
+      for (std::size_t j = 0; j < added.poses.size(); ++j) {
+        rebuilt.add(added.poses[j], std::move(added.configurations[j]), std::move(added.metrics[j]));
+      }
     }
-    poses.push_back(objectPath[k + 1]);
-    refined.push_back(configurations[k + 1]);
-    refinedMetrics.push_back(metrics[k + 1]);
+    rebuilt.add(objectPath[k + 1], configurations[k + 1], metrics[k + 1]);
   }
-  objectPath = std::move(poses);
-  configurations = std::move(refined);
-  metrics = std::move(refinedMetrics);
+  rebuilt.replace(objectPath, configurations, metrics);
   return inserted;
 }
 
@@ -98,9 +129,8 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
   long inserted = 0;
   for (int round = 0; round < params.interpolationRounds; ++round) {
     const auto halfway = trajectory::teamPointsWithinIntervals(team, configurations, 0.5);
-    std::vector<Pose> poses{objectPath.front()};
-    std::vector<std::vector<JointVector>> refined{configurations.front()};
-    std::vector<std::vector<MetricValue>> refinedMetrics{metrics.front()};
+    RebuiltPath rebuilt;
+    rebuilt.add(objectPath.front(), configurations.front(), metrics.front());
     long added = 0;
     for (std::size_t k = 0; k + 1 < configurations.size(); ++k) {
       const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], 0.5);
@@ -111,36 +141,18 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
         const Vector6 error = poseError(team.graspInWorld(i, object), tip);
         worst = std::max({worst, error.head<3>().norm(), error.tail<3>().norm()});
       }
+      std::vector<JointVector> atWaypoint;
+      std::vector<MetricValue> metricsAtWaypoint;
       if (worst > params.interpolationTolerance) {
-        std::vector<JointVector> atWaypoint;
-        std::vector<MetricValue> metricsAtWaypoint;
-        bool solved = true;
-        for (int i = 0; i < team.size() && solved; ++i) {
-          const auto index = static_cast<std::size_t>(i);
-          const auto& model = *team.members[index].robot;
-          const auto ik = kinematics::solveIk(model, team.graspInWorld(i, object), halfway[k][index], kinematics::IkMode::BaseFixed,
-                                              tracking.ik, ws.robots[index]);
-          solved = ik.status == kinematics::IkStatus::Solved && withinStepLimits(configurations[k][index], ik.q, tracking) &&
-                   withinStepLimits(ik.q, configurations[k + 1][index], tracking);
-          if (!solved) break;
-          kinematics::computeFrames(model, ik.q, ws.robots[index]);
-          metricsAtWaypoint.push_back(planning::safeMetric(scene, i, ik.q, object, ws.robots[index]));
-          atWaypoint.push_back(ik.q);
-        }
-        if (solved) {
-          poses.push_back(object);
-          refined.push_back(std::move(atWaypoint));
-          refinedMetrics.push_back(std::move(metricsAtWaypoint));
+        if (solveInsertedWaypoint(scene, object, halfway[k], configurations[k], configurations[k + 1], tracking, ws, atWaypoint,
+                                  metricsAtWaypoint)) {
+          rebuilt.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
           ++added;
         }
       }
-      poses.push_back(objectPath[k + 1]);
-      refined.push_back(configurations[k + 1]);
-      refinedMetrics.push_back(metrics[k + 1]);
+      rebuilt.add(objectPath[k + 1], configurations[k + 1], metrics[k + 1]);
     }
-    objectPath = std::move(poses);
-    configurations = std::move(refined);
-    metrics = std::move(refinedMetrics);
+    rebuilt.replace(objectPath, configurations, metrics);
     inserted += added;
     if (added == 0) break;
   }

@@ -25,6 +25,15 @@ const planning::PlanResult& planOnA() {
   return result;
 }
 
+/// configurations[k][i]: robot i at waypoint k of a plan.
+std::vector<std::vector<JointVector>> configurationsOf(const planning::PlanResult& r) {
+  std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
+  for (const auto& t : r.trajectories) {
+    for (std::size_t k = 0; k < t.positions.size(); ++k) configurations[k].push_back(t.positions[k]);
+  }
+  return configurations;
+}
+
 TEST(TeamTiming, EveryRobotFollowsOneTimeLawAndArrivesTogether) {
   const auto& r = planOnA();
   ASSERT_TRUE(r.solved()) << r.message;
@@ -96,10 +105,7 @@ TEST(TeamTiming, TheClosedChainHoldsBetweenWaypoints) {
 TEST(TeamTiming, PointsWithinIntervalsFollowTheTimedInterpolation) {
   const auto& r = planOnA();
   ASSERT_TRUE(r.solved()) << r.message;
-  std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
-  for (const auto& t : r.trajectories) {
-    for (std::size_t k = 0; k < t.positions.size(); ++k) configurations[k].push_back(t.positions[k]);
-  }
+  const auto configurations = configurationsOf(r);
   const auto& team = *test::shippedPlanningScene("a").problem->team;
   const auto timing = timeTeamPath(team, configurations);
   // At the ends of each interval the points are the waypoints; halfway, what the time law
@@ -145,10 +151,7 @@ TEST(TeamTiming, BadParametersAreRefused) {
 TEST(TeamTiming, SlowerLimitsTakeLonger) {
   const auto& r = planOnA();
   ASSERT_TRUE(r.solved()) << r.message;
-  std::vector<std::vector<JointVector>> configurations(r.objectPath.size());
-  for (const auto& t : r.trajectories) {
-    for (std::size_t k = 0; k < t.positions.size(); ++k) configurations[k].push_back(t.positions[k]);
-  }
+  const auto configurations = configurationsOf(r);
   const auto& team = *test::shippedPlanningScene("a").problem->team;
   const auto full = timeTeamPath(team, configurations);
   TeamTimingParams half;
