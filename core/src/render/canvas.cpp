@@ -3,6 +3,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -77,12 +78,29 @@ void Canvas::circle(double x, double y, double radius, const Rgb& c, double alph
   cairo_fill(cr(cr_));
 }
 
-void Canvas::text(double x, double y, const std::string& s, double size, const Rgb& c, double align, bool bold) {
+void Canvas::text(double x, double y, const std::string& text, double size, const Rgb& c, double align, bool bold,
+                  double maxWidth) {
   cairo_select_font_face(cr(cr_), "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr(cr_), size);
+  std::string s = text;
   cairo_text_extents_t extents;
-  cairo_text_extents(cr(cr_), s.c_str(), &extents);
+  const auto measure = [&](double fontSize) {
+    cairo_set_font_size(cr(cr_), fontSize);
+    cairo_text_extents(cr(cr_), s.c_str(), &extents);
+    return extents.x_advance;
+  };
+  const double width = measure(size);
+  if (maxWidth > 0.0 && width > maxWidth) {
+    const double fitted = std::max(0.7 * size, size * maxWidth / width);
+    // Too long even at the smallest size: drop characters (whole UTF-8 ones) until it fits with "…".
+    std::string kept = text;
+    while (measure(fitted) > maxWidth && !kept.empty()) {
+      std::size_t cut = kept.size() - 1;
+      while (cut > 0 && (static_cast<unsigned char>(kept[cut]) & 0xC0) == 0x80) --cut;
+      kept.resize(cut);
+      s = kept + "…";
+    }
+  }
   setColor(c);
   cairo_move_to(cr(cr_), x - align * extents.x_advance, y);
   cairo_show_text(cr(cr_), s.c_str());

@@ -183,8 +183,9 @@ void drawTopView(const world::Problem& problem, const std::vector<TeamSnapshot>&
 
   // Title, legend, scale bar.
   const std::string title = "scene " + problem.name + (problem.description.empty() ? "" : ": " + problem.description);
-  canvas.text(kMarginLeft, 20, title, 14, kInk, 0.0, true);
-  if (!options.subtitle.empty()) canvas.text(kMarginLeft, 40, options.subtitle, 11, kInk);
+  const double room = canvas.width() - 2.0 * kMarginLeft;  // long descriptions shrink, then are cut
+  canvas.text(kMarginLeft, 20, title, 14, kInk, 0.0, true, room);
+  if (!options.subtitle.empty()) canvas.text(kMarginLeft, 40, options.subtitle, 11, kInk, 0.0, false, room);
   double x = kMarginLeft;
   const double y = kMarginTop + mapHeight + 24;
   legendEntry(canvas, x, y, kTall, "tall obstacle");

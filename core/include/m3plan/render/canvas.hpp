@@ -37,8 +37,9 @@ class Canvas {
   void polygon(const std::vector<std::array<double, 2>>& points, const Rgb& c, double fillAlpha, double lineWidth);
   void circle(double x, double y, double radius, const Rgb& c, double alpha = 1.0);
   /// \brief Text with its left end of the baseline at (x, y); `align` 0 left, 0.5 centre, 1 right.
+  /// With `maxWidth` > 0, a longer text is set smaller (down to 70 % of `size`), then cut with "…".
   void text(double x, double y, const std::string& text, double size, const Rgb& c, double align = 0.0,
-            bool bold = false);
+            bool bold = false, double maxWidth = 0.0);
 
   /// \brief Finishes the picture and writes it.
   void write();
