@@ -242,19 +242,7 @@ class PlannerInstance {
         witnesses[static_cast<std::size_t>(i)] = r.witness;
       }
     }
-    if (sampler_.checksRobots()) {
-      // The ASR witnesses stay apart from the followed configurations that replace them in the
-      // cache: followed motions ease toward their offsets from the grasps (see follow), and the
-      // decentralized layer takes them where it can (PathHints), so that robots arrive at a
-      // checked state near its good configuration.
-      Witness& w = asrWitnesses_[key];
-      w.configurations = witnesses;
-      const auto& team = *scene_.problem->team;
-      for (int i = 0; i < team.size(); ++i) {
-        const JointVector& q = witnesses[static_cast<std::size_t>(i)];
-        w.offsets.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, pose), q[0], q[1], q[2]));
-      }
-    }
+    if (sampler_.checksRobots()) recordWitness(s, witnesses);
     cache_.emplace(key, std::move(witnesses));
     ++counters_.validStates;
     return true;
@@ -312,6 +300,22 @@ class PlannerInstance {
     return out;
   }
 
+  /// Keeps a checked state's witnesses (f_RC,i > thres for every robot) apart from the followed
+  /// configurations that replace them in the cache: followed motions ease toward their offsets
+  /// from the grasps (see follow), and the decentralized layer takes them where it can
+  /// (PathHints), so that robots arrive at a checked state near its good configuration.
+  void recordWitness(const ob::State* s, const std::vector<JointVector>& configurations) {
+    Witness& w = asrWitnesses_[keyOf(s)];
+    w.configurations = configurations;
+    w.offsets.clear();
+    const Pose pose = detail::stateToPose(s);
+    const auto& team = *scene_.problem->team;
+    for (int i = 0; i < team.size(); ++i) {
+      const JointVector& q = configurations[static_cast<std::size_t>(i)];
+      w.offsets.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, pose), q[0], q[1], q[2]));
+    }
+  }
+
   /// Sets (or replaces) the witness of a state: the start's is the problem's start configuration.
   void setWitness(const ob::State* s, std::vector<JointVector> configurations) {
     cache_[keyOf(s)] = std::move(configurations);
@@ -367,8 +371,8 @@ class PlannerInstance {
 
   /// A stretch of consecutive edges checked as one motion: the object free along every edge, the
   /// ends valid (validChecking), the robots following from the first state's witness through all
-  /// of them without stopping. The interior states need no ASR of their own — like the points
-  /// inside an edge — and get the followed configurations as witnesses, as the last state does.
+  /// of them without stopping. The interior states need no ASR search of their own: the followed
+  /// configurations there must beat thres, and become their witnesses (checked states).
   bool checkStretch(const std::vector<const ob::State*>& states) {
     counters_.motionChecks += static_cast<long>(states.size()) - 1;
     std::vector<Pose> poses{detail::stateToPose(states.front())};
@@ -384,7 +388,25 @@ class PlannerInstance {
       std::vector<JointVector> q = cache_.at(keyOf(states.front()));
       std::vector<std::vector<JointVector>> atVertices;
       if (follow(poses, q, witnessOffsets(states.back()), &vertexPoses, &atVertices) < poses.size() - 1) return false;
-      for (std::size_t m = 1; m < states.size(); ++m) setWitness(states[m], std::move(atVertices[m]));
+      // The interior states become checked states: every robot's followed configuration there
+      // must beat thres (Alg. 1's condition), and is their witness. A straighter stretch that
+      // takes the robots through poorer configurations is refused (unchecked, partial shortcuts
+      // lowered the median f_RC on scene (e) from 0.48 to 0.31).
+      const auto& team = *scene_.problem->team;
+      for (std::size_t m = 1; m + 1 < states.size(); ++m) {
+        const Pose pose = detail::stateToPose(states[m]);
+        for (int i = 0; i < team.size(); ++i) {
+          const JointVector& qi = atVertices[m][static_cast<std::size_t>(i)];
+          auto& kws = ws_.robots[static_cast<std::size_t>(i)];
+          kinematics::computeFrames(*team.members[static_cast<std::size_t>(i)].robot, qi, kws);
+          const auto metric = safeMetric(scene_, i, qi, pose, kws);
+          if (!metric.ok || !(metric.value > sampler_.threshold())) return false;
+        }
+      }
+      for (std::size_t m = 1; m < states.size(); ++m) {
+        if (m + 1 < states.size()) recordWitness(states[m], atVertices[m]);
+        setWitness(states[m], std::move(atVertices[m]));
+      }
     }
     counters_.validMotions += static_cast<long>(states.size()) - 1;
     return true;

@@ -70,8 +70,8 @@ struct PlanResult {
   /// \brief Time from start of every waypoint [s].
   std::vector<double> times;
   /// \brief The waypoints that are checked states of the centralized layer: object path
-  /// vertices that passed Alg. 1's validChecking, whose ASR witnesses beat thres (the goal among
-  /// them; not the start, nor the vertices inside a partial shortcut's stretch).
+  /// vertices with witnesses that beat thres for every robot — found by Alg. 1's validChecking,
+  /// or followed there by a partial shortcut — the goal among them, not the start.
   std::vector<std::size_t> checkedWaypoints;
   /// \brief One trajectory per robot, in team order.
   std::vector<RobotTrajectory> trajectories;
