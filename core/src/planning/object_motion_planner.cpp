@@ -815,9 +815,9 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       straighten();
       if (params.optimizeTime > 0.0 && !anytime) {
         const auto until = Clock::now() + std::chrono::duration<double>(params.optimizeTime);
-        // Shortcuts and vertex reduction only: OMPL's simplify() also smooths with B-splines and
-        // perturbs states, which on this state space traded translation for rotation (scene (c),
-        // 1 s: total rotation 8.7 → 11.2 rad) and lowered f_RC along the path.
+        // Shortcuts, partial shortcuts and vertex reduction, not OMPL's simplify(): it also smooths
+        // with B-splines and perturbs states, which on this state space traded translation for
+        // rotation (scene (c), 1 s: total rotation 8.7 → 11.2 rad) and lowered f_RC along the path.
         while (!stopRequested() && Clock::now() < until) {
           const bool shorter = simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
           const bool straighter = straighten();
