@@ -18,35 +18,35 @@ std::string RefinementParams::validate() const {
   if (!(interpolationTolerance >= 0.0) || !std::isfinite(interpolationTolerance)) {
     return "refinement.interpolation_tolerance must be ≥ 0";
   }
-  if (interpolationRounds < 0 || interpolationRounds > 10) return "refinement.interpolation_rounds must be in [0, 10]";
+  if (interpolationRounds < 0 || interpolationRounds > 20) return "refinement.interpolation_rounds must be in [0, 20]";
   return {};
 }
 
 namespace {
 
 /// A waypoint inserted between waypoints k and k + 1 (`before`, `after`): the object at `object`,
-/// every arm solved by IK from its seed with the base where the seed puts it (the grasp held
-/// exactly). The solution must lie within the step limits of both neighbours — between them, not
-/// on another IK branch. False when some arm fails.
+/// every arm solved by IK (`ik`) from its seed with the base where the seed puts it (the grasp
+/// held to the IK's tolerance). The solution must lie within the step limits of both neighbours —
+/// between them, not on another IK branch. False when some arm fails.
 bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& object, const std::vector<JointVector>& seeds,
                            const std::vector<JointVector>& before, const std::vector<JointVector>& after,
-                           const TrackingParams& tracking, collision::TeamWorkspace& ws, std::vector<JointVector>& configurations,
-                           std::vector<MetricValue>& metrics) {
+                           const TrackingParams& tracking, const kinematics::IkParams& ik, collision::TeamWorkspace& ws,
+                           std::vector<JointVector>& configurations, std::vector<MetricValue>& metrics) {
   const auto& team = *scene.problem->team;
   configurations.clear();
   metrics.clear();
   for (int i = 0; i < team.size(); ++i) {
     const auto index = static_cast<std::size_t>(i);
     const auto& model = *team.members[index].robot;
-    const auto ik = kinematics::solveIk(model, team.graspInWorld(i, object), seeds[index], kinematics::IkMode::BaseFixed,
-                                        tracking.ik, ws.robots[index]);
-    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(before[index], ik.q, tracking) ||
-        !withinStepLimits(ik.q, after[index], tracking)) {
+    const auto solution =
+        kinematics::solveIk(model, team.graspInWorld(i, object), seeds[index], kinematics::IkMode::BaseFixed, ik, ws.robots[index]);
+    if (solution.status != kinematics::IkStatus::Solved || !withinStepLimits(before[index], solution.q, tracking) ||
+        !withinStepLimits(solution.q, after[index], tracking)) {
       return false;
     }
-    kinematics::computeFrames(model, ik.q, ws.robots[index]);
-    metrics.push_back(planning::safeMetric(scene, i, ik.q, object, ws.robots[index]));
-    configurations.push_back(ik.q);
+    kinematics::computeFrames(model, solution.q, ws.robots[index]);
+    metrics.push_back(planning::safeMetric(scene, i, solution.q, object, ws.robots[index]));
+    configurations.push_back(solution.q);
   }
   return true;
 }
@@ -104,8 +104,8 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
       }
       std::vector<JointVector> atWaypoint;
       std::vector<MetricValue> metricsAtWaypoint;
-      solved = solveInsertedWaypoint(scene, object, seeds, configurations[k], configurations[k + 1], tracking, ws, atWaypoint,
-                                     metricsAtWaypoint);
+      solved = solveInsertedWaypoint(scene, object, seeds, configurations[k], configurations[k + 1], tracking, tracking.ik, ws,
+                                     atWaypoint, metricsAtWaypoint);
       added.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
     }
     if (solved) {
@@ -126,26 +126,43 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
   if (!(params.interpolationTolerance > 0.0) || configurations.size() < 2) return 0;
   const auto& team = *scene.problem->team;
   collision::TeamWorkspace ws(team);
+  // Tracking's IK budget (40 iterations, 0.1 mm) leaves some arms near singular poses just short
+  // of its tolerance, where the interpolation is off by millimetres: more iterations, and half
+  // the tolerance sought here is close enough.
+  kinematics::IkParams ik = tracking.ik;
+  ik.maxIterations = std::max(ik.maxIterations, 200);
+  ik.tolerance = std::max(ik.tolerance, 0.5 * params.interpolationTolerance);
   long inserted = 0;
+  // The interpolation's error vanishes at the waypoints and mostly peaks halfway, but not always
+  // (an S-shaped interval): a quarter and three quarters along are checked too.
+  constexpr double kFractions[] = {0.25, 0.5, 0.75};
   for (int round = 0; round < params.interpolationRounds; ++round) {
-    const auto halfway = trajectory::teamPointsWithinIntervals(team, configurations, 0.5);
+    std::vector<std::vector<std::vector<JointVector>>> along;
+    for (const double f : kFractions) along.push_back(trajectory::teamPointsWithinIntervals(team, configurations, f));
     RebuiltPath rebuilt;
     rebuilt.add(objectPath.front(), configurations.front(), metrics.front());
     long added = 0;
     for (std::size_t k = 0; k + 1 < configurations.size(); ++k) {
-      const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], 0.5);
       double worst = 0.0;
-      for (int i = 0; i < team.size(); ++i) {
-        const auto index = static_cast<std::size_t>(i);
-        const Pose& tip = kinematics::endEffectorPose(*team.members[index].robot, halfway[k][index], ws.robots[index]);
-        const Vector6 error = poseError(team.graspInWorld(i, object), tip);
-        worst = std::max({worst, error.head<3>().norm(), error.tail<3>().norm()});
+      std::size_t worstAt = 1;
+      for (std::size_t f = 0; f < std::size(kFractions); ++f) {
+        const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], kFractions[f]);
+        for (int i = 0; i < team.size(); ++i) {
+          const auto index = static_cast<std::size_t>(i);
+          const Pose& tip = kinematics::endEffectorPose(*team.members[index].robot, along[f][k][index], ws.robots[index]);
+          const Vector6 error = poseError(team.graspInWorld(i, object), tip);
+          if (const double e = std::max(error.head<3>().norm(), error.tail<3>().norm()); e > worst) {
+            worst = e;
+            worstAt = f;
+          }
+        }
       }
       std::vector<JointVector> atWaypoint;
       std::vector<MetricValue> metricsAtWaypoint;
+      const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], kFractions[worstAt]);
       if (worst > params.interpolationTolerance) {
-        if (solveInsertedWaypoint(scene, object, halfway[k], configurations[k], configurations[k + 1], tracking, ws, atWaypoint,
-                                  metricsAtWaypoint)) {
+        if (solveInsertedWaypoint(scene, object, along[worstAt][k], configurations[k], configurations[k + 1], tracking, ik, ws,
+                                  atWaypoint, metricsAtWaypoint)) {
           rebuilt.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
           ++added;
         }

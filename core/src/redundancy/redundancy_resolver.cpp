@@ -198,14 +198,19 @@ struct RobotChain {
 /// evenly from where it was toward w's place relative to the grasp, the arm by IK (tracking's
 /// checks: step limits, collision, clearance) — replaces the chain there if it reaches w.
 void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<Pose>& objectPath, std::size_t k,
-                 const JointVector& w, double threshold, const std::vector<JointVector>& start, const TrackingParams& tracking,
-                 collision::TeamWorkspace& ws, RobotChain& chain, ResolvedConfiguration& r) {
+                 const JointVector& asrWitness, double threshold, const std::vector<JointVector>& start,
+                 const TrackingParams& tracking, collision::TeamWorkspace& ws, RobotChain& chain, ResolvedConfiguration& r) {
   const auto& team = *scene.problem->team;
   const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
   auto& kws = ws.robots[static_cast<std::size_t>(i)];
   const auto at = [&](std::size_t waypoint) -> const JointVector& {
     return waypoint == 0 ? start[static_cast<std::size_t>(i)] : chain.q[waypoint - 1];
   };
+  // The ASR's IK holds the grasp to its own (looser) tolerance: polished to tracking's, base kept.
+  const auto polished = kinematics::solveIk(model, team.graspInWorld(i, objectPath[k]), asrWitness, kinematics::IkMode::BaseFixed,
+                                            tracking.ik, kws);
+  if (polished.status != kinematics::IkStatus::Solved || !withinStepLimits(asrWitness, polished.q, tracking)) return;
+  const JointVector& w = polished.q;
   kinematics::computeFrames(model, w, kws);
   const MetricValue witness = planning::safeMetric(scene, i, w, objectPath[k], kws);
   if (!witness.ok || !(witness.value > r.metric.value)) return;

@@ -25,13 +25,14 @@ struct RefinementParams {
   /// \brief At most this many intermediate waypoints per interval. Default 8.
   int maxInserted = 8;
   /// \brief Closed-chain tolerance of the interpolated motion [m; rad at 1 m]: an interval
-  /// where some tip, halfway along the timed interpolation, is farther than this from its grasp
-  /// on the interpolated object gets a waypoint there (IK, grasp held exactly), for up to
-  /// interpolationRounds rounds; 0 = off. Default 0.0005 (100 Hz residual ≤ 1 mm: docs/timing.md).
+  /// where some tip, a quarter, half or three quarters along the timed interpolation, is farther
+  /// than this from its grasp on the interpolated object gets a waypoint where it is worst (IK,
+  /// grasp held exactly), for up to interpolationRounds rounds; 0 = off. Default 0.0005 (100 Hz
+  /// residual ≤ 1 mm: docs/timing.md).
   double interpolationTolerance = 0.0005;
-  /// \brief Rounds of that refinement (a new waypoint reshapes its neighbours' interpolation).
-  /// Default 3.
-  int interpolationRounds = 3;
+  /// \brief Rounds of that refinement, until one inserts nothing (a new waypoint reshapes its
+  /// neighbours' interpolation, which the next round checks). Default 10.
+  int interpolationRounds = 10;
 
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;
@@ -44,9 +45,10 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
                          std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
                          const TrackingParams& tracking, const RefinementParams& params);
 
-/// \brief Inserts a waypoint halfway along every interval whose timed interpolation
+/// \brief Inserts a waypoint into every interval whose timed interpolation
 /// (trajectory::teamPointsWithinIntervals) leaves the closed chain by more than
-/// params.interpolationTolerance, solved by IK from the interpolated configuration; an interval
+/// params.interpolationTolerance (checked at a quarter, half and three quarters; inserted where
+/// it is worst), solved by IK from the interpolated configuration; an interval
 /// where an arm's IK fails or leaves the step limits stays as it was. Returns the number of
 /// waypoints inserted.
 long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
