@@ -205,8 +205,8 @@ std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const
   SeededSimplifier simplifier(si, seed);
   simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
   // The samples follow the guide, so its swings become the plan's: relaxed checks are cheap, so
-  // the guide is straightened hard — partial shortcuts of rotation and translation, then full ones
-  // over the whole path.
+  // the guide is straightened hard — partial shortcuts of its translation, tilt and yaw, then full
+  // ones over the whole path.
   const StretchCheck edgewise = [&si](const std::vector<const ob::State*>& stretch) {
     for (std::size_t m = 0; m + 1 < stretch.size(); ++m) {
       if (!si->checkMotion(stretch[m], stretch[m + 1])) return false;

@@ -23,6 +23,7 @@ bool straightened(Part part, unsigned subspace) { return subspace == static_cast
 
 void subdividePath(og::PathGeometric& path, const ob::SpaceInformation& si, double maxSegment) {
   auto& states = path.getStates();
+  if (states.size() < 2 || !(maxSegment > 0.0)) return;
   std::vector<ob::State*> out;
   out.reserve(states.size());
   for (std::size_t k = 0; k + 1 < states.size(); ++k) {

@@ -220,7 +220,7 @@ void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<
     return;
   }
   if (r.metric.value > threshold) return;
-  // Steps the approach needs at the step limits, with a margin; never back past the start.
+  // Steps the approach needs at the step limits, with a margin.
   const JointVector d = w - r.q;
   double steps = std::max(d.head<2>().norm() / tracking.maxBaseStep, std::abs(std::remainder(d[2], 2.0 * std::numbers::pi)) / tracking.maxJointStep);
   if (d.size() > kBaseDof) steps = std::max(steps, d.tail(d.size() - kBaseDof).cwiseAbs().maxCoeff() / tracking.maxJointStep);
