@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/test_planning.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
 
@@ -41,14 +43,21 @@ TEST(MetricSwap, ManipulabilityAloneGivesOtherConfigurationsThanTheDefault) {
   // μ alone reports no formation factor (1 everywhere); the default does (below 1 somewhere).
   EXPECT_DOUBLE_EQ(meanFormation(b), 1.0);
   EXPECT_LT(meanFormation(a), 0.999);
-  // The configurations differ: at the goal (same object pose in both) the bases stand elsewhere.
+  // The plans differ: the object takes another path, or where it is at the same pose in both the
+  // robots stand elsewhere. (Not necessarily at the goal: a checked state's witness, which both
+  // metrics may accept, is taken where it is one step away.)
+  bool samePath = a.objectPath.size() == b.objectPath.size();
   double largest = 0.0;
-  for (std::size_t i = 0; i < a.trajectories.size(); ++i) {
-    const auto& qa = a.trajectories[i].positions.back();
-    const auto& qb = b.trajectories[i].positions.back();
-    largest = std::max(largest, (qa - qb).norm());
+  for (std::size_t k = 0; k < std::min(a.objectPath.size(), b.objectPath.size()); ++k) {
+    if (!a.objectPath[k].isApprox(b.objectPath[k], 1e-9)) {
+      samePath = false;
+      continue;
+    }
+    for (std::size_t i = 0; i < a.trajectories.size(); ++i) {
+      largest = std::max(largest, (a.trajectories[i].positions[k] - b.trajectories[i].positions[k]).norm());
+    }
   }
-  EXPECT_GT(largest, 0.05) << "the goal configurations are the same with both metrics";
+  EXPECT_TRUE(!samePath || largest > 0.05) << "the same plan with both metrics (largest difference " << largest << ")";
 }
 
 }  // namespace
