@@ -76,7 +76,11 @@ int main(int argc, char** argv) {
   planCommand->add_option("--threads", plan.threads, "racing planner instances (0 = all cores)");
   planCommand->add_option("--range", plan.range, "planner extension range (default: PlanParams')");
   planCommand->add_option("--guide-bias", plan.guideBias, "share of samples near the relaxed guide path, 0 = off");
-  planCommand->add_option("--guide-spread", plan.guideSpread, "spread of guide samples (state-space distance)");
+  planCommand->add_option("--guide-spread", plan.guideSpread, "spread of guide samples' positions (state-space distance)");
+  planCommand->add_option("--guide-rotation-spread", plan.guideRotationSpread, "spread of guide samples' angles (state-space distance)");
+  planCommand->add_option("--guide-candidates", plan.guideCandidates, "relaxed paths per guide, the shortest kept");
+  planCommand->add_option("--guide-smoothing", plan.guideCentringSmoothing, "guide centring moves averaged over ± this many poses");
+  planCommand->add_option("--guide-yaw-step", plan.guideCentringYawStep, "guide centring turn step [rad], 0 = 0.05 m at the farthest base");
   planCommand->add_option("--guide-time", plan.guideTime, "time the guide path may take [s]");
   planCommand->add_option("--guide-refresh", plan.guideRefresh, "validity checks before a new guide, 0 = never");
   planCommand->add_option("--thres", plan.threshold, "fRC threshold of the ASR (Eq. 15)");

@@ -40,6 +40,10 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     if (options.range > 0.0) params.range = options.range;
     if (options.guideBias >= 0.0) params.guideBias = options.guideBias;
     if (options.guideSpread > 0.0) params.guideSpread = options.guideSpread;
+    if (options.guideRotationSpread > 0.0) params.guideRotationSpread = options.guideRotationSpread;
+    if (options.guideCandidates > 0) params.guideCandidates = options.guideCandidates;
+    if (options.guideCentringSmoothing >= 0) params.guideCentringSmoothing = options.guideCentringSmoothing;
+    if (options.guideCentringYawStep >= 0.0) params.guideCentringYawStep = options.guideCentringYawStep;
     if (options.guideTime >= 0.0) params.guideTime = options.guideTime;
     if (options.guideRefresh >= 0) params.guideRefreshChecks = options.guideRefresh;
     params.strictThreshold = options.strictThreshold;

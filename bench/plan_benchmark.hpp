@@ -27,6 +27,10 @@ struct PlanBenchmarkOptions {
   double range = 0.0;               ///< planner extension range; 0 = PlanParams' default
   double guideBias = -1.0;          ///< corridor guidance bias; < 0 = PlanParams' default
   double guideSpread = 0.0;         ///< guide spread; 0 = PlanParams' default
+  double guideRotationSpread = 0.0; ///< guide spread of the angles; 0 = PlanParams' default
+  int guideCandidates = 0;          ///< relaxed paths per guide; 0 = PlanParams' default
+  int guideCentringSmoothing = -1;  ///< centring average window; < 0 = PlanParams' default
+  double guideCentringYawStep = -1; ///< centring turn step [rad]; < 0 = PlanParams' default
   double guideTime = -1.0;          ///< guide time [s]; < 0 = PlanParams' default
   long guideRefresh = -1;           ///< checks before a new guide; < 0 = PlanParams' default
   double threshold = -1.0;          ///< thres of Eq. (15) added to the sampler's parameters; < 0: none

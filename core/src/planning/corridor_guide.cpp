@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -130,11 +131,13 @@ double RelaxedTeamCheck::room(const Pose& objectPose) const {
 }
 
 void centreGuidePoses(std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check, const world::PoseBounds& bounds,
-                      const GuideParams& params) {
+                      const GuideParams& params, double teamRadius) {
   if (!(params.centringRoom > 0.0)) return;
   // Steepest ascent of the tightest base's room over single steps in x, y and yaw: those move the
   // bases sideways and turn the team in a gap; z, roll and pitch barely change where bases stand.
   constexpr int kAxes[] = {0, 1, 5};
+  const double yawStep = params.centringYawStep > 0.0 ? params.centringYawStep : params.centringStep / std::max(teamRadius, 1.0);
+  std::vector<MinimalPose> centred = poses;
   for (std::size_t k = 1; k + 1 < poses.size(); ++k) {  // start and goal stay
     MinimalPose m = poses[k];
     double room = check.room(fromMinimalPose(m));
@@ -145,7 +148,7 @@ void centreGuidePoses(std::vector<MinimalPose>& poses, const RelaxedTeamCheck& c
       for (const int axis : kAxes) {
         for (const double sign : {-1.0, 1.0}) {
           MinimalPose c = m;
-          c[axis] += sign * params.centringStep;
+          c[axis] += sign * (axis == 5 ? yawStep : params.centringStep);
           if (axis == 5) {
             c[5] = wrapAngle(c[5]);
           } else if (c[axis] < bounds.lower[axis] || c[axis] > bounds.upper[axis]) {
@@ -162,8 +165,28 @@ void centreGuidePoses(std::vector<MinimalPose>& poses, const RelaxedTeamCheck& c
       room = bestRoom;
       moved = true;
     }
-    if (moved && check.valid(fromMinimalPose(m))) poses[k] = m;
+    if (moved && check.valid(fromMinimalPose(m))) centred[k] = m;
   }
+  // Each pose climbs on its own, so neighbours end up turned differently: the guide — and the
+  // samples drawn along it — would wobble in yaw (scene (a): 0.8 rad of rotation became 4.3).
+  // The moves are averaged over a window along the path; a pose whose averaged move fails the
+  // relaxation keeps its own.
+  const int window = std::max(0, params.centringSmoothing);
+  const auto n = static_cast<int>(poses.size());
+  std::vector<MinimalPose> out = centred;
+  for (int k = 1; k + 1 < n; ++k) {
+    MinimalPose mean = MinimalPose::Zero();
+    int count = 0;
+    for (int j = std::max(0, k - window); j <= std::min(n - 1, k + window); ++j, ++count) {
+      MinimalPose d = centred[static_cast<std::size_t>(j)] - poses[static_cast<std::size_t>(j)];
+      d[5] = wrapAngle(d[5]);
+      mean += d;
+    }
+    MinimalPose m = poses[static_cast<std::size_t>(k)] + mean / count;
+    m[5] = wrapAngle(m[5]);
+    if (check.valid(fromMinimalPose(m))) out[static_cast<std::size_t>(k)] = m;
+  }
+  poses = std::move(out);
 }
 
 std::vector<double> guideDensity(const std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check,
@@ -191,32 +214,59 @@ std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const
   si->setStateValidityChecker(std::make_shared<RelaxedValidity>(si, check));
   si->setMotionValidator(std::make_shared<RelaxedMotion>(si, check, teamRadius, params.edgeResolution));
   si->setup();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start(space), goal(space);
   poseToState(problem.startObjectPose, start.get());
   poseToState(problem.goalObjectPose, goal.get());
-  pdef->setStartAndGoalStates(start, goal, 1e-9);
-  auto planner = std::make_shared<Seeded<og::RRTConnect>>(si, seed);
-  planner->setRange(params.range);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  if (planner->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return nullptr;
-  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-  SeededSimplifier simplifier(si, seed);
-  simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
-  // The samples follow the guide, so its swings become the plan's: relaxed checks are cheap, so
-  // the guide is straightened hard — partial shortcuts of its translation, tilt and yaw, then full
-  // ones over the whole path.
   const StretchCheck edgewise = [&si](const std::vector<const ob::State*>& stretch) {
     for (std::size_t m = 0; m + 1 < stretch.size(); ++m) {
       if (!si->checkMotion(stretch[m], stretch[m + 1])) return false;
     }
     return true;
   };
-  subdividePath(path, *si, params.straighteningSegment);
-  shortcutPartially(path, *si, edgewise, seed, {params.straighteningAttempts, 100});
-  simplifier.reduceVertices(path, 0, 0, 1.0);
-  simplifier.shortcutPath(path, 0, 0, 1.0, 0.005);
+  // One relaxed path: RRTConnect, then — since the samples follow the guide, its swings become
+  // the plan's, and relaxed checks are cheap — straightened hard: shortcuts, partial shortcuts of
+  // its translation, tilt and yaw, then full shortcuts over the whole path.
+  const auto relaxedPath = [&](std::uint32_t pathSeed) -> std::optional<og::PathGeometric> {
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start, goal, 1e-9);
+    auto planner = std::make_shared<Seeded<og::RRTConnect>>(si, pathSeed);
+    planner->setRange(params.range);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    if (planner->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    SeededSimplifier simplifier(si, pathSeed);
+    simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
+    subdividePath(path, *si, params.straighteningSegment);
+    shortcutPartially(path, *si, edgewise, pathSeed, {params.straighteningAttempts, 100});
+    simplifier.reduceVertices(path, 0, 0, 1.0);
+    simplifier.shortcutPath(path, 0, 0, 1.0, 0.005);
+    return path;
+  };
+  // The first path found sets the route — which side of an obstacle, whether the team turns
+  // through a gap or wheels round — and straightening keeps it; the shortest of a few
+  // independent ones is far likelier to take the route the optimum takes (scene (a): the team
+  // turned by π/2 and back above a pillar where a shallow turn below it suffices). Rotations
+  // count at the team's radius, by how far they move the bases.
+  const auto cost = [&](const og::PathGeometric& p) {
+    double c = 0.0;
+    for (std::size_t k = 1; k < p.getStateCount(); ++k) {
+      c += distance(stateToMinimal(p.getState(k - 1)), stateToMinimal(p.getState(k)), teamRadius);
+    }
+    return c;
+  };
+  std::optional<og::PathGeometric> best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  for (int candidate = 0; candidate < std::max(1, params.candidates) && !ptc(); ++candidate) {
+    auto path = relaxedPath(seed + static_cast<std::uint32_t>(candidate) * 7919U);
+    if (!path) continue;
+    if (const double c = cost(*path); c < bestCost) {
+      bestCost = c;
+      best = std::move(path);
+    }
+  }
+  if (!best) return nullptr;
+  const og::PathGeometric& path = *best;
 
   std::vector<MinimalPose> dense;
   ob::State* tmp = space->allocState();
@@ -230,7 +280,7 @@ std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const
   }
   dense.push_back(stateToMinimal(path.getState(path.getStateCount() - 1)));
   space->freeState(tmp);
-  centreGuidePoses(dense, check, problem.objectBounds, params);
+  centreGuidePoses(dense, check, problem.objectBounds, params, teamRadius);
   auto density = guideDensity(dense, check, params);
   return std::make_shared<const GuidePath>(std::move(dense), rotationWeight, std::move(density));
 }

@@ -71,10 +71,17 @@ struct GuideParams {
   /// clearance at which the default metric's B saturates (0.5 m), i.e. where the real check is
   /// likeliest to pass. 0 leaves the poses where the relaxed planner put them. Default 0.8.
   double centringRoom = 0.8;
-  /// Step of a centring move in x, y [m] and yaw [rad]. Default 0.05.
+  /// Step of a centring move in x and y [m]. Default 0.05.
   double centringStep = 0.05;
+  /// Step of a centring turn [rad]; 0 = one that moves the team's farthest base by centringStep
+  /// (centringStep / team radius, the radius at least 1 m). Default 0.05.
+  double centringYawStep = 0.05;
   /// Most centring moves per pose (so a pose moves at most this × step). Default 10.
   int centringMoves = 10;
+  /// The centring moves are averaged over this many poses on either side (about 0.1 m apart), so
+  /// that neighbouring poses move alike instead of each turning its own way. 0 = each pose its
+  /// own move. Default 0 (10 makes calmer guides, docs/benchmarks.md).
+  int centringSmoothing = 0;
   /// Guide points are drawn with density ∝ 1 / (densityOffset + room) [m]: narrow stretches,
   /// where uniform samples rarely pass, get more of them. 0 = uniform in length. Default 1.0.
   double densityOffset = 1.0;
@@ -82,21 +89,25 @@ struct GuideParams {
   /// edge before it, in state-space distance, and attempts per vertex. Defaults 0.5 and 4.
   double straighteningSegment = 0.5;
   double straighteningAttempts = 4.0;
+  /// Relaxed paths planned (independent seeds, each straightened); the guide is the shortest,
+  /// rotations counted at the team's radius. Default 1 (3 makes calmer guides).
+  int candidates = 1;
 };
 
 /// Moves every pose but the first and last, by steps in x, y and yaw, towards `centringRoom` for
 /// its tightest base: the relaxed planner's path may graze a gap's side where the real check fails
-/// (B is low there), while the middle of the gap passes. A moved pose is kept only if it still
-/// passes the relaxation; poses stay within `bounds`.
+/// (B is low there), while the middle of the gap passes. The moves are then averaged along the
+/// path (`centringSmoothing`). A moved pose is kept only if it still passes the relaxation (else
+/// its own move, else none); poses stay within `bounds`.
 void centreGuidePoses(std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check, const world::PoseBounds& bounds,
-                      const GuideParams& params);
+                      const GuideParams& params, double teamRadius);
 
 /// The per-pose density GuidePath draws with (empty when `densityOffset` is 0).
 std::vector<double> guideDensity(const std::vector<MinimalPose>& poses, const RelaxedTeamCheck& check,
                                  const GuideParams& params);
 
-/// Plans the relaxed problem from start to goal with OMPL's RRTConnect (seeded), shortcuts it,
-/// densifies it, centres it and weights it by room; null when `ptc` ends first or start or goal
+/// Plans the relaxed problem from start to goal `candidates` times with OMPL's RRTConnect
+/// (seeded), straightens each and keeps the shortest, densifies it, centres it and weights it by room; null when `ptc` ends first or start or goal
 /// fail the relaxation.
 std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
                                                double teamRadius, const GuideParams& params, std::uint32_t seed,

@@ -698,7 +698,11 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     const auto deadline = t0 + std::chrono::duration<double>(params.guideTime);
     const ob::PlannerTerminationCondition guideStop([&] { return stopRequested() || Clock::now() > deadline; });
     const auto seed32 = static_cast<std::uint32_t>(mix(seed, 0x67756964ULL + static_cast<std::uint64_t>(guidesPlanned++)));
-    if (auto path = detail::planGuidePath(scene, instance.nominalOffsets(), instance.radius(), {}, seed32, guideStop)) {
+    detail::GuideParams guideParams;
+    guideParams.candidates = params.guideCandidates;
+    guideParams.centringSmoothing = params.guideCentringSmoothing;
+    guideParams.centringYawStep = params.guideCentringYawStep;
+    if (auto path = detail::planGuidePath(scene, instance.nominalOffsets(), instance.radius(), guideParams, seed32, guideStop)) {
       guide->path = std::move(path);
       ++c.guidesFound;
     }
@@ -708,7 +712,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   std::uint32_t samplerCount = 0;
   space->setStateSamplerAllocator([seed, &samplerCount, guide, guided, &params](const ob::StateSpace* s) {
     auto stateSampler = std::make_shared<detail::ObjectStateSampler>(s, static_cast<std::uint32_t>(mix(seed, ++samplerCount)));
-    if (guided) stateSampler->setGuide(guide, params.guideBias, params.guideSpread);
+    if (guided) stateSampler->setGuide(guide, params.guideBias, params.guideSpread, params.guideRotationSpread);
     return stateSampler;
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);

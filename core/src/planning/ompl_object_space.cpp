@@ -116,10 +116,11 @@ void ObjectStateSampler::clampAndWrap(ob::State* state) const {
   writeMinimal(state, m);
 }
 
-void ObjectStateSampler::setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread) {
+void ObjectStateSampler::setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread, double rotationSpread) {
   guide_ = std::move(guide);
   guideBias_ = bias;
   guideSpread_ = spread;
+  guideRotationSpread_ = rotationSpread;
 }
 
 void ObjectStateSampler::sampleUniform(ob::State* state) {
@@ -127,7 +128,7 @@ void ObjectStateSampler::sampleUniform(ob::State* state) {
   if (guide_ && guide_->path && random_.uniform01() < guideBias_) {
     m = guide_->path->randomPoint(random_);
     for (int k = 0; k < 6; ++k) {
-      const double h = guideSpread_ * perUnitDistance_[k];
+      const double h = (k < 3 ? guideSpread_ : guideRotationSpread_) * perUnitDistance_[k];
       m[k] += random_.uniformReal(-h, h);
     }
     writeMinimal(state, m);

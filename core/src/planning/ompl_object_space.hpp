@@ -37,7 +37,9 @@ class ObjectStateSampler : public ob::StateSampler {
   void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override;
   /// Corridor guidance: with probability `bias` a uniform sample is instead a point of the slot's
   /// path (when it has one) moved by up to `spread` (state-space distance) in each coordinate.
-  void setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread);
+  /// Guide samples move by up to `spread` in each position coordinate and `rotationSpread` in
+  /// each angle (state-space distance).
+  void setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread, double rotationSpread);
 
  private:
   void clampAndWrap(ob::State* state) const;
@@ -46,7 +48,7 @@ class ObjectStateSampler : public ob::StateSampler {
   MinimalPose perUnitDistance_;  // coordinate change per unit of state distance
   bool yawWraps_;
   std::shared_ptr<const GuideSlot> guide_;
-  double guideBias_ = 0.0, guideSpread_ = 0.0;
+  double guideBias_ = 0.0, guideSpread_ = 0.0, guideRotationSpread_ = 0.0;
 };
 
 /// Projection onto the ground position (x, y), 1 m cells: for KPIECE, STRIDE, ProjEST, SBL, PDST.

@@ -27,6 +27,10 @@ std::string PlanParams::validate() const {
   if (!(edgeResolution > 0.0) || edgeResolution > 1.0) return "edge_resolution must be in (0, 1]";
   if (!(guideBias >= 0.0 && guideBias <= 1.0)) return "guide_bias must be in [0, 1]";
   if (!(guideSpread > 0.0) || !std::isfinite(guideSpread)) return "guide_spread must be > 0";
+  if (!(guideRotationSpread > 0.0) || !std::isfinite(guideRotationSpread)) return "guide_rotation_spread must be > 0";
+  if (guideCandidates < 1 || guideCandidates > 100) return "guide_candidates must be in [1, 100]";
+  if (guideCentringSmoothing < 0 || guideCentringSmoothing > 1000) return "guide_centring_smoothing must be in [0, 1000]";
+  if (!(guideCentringYawStep >= 0.0 && guideCentringYawStep <= 1.0)) return "guide_centring_yaw_step must be in [0, 1] rad";
   if (!(guideTime >= 0.0) || !std::isfinite(guideTime)) return "guide_time must be ≥ 0 s";
   if (guideRefreshChecks < 0) return "guide_refresh_checks must be ≥ 0";
   if (!(closedChainTolerance > 0.0)) return "closed_chain_tolerance must be > 0";

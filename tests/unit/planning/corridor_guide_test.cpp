@@ -101,38 +101,128 @@ TEST(CorridorGuide, PlansThroughSceneCsWallsAndEveryPosePassesTheRelaxation) {
   EXPECT_TRUE(pastSecondWall);
 }
 
-TEST(CorridorGuide, CentringMovesATightPoseTowardsRoomAndKeepsTheEnds) {
-  const auto& scene = test::shippedPlanningScene("c");
-  const auto formation = startFormation(scene);
-  const GuideParams params;
-  const RelaxedTeamCheck check(scene, formation, params.baseRadius);
-  // Find a pose in the second wall's gap (x = 13) that passes the relaxation with little room:
-  // shifted sideways from the gap's middle.
-  std::vector<MinimalPose> poses{minimal(3, 7.5, 1, 0), MinimalPose::Zero(), minimal(20, 7.5, 1, 0)};
-  double tight = std::numeric_limits<double>::infinity();
+/// A pose in scene (c)'s second wall gap (x = 13) that passes the relaxation with the least room:
+/// shifted sideways from the gap's middle.
+MinimalPose tightPoseInTheGap(const RelaxedTeamCheck& check, double* room) {
+  MinimalPose tight = MinimalPose::Zero();
+  *room = std::numeric_limits<double>::infinity();
   for (double y = 4.0; y <= 7.0; y += 0.02) {
     const MinimalPose m = minimal(13.0, y, 1.0, 0.0);
     const Pose p = fromMinimalPose(m);
-    if (check.valid(p) && check.room(p) < tight) {
-      tight = check.room(p);
-      poses[1] = m;
+    if (check.valid(p) && check.room(p) < *room) {
+      *room = check.room(p);
+      tight = m;
     }
   }
+  return tight;
+}
+
+TEST(CorridorGuide, CentringMovesATightPoseTowardsRoomAndKeepsTheEnds) {
+  const auto& scene = test::shippedPlanningScene("c");
+  const auto formation = startFormation(scene);
+  GuideParams params;
+  params.centringSmoothing = 0;  // this pose's own climb
+  const RelaxedTeamCheck check(scene, formation, params.baseRadius);
+  double tight = 0.0;
+  std::vector<MinimalPose> poses{minimal(3, 7.5, 1, 0), tightPoseInTheGap(check, &tight), minimal(20, 7.5, 1, 0)};
   ASSERT_LT(tight, params.centringRoom) << "no tight pose in the gap";
   const auto before = poses;
-  centreGuidePoses(poses, check, scene.problem->objectBounds, params);
+  const double teamRadius = 2.2;
+  centreGuidePoses(poses, check, scene.problem->objectBounds, params, teamRadius);
   EXPECT_TRUE(poses.front().isApprox(before.front()));
   EXPECT_TRUE(poses.back().isApprox(before.back()));
   const Pose centred = fromMinimalPose(poses[1]);
   EXPECT_TRUE(check.valid(centred));
   EXPECT_GT(check.room(centred), tight + 0.05);
-  EXPECT_LE((poses[1] - before[1]).cwiseAbs().maxCoeff(), params.centringMoves * params.centringStep + 1e-9);
+  EXPECT_LE((poses[1] - before[1]).head<2>().cwiseAbs().maxCoeff(), params.centringMoves * params.centringStep + 1e-9);
+  EXPECT_LE(std::abs(poses[1][5] - before[1][5]), params.centringMoves * params.centringYawStep + 1e-9);
+  // Turns scaled to the team: a step moves the farthest base by centringStep.
+  GuideParams scaled = params;
+  scaled.centringYawStep = 0.0;
+  auto turned = before;
+  centreGuidePoses(turned, check, scene.problem->objectBounds, scaled, teamRadius);
+  EXPECT_GT(check.room(fromMinimalPose(turned[1])), tight);
+  EXPECT_LE(std::abs(turned[1][5] - before[1][5]), scaled.centringMoves * scaled.centringStep / teamRadius + 1e-9);
   // Off: nothing moves.
   GuideParams off = params;
   off.centringRoom = 0.0;
   auto same = before;
-  centreGuidePoses(same, check, scene.problem->objectBounds, off);
+  centreGuidePoses(same, check, scene.problem->objectBounds, off, teamRadius);
   EXPECT_TRUE(same[1].isApprox(before[1]));
+}
+
+TEST(CorridorGuide, CentringMovesNeighboursAlike) {
+  // A run of poses through the gap, alternately tight on either side: each climbs its own way,
+  // averaged the moves of neighbours agree far more.
+  const auto& scene = test::shippedPlanningScene("c");
+  const auto formation = startFormation(scene);
+  const RelaxedTeamCheck check(scene, formation, GuideParams{}.baseRadius);
+  double tight = 0.0;
+  const MinimalPose pose = tightPoseInTheGap(check, &tight);
+  std::vector<MinimalPose> poses{minimal(3, 7.5, 1, 0)};
+  for (int k = 0; k < 21; ++k) {
+    MinimalPose m = pose;
+    m[0] += 0.02 * (k - 10);
+    m[5] = (k % 2 == 0 ? 0.03 : -0.03);
+    if (check.valid(fromMinimalPose(m))) poses.push_back(m);
+  }
+  poses.push_back(minimal(20, 7.5, 1, 0));
+  ASSERT_GE(poses.size(), 12u) << "too few valid poses in the gap";
+  // How much neighbouring poses' moves differ (sideways and in yaw).
+  const auto wobble = [&poses](const std::vector<MinimalPose>& moved) {
+    double w = 0.0;
+    for (std::size_t k = 2; k + 1 < moved.size(); ++k) {
+      const MinimalPose d = (moved[k] - poses[k]) - (moved[k - 1] - poses[k - 1]);
+      w += std::abs(d[1]) + std::abs(d[5]);
+    }
+    return w;
+  };
+  GuideParams own;
+  own.centringSmoothing = 0;
+  GuideParams smoothed;
+  smoothed.centringSmoothing = 10;
+  auto alone = poses, averaged = poses;
+  centreGuidePoses(alone, check, scene.problem->objectBounds, own, 2.2);
+  centreGuidePoses(averaged, check, scene.problem->objectBounds, smoothed, 2.2);
+  for (std::size_t k = 1; k + 1 < averaged.size(); ++k) EXPECT_TRUE(check.valid(fromMinimalPose(averaged[k]))) << "pose " << k;
+  EXPECT_LT(wobble(averaged), 0.5 * wobble(alone));
+  // The averaged poses still moved towards room.
+  double roomBefore = 0.0, roomAfter = 0.0;
+  for (std::size_t k = 1; k + 1 < poses.size(); ++k) {
+    roomBefore += check.room(fromMinimalPose(poses[k]));
+    roomAfter += check.room(fromMinimalPose(averaged[k]));
+  }
+  EXPECT_GT(roomAfter, roomBefore);
+}
+
+TEST(CorridorGuide, TheGuideIsTheShortestOfItsCandidates) {
+  // The first candidate has the single-candidate guide's seed: the best of three is never longer
+  // (rotations at the team's radius), and over a few seeds it is shorter at least once.
+  const auto& scene = test::shippedPlanningScene("a");
+  const auto formation = startFormation(scene);
+  const double teamRadius = 2.2;
+  GuideParams one;
+  one.centringRoom = 0.0;  // the planned path itself, densified
+  one.candidates = 1;
+  GuideParams three = one;
+  three.candidates = 3;
+  const auto cost = [&](const GuidePath& g) {
+    double c = 0.0;
+    for (std::size_t k = 1; k < g.poses().size(); ++k) {
+      const MinimalPose d = g.poses()[k] - g.poses()[k - 1];
+      c += d.head<3>().norm() + teamRadius * (std::hypot(d[3], d[4]) + std::abs(std::remainder(d[5], 2.0 * std::numbers::pi)));
+    }
+    return c;
+  };
+  int shorter = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const auto a = planGuidePath(scene, formation, teamRadius, one, seed, ompl::base::timedPlannerTerminationCondition(20.0));
+    const auto b = planGuidePath(scene, formation, teamRadius, three, seed, ompl::base::timedPlannerTerminationCondition(20.0));
+    ASSERT_TRUE(a && b) << "seed " << seed;
+    EXPECT_LE(cost(*b), cost(*a) + 1e-6) << "seed " << seed;
+    if (cost(*b) < cost(*a) - 1e-3) ++shorter;
+  }
+  EXPECT_GE(shorter, 1);
 }
 
 TEST(CorridorGuide, DensityIsHigherWhereTheTeamHasLessRoom) {
@@ -168,7 +258,7 @@ TEST(ObjectStateSamplerGuide, DrawsItsShareOfUniformSamplesNearTheGuide) {
   ObjectStateSampler sampler(space.get(), 3);
   // A straight guide along y = 7 at x ∈ [5, 15].
   auto slot = std::make_shared<GuideSlot>();
-  sampler.setGuide(slot, 0.5, 0.3);
+  sampler.setGuide(slot, 0.5, 0.3, 0.12);  // angles within 0.12 / 1.2 = 0.1 rad
   ob::State* s = space->allocState();
   for (int k = 0; k < 100; ++k) {  // an empty slot: uniform samples
     sampler.sampleUniform(s);
@@ -181,11 +271,11 @@ TEST(ObjectStateSamplerGuide, DrawsItsShareOfUniformSamplesNearTheGuide) {
     sampler.sampleUniform(s);
     const MinimalPose m = stateToMinimal(s);
     ASSERT_TRUE(b.contains(m));
-    if (m[0] >= 4.7 && m[0] <= 15.3 && std::abs(m[1] - 7.0) <= 0.3 && std::abs(m[5]) <= 0.25 + 1e-12) ++near;
+    if (m[0] >= 4.7 && m[0] <= 15.3 && std::abs(m[1] - 7.0) <= 0.3 && std::abs(m[5]) <= 0.1 + 1e-12) ++near;
   }
   space->freeState(s);
   // Half the samples from the guide, plus the few uniform ones that land in its box by chance
-  // (box: 10.6 m × 0.6 m × 0.5 rad of 24 m × 14 m × 2π: 0.15 %).
+  // (box: 10.6 m × 0.6 m × 0.2 rad of 24 m × 14 m × 2π: 0.06 %).
   EXPECT_NEAR(static_cast<double>(near) / n, 0.5, 0.04);
 }
 

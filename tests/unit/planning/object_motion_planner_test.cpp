@@ -122,6 +122,18 @@ TEST(Planner, BadGuideParametersAreInvalid) {
   params.guideSpread = 0.0;
   EXPECT_THAT(params.validate(), HasSubstr("guide_spread"));
   params = {};
+  params.guideRotationSpread = -1.0;
+  EXPECT_THAT(params.validate(), HasSubstr("guide_rotation_spread"));
+  params = {};
+  params.guideCandidates = 0;
+  EXPECT_THAT(params.validate(), HasSubstr("guide_candidates"));
+  params = {};
+  params.guideCentringSmoothing = -1;
+  EXPECT_THAT(params.validate(), HasSubstr("guide_centring_smoothing"));
+  params = {};
+  params.guideCentringYawStep = std::nan("");
+  EXPECT_THAT(params.validate(), HasSubstr("guide_centring_yaw_step"));
+  params = {};
   params.guideTime = std::nan("");
   EXPECT_THAT(params.validate(), HasSubstr("guide_time"));
   params.guideTime = 0.0;  // no time for a guide: plan unguided

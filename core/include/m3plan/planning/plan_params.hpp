@@ -35,6 +35,19 @@ struct PlanParams {
   /// \brief How far guide samples spread around the relaxed path in each coordinate, in
   /// state-space distance (m; rotations at the object's half length). Default 0.3.
   double guideSpread = 0.3;
+  /// \brief How far guide samples spread in tilt and yaw, in state-space distance (m at the
+  /// object's half length); the samples' headings become the path's. Default 0.3.
+  double guideRotationSpread = 0.3;
+  /// \brief Relaxed paths planned per guide (independent seeds, each straightened); the shortest,
+  /// rotations counted at the team's radius, is kept. Default 1.
+  int guideCandidates = 1;
+  /// \brief The guide's centring moves are averaged over this many poses (~0.1 m apart) on either
+  /// side, so that neighbours do not turn different ways; 0 = each pose its own. Default 0.
+  int guideCentringSmoothing = 0;
+  /// \brief Step of the guide's centring turns [rad]; 0 = one that moves the farthest base 0.05 m.
+  /// Default 0.05. (The calm-guide setting of docs/benchmarks.md: guideBias 0.8,
+  /// guideRotationSpread 0.1, guideCandidates 3, guideCentringSmoothing 10, guideCentringYawStep 0.)
+  double guideCentringYawStep = 0.05;
   /// \brief Time the relaxed path may take; planning goes on unguided after it [s]. Default 1.
   double guideTime = 1.0;
   /// \brief After this many validity checks without an object path, a new relaxed path (another
