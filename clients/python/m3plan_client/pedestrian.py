@@ -6,7 +6,10 @@ The person crosses *behind* the robot (after its planned base has passed the cro
 object's path is fixed, so only the robot can make room, and a person crossing ahead of the team
 would walk into the object. How far behind is chosen so that the person's closest approach to the
 robot's *planned* base is `miss_distance_m` (centre to centre): close enough to matter, and the
-robot may move away from its plan to keep clear.
+robot may move away from its plan to keep clear. The person also keeps clear of the robot's arm
+and the object it holds (approximated by the line from the planned base to the object's centre):
+the robot cannot move those out of the way, so a person walking into them would test nothing but
+the object's path.
 """
 
 from __future__ import annotations
@@ -72,6 +75,7 @@ def choose_crossing(
     recovery_s: float = 4.0,
     lead_in_s: float = 4.0,
     rate_hz: float = 20.0,
+    arm_clearance_m: float = 0.5,
 ) -> Crossing:
     """A person walking at `speed_mps` across `robot`'s planned base path, at right angles to the
     base's direction of travel, from the side away from the object, behind the robot.
@@ -79,10 +83,12 @@ def choose_crossing(
     Candidate crossing points are the planned base positions every 0.25 s from `lead_in_s` on.
     A candidate qualifies when the person, `passing_s` after its closest approach to the robot's
     planned base, is beyond `clear_distance_m` of it (centre to centre) and stays so for
-    `recovery_s` before the goal, and never comes within `miss_distance_m` of another robot's
-    planned base. Of those, the one with the best worst planned f_RC of the robot from 2 s before
-    the crossing until the end of the recovery is chosen: where static obstacles leave the robot
-    the most room, so a drop of f_RC is the person's doing.
+    `recovery_s` before the goal, never comes within `miss_distance_m` of another robot's
+    planned base, and keeps its surface `arm_clearance_m` from the line between the robot's
+    planned base and the object's centre (where its arm and the held object are). Of those, the
+    one with the best worst planned f_RC of the robot from 2 s before the crossing until the end
+    of the recovery is chosen: where static obstacles leave the robot the most room, so a drop of
+    f_RC is the person's doing.
     """
     object_path = ObjectPath(plan)
     times = sample_times(object_path.duration_s, rate_hz)
@@ -90,6 +96,7 @@ def choose_crossing(
     if robot not in bases:
         raise ValueError(f"the plan has no trajectory for robot {robot!r} (robots: {', '.join(bases)})")
     planned = {name: [path.position_at(t) for t in times] for name, path in bases.items()}
+    held_at = [(pose.position.x, pose.position.y) for pose in (object_path.pose_at(t) for t in times)]
     metric_times, metric_values = _planned_metric(plan, robot)
     best: tuple[float, Crossing] | None = None
     for robot_time in sample_times(object_path.duration_s, 4.0):
@@ -113,12 +120,17 @@ def choose_crossing(
             for t, p in zip(times, positions)
         ):
             continue
+        if any(
+            _segment_distance(crossing.pedestrian.ground_position(t), p, held) < radius_m + arm_clearance_m
+            for t, p, held in zip(times, planned[robot], held_at)
+        ):
+            continue
         calm = min(v for t, v in zip(metric_times, metric_values) if robot_time - 2.0 <= t <= passed + recovery_s)
         if best is None or calm > best[0]:
             best = (calm, crossing)
     if best is None:
         raise ValueError(f"no crossing of robot {robot!r}'s base path lets the person pass {miss_distance_m} m "
-                         f"behind it and get clear within {passing_s} s")
+                         f"behind it, clear of its arm, and get clear within {passing_s} s")
     return best[1]
 
 
@@ -318,3 +330,11 @@ def run_pedestrian_experiment(
 
 def _distance(a: Sequence[float], b: Sequence[float]) -> float:
     return math.hypot(a[0] - b[0], a[1] - b[1])
+
+
+def _segment_distance(point: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
+    """The ground distance from `point` to the segment from `a` to `b`."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 < 1e-12 else max(0.0, min(1.0, ((point[0] - a[0]) * dx + (point[1] - a[1]) * dy) / length2))
+    return _distance(point, (a[0] + t * dx, a[1] + t * dy))

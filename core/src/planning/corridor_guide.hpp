@@ -74,14 +74,14 @@ struct GuideParams {
   /// Step of a centring move in x and y [m]. Default 0.05.
   double centringStep = 0.05;
   /// Step of a centring turn [rad]; 0 = one that moves the team's farthest base by centringStep
-  /// (centringStep / team radius, the radius at least 1 m). Default 0.05.
-  double centringYawStep = 0.05;
+  /// (centringStep / team radius, the radius at least 1 m). Default 0.
+  double centringYawStep = 0.0;
   /// Most centring moves per pose (so a pose moves at most this × step). Default 10.
   int centringMoves = 10;
   /// The centring moves are averaged over this many poses on either side (about 0.1 m apart), so
   /// that neighbouring poses move alike instead of each turning its own way. 0 = each pose its
-  /// own move. Default 0 (10 makes calmer guides, docs/benchmarks.md).
-  int centringSmoothing = 0;
+  /// own move. Default 10.
+  int centringSmoothing = 10;
   /// Guide points are drawn with density ∝ 1 / (densityOffset + room) [m]: narrow stretches,
   /// where uniform samples rarely pass, get more of them. 0 = uniform in length. Default 1.0.
   double densityOffset = 1.0;
@@ -90,8 +90,8 @@ struct GuideParams {
   double straighteningSegment = 0.5;
   double straighteningAttempts = 4.0;
   /// Relaxed paths planned (independent seeds, each straightened); the guide is the shortest,
-  /// rotations counted at the team's radius. Default 1 (3 makes calmer guides).
-  int candidates = 1;
+  /// rotations counted at the team's radius. Default 3.
+  int candidates = 3;
 };
 
 /// Moves every pose but the first and last, by steps in x, y and yaw, towards `centringRoom` for

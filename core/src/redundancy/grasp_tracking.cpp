@@ -1,5 +1,6 @@
 #include "m3plan/redundancy/grasp_tracking.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "m3plan/kinematics/forward_kinematics.hpp"
@@ -51,20 +52,25 @@ TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const Jo
   Eigen::Vector3d recentred = offset + params.recentering * (nominalOffset - offset);
   recentred.z() = offset.z() + params.recentering * std::remainder(nominalOffset.z() - offset.z(), 2.0 * 3.141592653589793);
 
-  std::string reason = "IK lost the grasp";
+  // The reason reported is the furthest any attempt got (IK, step limits, clearance, collision):
+  // the last attempt's own reason would hide that the others all hit, say, a person.
+  enum class Stage { Ik, Step, Clearance, Collision, DynamicCollision };
+  Stage furthest = Stage::Ik;
+  const auto reached = [&furthest](Stage s) { furthest = std::max(furthest, s); };
   auto attempt = [&](const JointVector& seed, kinematics::IkMode mode) {
     const auto ik = kinematics::solveIk(model, grasp, seed, mode, params.ik, kws);
     if (ik.status != kinematics::IkStatus::Solved) return false;
     if (!withinStepLimits(previous, ik.q, params)) {
-      reason = "step too large";
+      reached(Stage::Step);
       return false;
     }
     if (!baseClearEnough(scene, robot, ik.q, params)) {
-      reason = "base closer than the minimum clearance to an obstacle";
+      reached(Stage::Clearance);
       return false;
     }
     if (!robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) {
-      reason = "collision";
+      // Free of everything static: the dynamic obstacles are in the way.
+      reached(!dynamic.empty() && robotFree(scene, robot, ik.q, objectPose, ws, {}) ? Stage::DynamicCollision : Stage::Collision);
       return false;
     }
     result.ok = true;
@@ -91,7 +97,13 @@ TrackResult trackGrasp(const planning::PlanningScene& scene, int robot, const Jo
                                                (k % 2 ? 0.5 : -0.5) * params.maxJointStep);
     if (attempt(seed, kinematics::IkMode::BaseFixed)) return result;
   }
-  result.reason = reason;
+  switch (furthest) {
+    case Stage::Ik: result.reason = "IK lost the grasp"; break;
+    case Stage::Step: result.reason = "step too large"; break;
+    case Stage::Clearance: result.reason = "base closer than the minimum clearance to an obstacle"; break;
+    case Stage::Collision: result.reason = "collision"; break;
+    case Stage::DynamicCollision: result.reason = "collision with a dynamic obstacle"; break;
+  }
   return result;
 }
 

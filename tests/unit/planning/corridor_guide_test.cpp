@@ -122,6 +122,7 @@ TEST(CorridorGuide, CentringMovesATightPoseTowardsRoomAndKeepsTheEnds) {
   const auto formation = startFormation(scene);
   GuideParams params;
   params.centringSmoothing = 0;  // this pose's own climb
+  params.centringYawStep = 0.05;  // turns in fixed steps [rad]
   const RelaxedTeamCheck check(scene, formation, params.baseRadius);
   double tight = 0.0;
   std::vector<MinimalPose> poses{minimal(3, 7.5, 1, 0), tightPoseInTheGap(check, &tight), minimal(20, 7.5, 1, 0)};

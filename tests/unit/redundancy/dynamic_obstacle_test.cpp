@@ -95,7 +95,9 @@ TEST(DynamicObstacle, AnObstacleOnTheArmLeavesNoConfiguration) {
   ASSERT_TRUE(resolveRedundancy(s, 0, q0, object, object, params, ws).ok);
   const auto r = resolveRedundancy(s, 0, q0, object, object, params, ws, onTheArm);
   EXPECT_FALSE(r.ok);
-  EXPECT_FALSE(r.reason.empty());
+  // Every attempt that held the grasp within a step hit the sphere: that is what is reported, not
+  // the last attempt's own reason.
+  EXPECT_EQ(r.reason, "collision with a dynamic obstacle");
 }
 
 }  // namespace

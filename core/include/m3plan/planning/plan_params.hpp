@@ -30,24 +30,27 @@ struct PlanParams {
   /// \brief Corridor guidance (docs/planning.md): the fraction of the planner's uniform samples
   /// drawn near a relaxed object path planned first (object free, every base centre at its
   /// formation place ≥ 0.3 m from ground obstacles); 0 = off. Robot-checking samplers only.
-  /// Default 0.5.
-  double guideBias = 0.5;
+  /// Default 0.8 (0.5 before the calm guide: samples nearer it turn the object less).
+  double guideBias = 0.8;
   /// \brief How far guide samples spread around the relaxed path in each coordinate, in
   /// state-space distance (m; rotations at the object's half length). Default 0.3.
   double guideSpread = 0.3;
   /// \brief How far guide samples spread in tilt and yaw, in state-space distance (m at the
-  /// object's half length); the samples' headings become the path's. Default 0.3.
-  double guideRotationSpread = 0.3;
+  /// object's half length): less than in position, since the samples' headings become the
+  /// path's and the guide's are calm. Default 0.1.
+  double guideRotationSpread = 0.1;
   /// \brief Relaxed paths planned per guide (independent seeds, each straightened); the shortest,
-  /// rotations counted at the team's radius, is kept. Default 1.
-  int guideCandidates = 1;
+  /// rotations counted at the team's radius, is kept — the first one sets the route, e.g. a turn
+  /// by π/2 and back round a pillar. Default 3.
+  int guideCandidates = 3;
   /// \brief The guide's centring moves are averaged over this many poses (~0.1 m apart) on either
-  /// side, so that neighbours do not turn different ways; 0 = each pose its own. Default 0.
-  int guideCentringSmoothing = 0;
-  /// \brief Step of the guide's centring turns [rad]; 0 = one that moves the farthest base 0.05 m.
-  /// Default 0.05. (The calm-guide setting of docs/benchmarks.md: guideBias 0.8,
-  /// guideRotationSpread 0.1, guideCandidates 3, guideCentringSmoothing 10, guideCentringYawStep 0.)
-  double guideCentringYawStep = 0.05;
+  /// side, so that neighbours do not turn different ways; 0 = each pose its own. Default 10.
+  int guideCentringSmoothing = 10;
+  /// \brief Step of the guide's centring turns [rad]; 0 = one that moves the farthest base 0.05 m
+  /// (a centring step). Default 0. (The guide before, docs/benchmarks.md "Calm guides":
+  /// guideBias 0.5, guideRotationSpread 0.3, guideCandidates 1, guideCentringSmoothing 0,
+  /// guideCentringYawStep 0.05.)
+  double guideCentringYawStep = 0.0;
   /// \brief Time the relaxed path may take; planning goes on unguided after it [s]. Default 1.
   double guideTime = 1.0;
   /// \brief After this many validity checks without an object path, a new relaxed path (another
