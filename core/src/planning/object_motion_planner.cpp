@@ -39,6 +39,7 @@
 #include <map>
 #include <sstream>
 #include <mutex>
+#include <numbers>
 #include <optional>
 #include <thread>
 #include <unordered_map>
@@ -277,12 +278,16 @@ class PlannerInstance {
     hints.threshold = sampler_.threshold();
     hints.formation.reserve(edgeEnds.size());
     hints.witnesses.resize(edgeEnds.size());
+    hints.followed.resize(edgeEnds.size());
     for (std::size_t k = 0; k < edgeEnds.size(); ++k) {
       const std::size_t end = edgeEnds[k];
       hints.formation.push_back(ahead[end] ? ahead[end]->offsets : nominal_);
       // Vertex `end` is the last waypoint its edge leads to (the start keeps its configuration).
       const bool atVertex = k > 0 && (k + 1 == edgeEnds.size() || edgeEnds[k + 1] != end);
-      if (const Witness* own = atVertex ? asrWitness(path.getState(end)) : nullptr) hints.witnesses[k] = own->configurations;
+      if (const Witness* own = atVertex ? asrWitness(path.getState(end)) : nullptr) {
+        hints.witnesses[k] = own->configurations;
+        if (const auto it = cache_.find(keyOf(path.getState(end))); it != cache_.end()) hints.followed[k] = it->second;
+      }
     }
     return hints;
   }
@@ -323,8 +328,8 @@ class PlannerInstance {
 
   /// Edge check: object collision every `edgeResolution`, both ends valid (validChecking), then
   /// every robot follows its witness from one end to the other (warm-started IK, no jumps, no
-  /// collision); the far end's witness becomes the followed configuration. Returns the last
-  /// valid fraction in `lastValid`.
+  /// collision) and arrives with every f_RC,i > thres; the far end's witness becomes the followed
+  /// configuration. Returns the last valid fraction in `lastValid`.
   bool checkEdge(const ob::State* s1, const ob::State* s2, double* lastValid) {
     ++counters_.motionChecks;
     std::vector<Pose> poses = edgePoses(s1, s2);
@@ -357,10 +362,23 @@ class PlannerInstance {
       return false;
     }
     if (!forward) std::reverse(poses.begin(), poses.end());
-    std::vector<JointVector> q = cache_.at(keyOf(forward ? s1 : s2));
-    if (const std::size_t reached = follow(poses, q, witnessOffsets(forward ? s2 : s1)); reached < steps) {
+    const std::vector<JointVector>& origin = cache_.at(keyOf(forward ? s1 : s2));
+    const std::vector<Eigen::Vector3d>* toward = witnessOffsets(forward ? s2 : s1);
+    std::vector<JointVector> q = origin;
+    if (const std::size_t reached = follow(poses, q, toward); reached < steps) {
       if (lastValid) *lastValid = fraction(reached);
       return false;
+    }
+    // The robots must arrive at the far end above thres, as at an ASR witness (Alg. 1's condition
+    // held by configurations they can reach): the decentralized layer, following the same way,
+    // then has a good configuration to take there (PathHints::followed). Easing toward the
+    // witness may arrive short of it: then the bases are moved evenly to the witness's places.
+    if (!allAboveThreshold(poses.back(), q)) {
+      q = origin;
+      if (!toward || follow(poses, q, toward, nullptr, nullptr, true) < steps || !allAboveThreshold(poses.back(), q)) {
+        if (lastValid) *lastValid = fraction(steps - 1);
+        return false;
+      }
     }
     // The far end's witness becomes the configuration followed into it, so that along a tree the
     // witnesses form one continuous motion from its root.
@@ -372,7 +390,8 @@ class PlannerInstance {
   /// A stretch of consecutive edges checked as one motion: the object free along every edge, the
   /// ends valid (validChecking), the robots following from the first state's witness through all
   /// of them without stopping. The interior states need no ASR search of their own: the followed
-  /// configurations there must beat thres, and become their witnesses (checked states).
+  /// configurations there (and at the end, as in checkEdge) must beat thres, and become their
+  /// witnesses (checked states).
   bool checkStretch(const std::vector<const ob::State*>& states) {
     counters_.motionChecks += static_cast<long>(states.size()) - 1;
     std::vector<Pose> poses{detail::stateToPose(states.front())};
@@ -389,19 +408,11 @@ class PlannerInstance {
       std::vector<std::vector<JointVector>> atVertices;
       if (follow(poses, q, witnessOffsets(states.back()), &vertexPoses, &atVertices) < poses.size() - 1) return false;
       // The interior states become checked states: every robot's followed configuration there
-      // must beat thres (Alg. 1's condition), and is their witness. A straighter stretch that
+      // must beat thres (Alg. 1's condition), and is their witness; the end's too (checkEdge). A straighter stretch that
       // takes the robots through poorer configurations is refused (unchecked, partial shortcuts
       // lowered the median f_RC on scene (e) from 0.48 to 0.31).
-      const auto& team = *scene_.problem->team;
-      for (std::size_t m = 1; m + 1 < states.size(); ++m) {
-        const Pose pose = detail::stateToPose(states[m]);
-        for (int i = 0; i < team.size(); ++i) {
-          const JointVector& qi = atVertices[m][static_cast<std::size_t>(i)];
-          auto& kws = ws_.robots[static_cast<std::size_t>(i)];
-          kinematics::computeFrames(*team.members[static_cast<std::size_t>(i)].robot, qi, kws);
-          const auto metric = safeMetric(scene_, i, qi, pose, kws);
-          if (!metric.ok || !(metric.value > sampler_.threshold())) return false;
-        }
+      for (std::size_t m = 1; m < states.size(); ++m) {
+        if (!allAboveThreshold(detail::stateToPose(states[m]), atVertices[m])) return false;
       }
       for (std::size_t m = 1; m < states.size(); ++m) {
         if (m + 1 < states.size()) recordWitness(states[m], atVertices[m]);
@@ -415,6 +426,19 @@ class PlannerInstance {
   void attach(const ob::SpaceInformationPtr& si) { si_ = si; }
 
  private:
+  /// Whether every robot's configuration in q scores f_RC,i > thres with the object at `pose`.
+  bool allAboveThreshold(const Pose& pose, const std::vector<JointVector>& q) {
+    const auto& team = *scene_.problem->team;
+    for (int i = 0; i < team.size(); ++i) {
+      const JointVector& qi = q[static_cast<std::size_t>(i)];
+      auto& kws = ws_.robots[static_cast<std::size_t>(i)];
+      kinematics::computeFrames(*team.members[static_cast<std::size_t>(i)].robot, qi, kws);
+      const auto metric = safeMetric(scene_, i, qi, pose, kws);
+      if (!metric.ok || !(metric.value > sampler_.threshold())) return false;
+    }
+    return true;
+  }
+
   /// The poses an edge is checked at, both ends included: edgeSteps' cut of the interpolation.
   std::vector<Pose> edgePoses(const ob::State* s1, const ob::State* s2) const {
     const auto& space = *si_->getStateSpace();
@@ -461,10 +485,22 @@ class PlannerInstance {
   /// Returns the index of the last pose reached (q is the configuration there); with `keep`
   /// (sorted pose indices), the configurations at those poses go to `kept`.
   std::size_t follow(const std::vector<Pose>& poses, std::vector<JointVector>& q, const std::vector<Eigen::Vector3d>* toward,
-                     const std::vector<std::size_t>* keep = nullptr, std::vector<std::vector<JointVector>>* kept = nullptr) {
-    const std::vector<Eigen::Vector3d>& formation = toward ? *toward : nominal_;
+                     const std::vector<std::size_t>* keep = nullptr, std::vector<std::vector<JointVector>>* kept = nullptr,
+                     bool scheduled = false) {
+    const std::vector<Eigen::Vector3d>& target = toward ? *toward : nominal_;
     const auto& team = *scene_.problem->team;
     const int n = team.size();
+    // Scheduled: each base moved evenly along the motion from where it is relative to its grasp
+    // to its place in `target`, reaching it at the last pose (tracking recentred fully each step).
+    std::vector<Eigen::Vector3d> from, formation = target;
+    redundancy::TrackingParams tracking = params_.resolver.tracking;
+    if (scheduled) {
+      tracking.recentering = 1.0;
+      for (int i = 0; i < n; ++i) {
+        const JointVector& qi = q[static_cast<std::size_t>(i)];
+        from.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, poses.front()), qi[0], qi[1], qi[2]));
+      }
+    }
     const double threshold = sampler_.threshold();
     std::size_t nextKept = 0;
     const auto record = [&](std::size_t k) {
@@ -477,6 +513,16 @@ class PlannerInstance {
     for (std::size_t k = 1; k < poses.size(); ++k) {
       const Pose& prevPose = poses[k - 1];
       const Pose& pose = poses[k];
+      if (scheduled) {
+        const double t = static_cast<double>(k) / static_cast<double>(poses.size() - 1);
+        for (int i = 0; i < n; ++i) {
+          const auto& a = from[static_cast<std::size_t>(i)];
+          const auto& b = target[static_cast<std::size_t>(i)];
+          auto& f = formation[static_cast<std::size_t>(i)];
+          f = a + t * (b - a);
+          f.z() = a.z() + t * std::remainder(b.z() - a.z(), 2.0 * std::numbers::pi);
+        }
+      }
       for (int i = 0; i < n; ++i) {
         auto& qi = q[static_cast<std::size_t>(i)];
         bool ok = false;
@@ -488,7 +534,7 @@ class PlannerInstance {
           if (ok) qi = r.q;
         } else {
           const auto r = redundancy::trackGrasp(scene_, i, qi, team.graspInWorld(i, prevPose), team.graspInWorld(i, pose), pose,
-                                                formation[static_cast<std::size_t>(i)], params_.resolver.tracking, ws_);
+                                                formation[static_cast<std::size_t>(i)], tracking, ws_);
           ok = r.ok;
           if (ok) qi = r.q;
         }

@@ -271,7 +271,9 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   }
   const bool guided = hints && !hints->formation.empty();
   const bool anchored = hints && !hints->witnesses.empty();
-  if ((guided && hints->formation.size() != objectPath.size()) || (anchored && hints->witnesses.size() != objectPath.size())) {
+  const bool followedKnown = anchored && !hints->followed.empty();
+  if ((guided && hints->formation.size() != objectPath.size()) || (anchored && hints->witnesses.size() != objectPath.size()) ||
+      (followedKnown && hints->followed.size() != objectPath.size())) {
     throw std::invalid_argument("resolvePath: hints need one entry per waypoint");
   }
   out.configurations.push_back(start);
@@ -304,6 +306,12 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
           if (r.ok && anchored && !hints->witnesses[k].empty()) {
             takeWitness(scene, i, objectPath, k, hints->witnesses[k][static_cast<std::size_t>(i)], hints->threshold, start,
                         params.tracking, workspace, chain, r);
+            // The ASR witness may be out of reach of where the robot is; the configuration the
+            // edge checks followed into this state is usually near.
+            if (!(r.metric.value > hints->threshold) && followedKnown && !hints->followed[k].empty()) {
+              takeWitness(scene, i, objectPath, k, hints->followed[k][static_cast<std::size_t>(i)], hints->threshold, start,
+                          params.tracking, workspace, chain, r);
+            }
             chain.lastAnchor = k;
           }
           chain.evaluations.push_back(r.evaluations);

@@ -217,6 +217,42 @@ TEST(RedundancyResolution, FormationHintsPullTheBases) {
   EXPECT_THROW(resolvePath(s, path, s.problem->startConfigurations, tracking, nullptr, &hints), std::invalid_argument);
 }
 
+/// Each robot's best and worst configuration (f_RC,i) at waypoint `k` of a resolution with the
+/// base moved 3 cm from the resolved one in each of eight directions, the arm solved by IK to hold
+/// the grasp (the resolved configuration itself when no move solves).
+struct NearbyConfigurations {
+  std::vector<JointVector> best, worst;
+  std::vector<double> bestValue, worstValue;
+};
+NearbyConfigurations nearbyConfigurations(const planning::PlanningScene& s, const std::vector<Pose>& path,
+                                          const PathResolution& resolved, std::size_t k) {
+  const auto& team = *s.problem->team;
+  collision::TeamWorkspace ws(team);
+  NearbyConfigurations out;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
+    auto& kws = ws.robots[static_cast<std::size_t>(i)];
+    const JointVector& q = resolved.configurations[k][static_cast<std::size_t>(i)];
+    out.best.push_back(q);
+    out.worst.push_back(q);
+    out.bestValue.push_back(-1.0);
+    out.worstValue.push_back(2.0);
+    for (int d = 0; d < 8; ++d) {
+      JointVector seed = q;
+      seed[0] += 0.03 * std::cos(d * std::numbers::pi / 4);
+      seed[1] += 0.03 * std::sin(d * std::numbers::pi / 4);
+      const auto ik = kinematics::solveIk(model, team.graspInWorld(i, path[k]), seed, kinematics::IkMode::BaseFixed,
+                                          TrackingParams{}.ik, kws);
+      if (ik.status != kinematics::IkStatus::Solved) continue;
+      kinematics::computeFrames(model, ik.q, kws);
+      const double value = planning::safeMetric(s, i, ik.q, path[k], kws).value;
+      if (value > out.bestValue.back()) out.best.back() = ik.q, out.bestValue.back() = value;
+      if (value < out.worstValue.back()) out.worst.back() = ik.q, out.worstValue.back() = value;
+    }
+  }
+  return out;
+}
+
 TEST(RedundancyResolution, AWitnessOneStepAwayIsTakenWhereItScoresHigher) {
   const auto& s = test::shippedPlanningScene("a");
   const auto& team = *s.problem->team;
@@ -230,33 +266,11 @@ TEST(RedundancyResolution, AWitnessOneStepAwayIsTakenWhereItScoresHigher) {
   tracking.maxEvaluations = 0;
   const auto tracked = resolvePath(s, path, s.problem->startConfigurations, tracking);
   ASSERT_TRUE(tracked.ok) << tracked.failure;
-  // Candidate witnesses at the last waypoint: the base moved 3 cm in each of eight directions,
-  // the arm solved by IK to hold the grasp; the best and the worst of them against tracking's.
+  // Candidate witnesses at the last waypoint: the best and the worst nearby configurations
+  // against tracking's.
   const std::size_t last = path.size() - 1;
   collision::TeamWorkspace ws(team);
-  std::vector<JointVector> best, worst;
-  std::vector<double> bestValue, worstValue;
-  for (int i = 0; i < team.size(); ++i) {
-    const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
-    auto& kws = ws.robots[static_cast<std::size_t>(i)];
-    const JointVector& q = tracked.configurations[last][static_cast<std::size_t>(i)];
-    best.push_back(q);
-    worst.push_back(q);
-    bestValue.push_back(-1.0);
-    worstValue.push_back(2.0);
-    for (int d = 0; d < 8; ++d) {
-      JointVector seed = q;
-      seed[0] += 0.03 * std::cos(d * std::numbers::pi / 4);
-      seed[1] += 0.03 * std::sin(d * std::numbers::pi / 4);
-      const auto ik = kinematics::solveIk(model, team.graspInWorld(i, path[last]), seed, kinematics::IkMode::BaseFixed,
-                                          TrackingParams{}.ik, kws);
-      if (ik.status != kinematics::IkStatus::Solved) continue;
-      kinematics::computeFrames(model, ik.q, kws);
-      const double value = planning::safeMetric(s, i, ik.q, path[last], kws).value;
-      if (value > bestValue.back()) best.back() = ik.q, bestValue.back() = value;
-      if (value < worstValue.back()) worst.back() = ik.q, worstValue.back() = value;
-    }
-  }
+  const auto [best, worst, bestValue, worstValue] = nearbyConfigurations(s, path, tracked, last);
   const auto resolveWith = [&](const std::vector<JointVector>& witnesses) {
     PathHints hints;
     hints.witnesses.resize(path.size());
@@ -282,6 +296,52 @@ TEST(RedundancyResolution, AWitnessOneStepAwayIsTakenWhereItScoresHigher) {
   }
   EXPECT_GT(taken, 0);  // else this test proves nothing
   EXPECT_GT(refused, 0);
+}
+
+TEST(RedundancyResolution, TheFollowedConfigurationIsTriedWhereTheWitnessLeavesARobotAtTheThreshold) {
+  // At the last waypoint the ASR witness scores lower than tracking (never taken); the followed
+  // configuration scores higher, one step away: taken when the robot is at or below the
+  // threshold, left when followed configurations are not given.
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  std::vector<Pose> path;
+  for (int k = 0; k <= 6; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += 0.04 * k;
+    path.push_back(p);
+  }
+  ResolverParams tracking = unrefined();
+  tracking.maxEvaluations = 0;
+  const auto tracked = resolvePath(s, path, s.problem->startConfigurations, tracking);
+  ASSERT_TRUE(tracked.ok) << tracked.failure;
+  const std::size_t last = path.size() - 1;
+  const auto [best, worst, bestValue, worstValue] = nearbyConfigurations(s, path, tracked, last);
+  // A threshold no robot's tracked configuration beats.
+  double threshold = 0.0;
+  for (int i = 0; i < team.size(); ++i) threshold = std::max(threshold, tracked.metrics[last][static_cast<std::size_t>(i)].value);
+  const auto resolveWith = [&](bool withFollowed) {
+    PathHints hints;
+    hints.threshold = threshold + 1e-9;
+    hints.witnesses.resize(path.size());
+    hints.witnesses[last] = worst;
+    if (withFollowed) {
+      hints.followed.resize(path.size());
+      hints.followed[last] = best;
+    }
+    return resolvePath(s, path, s.problem->startConfigurations, tracking, nullptr, &hints);
+  };
+  const auto without = resolveWith(false), with = resolveWith(true);
+  ASSERT_TRUE(without.ok && with.ok);
+  int taken = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const bool better = bestValue[i] > tracked.metrics[last][i].value;
+    const bool near = withinStepLimits(tracked.configurations[last - 1][i], best[i], tracking.tracking);
+    EXPECT_LT((without.configurations[last][i] - tracked.configurations[last][i]).cwiseAbs().maxCoeff(), 1e-12) << "robot " << i;
+    const bool isFollowed = (with.configurations[last][i] - best[i]).cwiseAbs().maxCoeff() < 1e-12;
+    EXPECT_EQ(isFollowed, better && near) << "robot " << i;
+    taken += isFollowed;
+  }
+  EXPECT_GT(taken, 0);  // else this test proves nothing
 }
 
 /// Scene (c)'s three robots along a short turning path; `jumpAt` > 0 teleports the object there.

@@ -109,6 +109,11 @@ struct PathHints {
   /// `threshold` there moves toward it over the waypoints before (base evenly toward the
   /// witness's place, arm by IK) where that reaches it.
   std::vector<std::vector<JointVector>> witnesses;
+  /// \brief followed[k]: at a checked state, the configurations the centralized layer's edge
+  /// checks followed into it (they beat `threshold` too, and are near where tracking arrives);
+  /// tried like the witnesses where those leave a robot at or below `threshold`. Empty elsewhere,
+  /// or all empty.
+  std::vector<std::vector<JointVector>> followed;
   /// \brief The f_RC threshold the witnesses beat. Default 0 (no approach moves).
   double threshold = 0.0;
 };
