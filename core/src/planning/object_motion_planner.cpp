@@ -408,9 +408,9 @@ class PlannerInstance {
       std::vector<std::vector<JointVector>> atVertices;
       if (follow(poses, q, witnessOffsets(states.back()), &vertexPoses, &atVertices) < poses.size() - 1) return false;
       // The interior states become checked states: every robot's followed configuration there
-      // must beat thres (Alg. 1's condition), and is their witness; the end's too (checkEdge). A straighter stretch that
-      // takes the robots through poorer configurations is refused (unchecked, partial shortcuts
-      // lowered the median f_RC on scene (e) from 0.48 to 0.31).
+      // must beat thres (Alg. 1's condition), and is their witness; the end's must too, as in
+      // checkEdge. A straighter stretch that takes the robots through poorer configurations is
+      // refused (unchecked, partial shortcuts lowered the median f_RC on scene (e) from 0.48 to 0.31).
       for (std::size_t m = 1; m < states.size(); ++m) {
         if (!allAboveThreshold(detail::stateToPose(states[m]), atVertices[m])) return false;
       }
@@ -483,7 +483,8 @@ class PlannerInstance {
   /// to; the start formation when null), or with strict_threshold the decentralized layer's
   /// strict step, which must beat thres (see strictResolverParams); no two robots may touch.
   /// Returns the index of the last pose reached (q is the configuration there); with `keep`
-  /// (sorted pose indices), the configurations at those poses go to `kept`.
+  /// (sorted pose indices), the configurations at those poses go to `kept`. `scheduled`: the
+  /// bases are moved evenly to their places in `toward` instead of easing toward them.
   std::size_t follow(const std::vector<Pose>& poses, std::vector<JointVector>& q, const std::vector<Eigen::Vector3d>* toward,
                      const std::vector<std::size_t>* keep = nullptr, std::vector<std::vector<JointVector>>* kept = nullptr,
                      bool scheduled = false) {
