@@ -325,6 +325,16 @@ class PlannerInstance {
   void setWitness(const ob::State* s, std::vector<JointVector> configurations) {
     cache_[keyOf(s)] = std::move(configurations);
   }
+  /// Makes s a checked state with these ASR witnesses, as if validChecking had found them.
+  void setCheckedWitness(const ob::State* s, const std::vector<JointVector>& configurations) {
+    recordWitness(s, configurations);
+    cache_[keyOf(s)] = configurations;
+  }
+  /// The witnesses cached for s (null when it has none).
+  const std::vector<JointVector>* cachedWitness(const ob::State* s) const {
+    const auto it = cache_.find(keyOf(s));
+    return it == cache_.end() ? nullptr : &it->second;
+  }
 
   /// Edge check: object collision every `edgeResolution`, both ends valid (validChecking), then
   /// every robot follows its witness from one end to the other (warm-started IK, no jumps, no
@@ -726,8 +736,8 @@ class ProgressReporter {
 
 /// One racer: plan, simplify, resolve, validate; again with fresh trees until done or stopped.
 void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, int index,
-          const std::function<bool()>& stopRequested, std::atomic<bool>& stop, RaceOutcome& outcome,
-          PlanProgress* progress) {
+          const std::vector<JointVector>& goalWitness, const std::function<bool()>& stopRequested, std::atomic<bool>& stop,
+          RaceOutcome& outcome, PlanProgress* progress) {
   const std::uint64_t seed = mix(params.seed, static_cast<std::uint64_t>(index) + 1);
   PlannerInstance instance(scene, sampler, params, seed);
   const auto& problem = *scene.problem;
@@ -773,6 +783,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   detail::poseToState(problem.startObjectPose, start.get());
   detail::poseToState(problem.goalObjectPose, goal.get());
   instance.setWitness(start.get(), problem.startConfigurations);
+  if (!goalWitness.empty()) instance.setCheckedWitness(goal.get(), goalWitness);
   pdef->setStartAndGoalStates(start, goal, 1e-9);
   const PlannerEntry& entry = plannerFactories().at(params.planner);
   // An asymptotically optimal planner given optimize_time searches that long (and at least until
@@ -1018,6 +1029,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
   const auto& problem = *scene_.problem;
+  std::vector<JointVector> goalWitness;  // the goal's, when its first ASR search failed (below)
   // Alg. 1: the start must be a valid composite configuration, the goal must pass validChecking.
   {
     collision::TeamWorkspace ws(*problem.team);
@@ -1052,13 +1064,32 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
     if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
       return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
     }
-    PlannerInstance probe(scene_, *sampler_, params, params.seed);
     auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
     ob::ScopedState<> goal(space);
     detail::poseToState(problem.goalObjectPose, goal.get());
+    // The ASR search is sampling: a goal with few good configurations can fail one search and
+    // pass the next (a 4-robot team failed 1 seed in 10 at once). The goal is searched up to
+    // kGoalSearches times with other seeds; when the first search failed, the racers start from
+    // the witnesses found (each racer's own search of the goal could fail the same way).
+    constexpr int kGoalSearches = 5;
     std::string why;
-    if (!probe.validChecking(goal.get(), &why)) {
-      reportCounters(probe.counters(), result.timing);  // e.g. how often a metric plugin failed
+    bool found = false;
+    for (int search = 0; search < kGoalSearches; ++search) {
+      PlannerInstance probe(scene_, *sampler_, params, search == 0 ? params.seed : mix(params.seed, 0x676f616cULL + search));
+      found = probe.validChecking(goal.get(), &why);
+      if (found) {
+        if (search > 0 && sampler_->checksRobots()) goalWitness = *probe.cachedWitness(goal.get());
+        break;
+      }
+      // An object in collision fails every search alike.
+      if (search + 1 == kGoalSearches || scene_.checker->objectCollides(problem.goalObjectPose)) {
+        reportCounters(probe.counters(), result.timing);  // e.g. how often a metric plugin failed
+        break;
+      }
+    }
+    if (!found) {
+      // A robot's reason names the last search's samples; say how many searches there were.
+      if (why.rfind("robot '", 0) == 0) why += " (" + std::to_string(kGoalSearches) + " searches)";
       return finish(PlanStatus::InvalidGoal, "goal: " + why);
     }
   }
@@ -1086,7 +1117,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   // down with it: its message ends the race and becomes the result.
   const auto guardedRace = [&](int index) {
     try {
-      race(scene_, *sampler_, params, index, stopRequested, stop, outcome, progress);
+      race(scene_, *sampler_, params, index, goalWitness, stopRequested, stop, outcome, progress);
     } catch (const std::exception& e) {
       std::lock_guard lock(outcome.mutex);
       if (outcome.fault.empty()) outcome.fault = e.what();

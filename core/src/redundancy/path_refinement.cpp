@@ -27,7 +27,8 @@ namespace {
 /// A waypoint inserted between waypoints k and k + 1 (`before`, `after`): the object at `object`,
 /// every arm solved by IK (`ik`) from its seed with the base where the seed puts it (the grasp
 /// held to the IK's tolerance). The solution must lie within the step limits of both neighbours —
-/// between them, not on another IK branch. False when some arm fails.
+/// between them, not on another IK branch — and pass tracking's checks (base clearance, no
+/// collision, no two robots touching). False when some arm fails.
 bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& object, const std::vector<JointVector>& seeds,
                            const std::vector<JointVector>& before, const std::vector<JointVector>& after,
                            const TrackingParams& tracking, const kinematics::IkParams& ik, collision::TeamWorkspace& ws,
@@ -44,11 +45,14 @@ bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& obj
         !withinStepLimits(solution.q, after[index], tracking)) {
       return false;
     }
+    // The base interpolated between two clear ones can still graze an obstacle's corner, and the
+    // arm move: tracking's checks, so that the validation never refuses what this inserted.
+    if (!baseClearEnough(scene, i, solution.q, tracking) || !robotFree(scene, i, solution.q, object, ws)) return false;
     kinematics::computeFrames(model, solution.q, ws.robots[index]);
     metrics.push_back(planning::safeMetric(scene, i, solution.q, object, ws.robots[index]));
     configurations.push_back(solution.q);
   }
-  return true;
+  return !collision::firstRobotPairContact(*scene.checker, configurations, ws);
 }
 
 /// A composite path being rebuilt waypoint by waypoint, then swapped in for the old one.

@@ -174,6 +174,7 @@ TEST(Planner, ThresholdOneFailsAsThePaperSays) {
   const auto r = planOn(test::shippedPlanningScene("a"), "schf", params, 1.0);
   EXPECT_EQ(r.status, PlanStatus::InvalidGoal);
   EXPECT_THAT(r.message, HasSubstr("no configuration above the metric threshold"));
+  EXPECT_THAT(r.message, HasSubstr("(5 searches)"));  // not one unlucky search
 }
 
 TEST(Planner, AnAsymptoticallyOptimalPlannerSearchesForTheOptimizeTime) {
