@@ -1153,13 +1153,19 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   }
   if (!outcome.fault.empty()) return finish(PlanStatus::PlannerError, "planner " + params.planner + " failed: " + outcome.fault);
   if (cancel && cancel->load()) return finish(PlanStatus::Cancelled, "cancelled by the caller");
+  std::ostringstream limit;
+  limit << params.timeLimit;
+  // No failure recorded: the time limit cut every resolution short, so nothing says the robots
+  // could not follow — that is a time-out.
+  if (c.objectPathsFound > 0 && outcome.lastFailure.empty()) {
+    return finish(PlanStatus::Timeout, std::to_string(c.objectPathsFound) + " object paths found, but the time limit (" +
+                                           limit.str() + " s) ended the decentralized layer before a resolution was done");
+  }
   if (c.objectPathsFound > 0) {
     return finish(PlanStatus::NotFollowable, std::to_string(c.objectPathsFound) +
                                                  " object paths found, the robots could follow none (last: " +
                                                  outcome.lastFailure + ")");
   }
-  std::ostringstream limit;
-  limit << params.timeLimit;
   return finish(PlanStatus::Timeout, "no object path found in " + limit.str() + " s");
 }
 

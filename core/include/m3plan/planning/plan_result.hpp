@@ -17,7 +17,7 @@ namespace m3plan::planning {
 /// \brief Outcome of a planning call, in the style of OMPL's PlannerStatus.
 enum class PlanStatus {
   ExactSolution,      ///< a validated composite path from start to goal
-  Timeout,            ///< no object path found in the allowed time
+  Timeout,            ///< no object path found in the allowed time, or none resolved before it ended
   NotFollowable,      ///< object paths were found, but the robots could not follow any in time
   InvalidStart,       ///< the start breaks a constraint (message names the robot and why)
   InvalidGoal,        ///< the goal object pose is in collision or some robot cannot hold it
