@@ -217,6 +217,17 @@ TEST(RedundancyResolution, FormationHintsPullTheBases) {
   EXPECT_THROW(resolvePath(s, path, s.problem->startConfigurations, tracking, nullptr, &hints), std::invalid_argument);
 }
 
+/// Scene (a)'s object pushed 0.24 m along x from its start, in six steps.
+std::vector<Pose> pushedAlongX(const planning::PlanningScene& s) {
+  std::vector<Pose> path;
+  for (int k = 0; k <= 6; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += 0.04 * k;
+    path.push_back(p);
+  }
+  return path;
+}
+
 /// Each robot's best and worst configuration (f_RC,i) at waypoint `k` of a resolution with the
 /// base moved 3 cm from the resolved one in each of eight directions, the arm solved by IK to hold
 /// the grasp (the resolved configuration itself when no move solves).
@@ -256,12 +267,7 @@ NearbyConfigurations nearbyConfigurations(const planning::PlanningScene& s, cons
 TEST(RedundancyResolution, AWitnessOneStepAwayIsTakenWhereItScoresHigher) {
   const auto& s = test::shippedPlanningScene("a");
   const auto& team = *s.problem->team;
-  std::vector<Pose> path;
-  for (int k = 0; k <= 6; ++k) {
-    Pose p = s.problem->startObjectPose;
-    p.translation().x() += 0.04 * k;
-    path.push_back(p);
-  }
+  const std::vector<Pose> path = pushedAlongX(s);
   ResolverParams tracking = unrefined();
   tracking.maxEvaluations = 0;
   const auto tracked = resolvePath(s, path, s.problem->startConfigurations, tracking);
@@ -304,12 +310,7 @@ TEST(RedundancyResolution, TheFollowedConfigurationIsTriedWhereTheWitnessLeavesA
   // threshold, left when followed configurations are not given.
   const auto& s = test::shippedPlanningScene("a");
   const auto& team = *s.problem->team;
-  std::vector<Pose> path;
-  for (int k = 0; k <= 6; ++k) {
-    Pose p = s.problem->startObjectPose;
-    p.translation().x() += 0.04 * k;
-    path.push_back(p);
-  }
+  const std::vector<Pose> path = pushedAlongX(s);
   ResolverParams tracking = unrefined();
   tracking.maxEvaluations = 0;
   const auto tracked = resolvePath(s, path, s.problem->startConfigurations, tracking);
