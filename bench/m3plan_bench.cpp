@@ -62,8 +62,16 @@ int main(int argc, char** argv) {
 
   auto* planCommand = app.add_subcommand("plan", "repeated planning runs on a scene");
   planCommand->add_option("--scene", plan.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
-  planCommand->add_option("--framework", plan.framework, "schf, decoupled or centralized")
-      ->check(CLI::IsMember({"schf", "semi_coupled", "decoupled", "centralized"}));
+  planCommand->add_option("--framework", plan.framework,
+                          "schf, decoupled, centralized, or a fully centralized baseline: pj, at, tb")
+      ->check(CLI::IsMember({"schf", "semi_coupled", "decoupled", "centralized", "pj", "at", "tb"}));
+  planCommand->add_flag("--paper-mode", plan.paperMode,
+                        "SCHF as the paper compared it: iterative IK only, no corridor guide (guide bias 0)");
+  planCommand->add_option("--composite-range", plan.composite.range,
+                          "pj/at/tb: planner range in the composite space (0 = OMPL's default)")
+      ->check(CLI::NonNegativeNumber);
+  planCommand->add_option("--composite-delta", plan.composite.delta, "pj/at/tb: manifold step (OMPL's delta)")
+      ->check(CLI::PositiveNumber);
   planCommand->add_option("--sampler", plan.sampler, "sampler (fCC) plugin by name (default: the framework's)");
   planCommand->add_option("--sampler-config", plan.samplerConfig, "sampler parameters, YAML/JSON text");
   planCommand->add_option("--metric", plan.metric, "metric (fRC) plugin by name");

@@ -5,7 +5,6 @@
 #include <iostream>
 #include <map>
 
-#include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "timing_statistics.hpp"
 
@@ -21,9 +20,11 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
   if (options.threshold >= 0.0) {
     samplerConfig = "threshold: " + std::to_string(options.threshold) + "\n" + samplerConfig;
   }
-  const planning::ObjectMotionPlanner planner(
-      plugin_host::createPlanningScene(registry, problem, {options.metric, options.metricConfig}),
-      registry.createSampler(samplerName, samplerConfig));
+  // The decoupled sampler checks no robot and takes no IK parameters.
+  if (options.paperMode && samplerName != "decoupled") samplerConfig = "ik_closed_form: false\n" + samplerConfig;
+  const auto planner = plugin_host::createTransportPlanner(
+      plugin_host::createPlanningScene(registry, problem, {options.metric, options.metricConfig}), options.framework,
+      registry.createSampler(samplerName, samplerConfig), options.composite);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json runs = nlohmann::json::array();
@@ -39,6 +40,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     params.threads = options.threads;
     if (options.range > 0.0) params.range = options.range;
     if (options.guideBias >= 0.0) params.guideBias = options.guideBias;
+    if (options.paperMode) params.guideBias = 0.0;
     if (options.guideSpread > 0.0) params.guideSpread = options.guideSpread;
     if (options.guideRotationSpread > 0.0) params.guideRotationSpread = options.guideRotationSpread;
     if (options.guideCandidates > 0) params.guideCandidates = options.guideCandidates;
@@ -50,7 +52,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     params.optimizeTime = options.optimizeTime;
     params.controlPeriod = options.controlPeriod;
     if (options.minBaseClearance >= 0.0) params.resolver.tracking.minBaseClearance = options.minBaseClearance;
-    const auto r = planner.plan(params);
+    const auto r = planner->plan(params);
     const bool ok = r.solved() && r.validation.valid;
     successes += ok;
     times.push_back(r.timing.totalSeconds);
@@ -118,6 +120,9 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
           {"summary",
            {{"scene", problem->name},
             {"framework", options.framework},
+            {"paper_mode", options.paperMode},
+            {"composite_range", options.composite.range},
+            {"composite_delta", options.composite.delta},
             {"planner", options.planner},
             {"threads", options.threads},
             {"time_limit_s", options.timeLimit},

@@ -8,12 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "m3plan/baselines/constrained_composite_planner.hpp"
+
 namespace m3plan::bench {
 
 /// \brief What the planning benchmark runs.
 struct PlanBenchmarkOptions {
   std::string scenePath;
-  std::string framework = "schf";   ///< schf (semi_coupled), decoupled, centralized
+  std::string framework = "schf";   ///< schf (semi_coupled), decoupled, centralized; pj, at, tb (baselines)
   std::string sampler;              ///< sampler plugin; empty = the framework's
   std::string samplerConfig;        ///< its parameters (YAML/JSON text)
   std::string metric = "dexterity_formation_obstacle";  ///< metric plugin
@@ -38,6 +40,11 @@ struct PlanBenchmarkOptions {
   double optimizeTime = 0.0;        ///< PlanParams::optimizeTime [s]
   double controlPeriod = 0.0;       ///< PlanParams::controlPeriod [s]; > 0 reports the resampled residual
   double minBaseClearance = -1.0;   ///< [m]; < 0 = the default
+  /// SCHF as the paper ran it against the centralized baselines: iterative IK only
+  /// (`ik_closed_form: false` for samplers that check robots) and no corridor guide (guide bias 0).
+  bool paperMode = false;
+  /// PJ / AT / TB: the constrained spaces' parameters (range, delta, …; the method is the framework's).
+  baselines::ConstrainedParams composite;
 };
 
 /// \brief Runs the benchmark: `runs` (per run: success (validated), status, time_s and its

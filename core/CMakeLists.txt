@@ -46,9 +46,13 @@ add_library(m3plan_core SHARED
   src/trajectory/time_optimal_parameterization.cpp
   src/trajectory/team_trajectory.cpp
   src/planning/ompl_object_space.cpp
+  src/planning/planner_registry.cpp
   src/planning/partial_shortcuts.cpp
   src/planning/corridor_guide.cpp
   src/planning/object_motion_planner.cpp
+  src/baselines/composite_layout.cpp
+  src/baselines/closed_chain_constraint.cpp
+  src/baselines/constrained_composite_planner.cpp
   src/plugin_host/plugin_registry.cpp
   src/plugin_host/planning_setup.cpp
 )

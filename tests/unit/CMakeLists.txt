@@ -61,3 +61,8 @@ m3plan_unit_test(m3plan_trajectory_tests
   trajectory/time_optimal_parameterization_test.cpp
   trajectory/team_trajectory_test.cpp
 )
+m3plan_unit_test(m3plan_baseline_tests
+  baselines/closed_chain_constraint_test.cpp
+  baselines/constrained_composite_planner_test.cpp
+)
+target_link_libraries(m3plan_baseline_tests PRIVATE m3plan::ompl)

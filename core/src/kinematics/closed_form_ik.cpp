@@ -292,7 +292,9 @@ std::optional<IkResult> solveIkClosedForm(const model::RobotModel& model, const 
 
 IkResult solveBaseFixedIk(const model::RobotModel& model, const Pose& target, const JointVector& seed,
                           const IkParams& params, KinematicsWorkspace& ws) {
-  if (auto closed = solveIkClosedForm(model, target, seed, params, ws)) return *closed;
+  if (params.closedForm) {
+    if (auto closed = solveIkClosedForm(model, target, seed, params, ws)) return *closed;
+  }
   return solveIk(model, target, seed, IkMode::BaseFixed, params, ws);
 }
 

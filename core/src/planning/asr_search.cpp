@@ -127,6 +127,7 @@ AsrParams readAsrParams(config::ParameterMap& map) {
   p.nonRedundantIkAttempts = map.integer("ik_max_attempts_non_redundant", p.nonRedundantIkAttempts);
   p.ik.maxIterations = map.integer("ik_max_iterations", p.ik.maxIterations);
   p.ik.tolerance = map.number("ik_tolerance", p.ik.tolerance);
+  p.ik.closedForm = map.flag("ik_closed_form", p.ik.closedForm);
   if (const auto error = p.validate(); !error.empty()) map.fail(error);
   return p;
 }
@@ -139,7 +140,8 @@ std::string formatAsrParams(const AsrParams& p) {
       << "\nbearing_range: " << p.bearingRange << "\nheading_range: " << p.headingRange
       << "\nnominal_first: " << p.nominalFirst << "\nlow_discrepancy: " << p.lowDiscrepancy
       << "\nik_max_attempts: " << p.ik.maxAttempts << "\nik_max_attempts_non_redundant: " << p.nonRedundantIkAttempts
-      << "\nik_max_iterations: " << p.ik.maxIterations << "\nik_tolerance: " << p.ik.tolerance << "\n";
+      << "\nik_max_iterations: " << p.ik.maxIterations << "\nik_tolerance: " << p.ik.tolerance
+      << "\nik_closed_form: " << p.ik.closedForm << "\n";
   return out.str();
 }
 

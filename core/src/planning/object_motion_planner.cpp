@@ -8,28 +8,8 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
-#include <ompl/geometric/planners/est/BiEST.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/est/ProjEST.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
-#include <ompl/geometric/planners/pdst/PDST.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/prm/PRMstar.h>
-#include <ompl/geometric/planners/rrt/LazyRRT.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTsharp.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/TRRT.h>
-#include <ompl/geometric/planners/sbl/SBL.h>
-#include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/util/Console.h>
 
 #include <chrono>
@@ -52,6 +32,7 @@
 #include "finishing_gate.hpp"
 #include "ompl_object_space.hpp"
 #include "partial_shortcuts.hpp"
+#include "planner_registry.hpp"
 #include "seeded_ompl.hpp"
 
 namespace m3plan::planning {
@@ -63,75 +44,12 @@ using Clock = std::chrono::steady_clock;
 using detail::edgeSteps;
 using detail::Seeded;
 using detail::SeededSimplifier;
+using detail::PlannerEntry;
+using detail::PathLengthWithRejectionSampling;
+using detail::hasFoundSolution;
+using detail::plannerFactories;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
-
-/// A registered planner: how to make one, and whether it is asymptotically optimal (then
-/// PlanParams::optimizeTime lets its search go on improving the path it found).
-struct PlannerEntry {
-  PlannerFactory make;
-  bool optimal = false;
-};
-
-const std::map<std::string, PlannerEntry>& plannerFactories() {
-  static const std::map<std::string, PlannerEntry> factories = [] {
-    std::map<std::string, PlannerEntry> f;
-    auto add = [&f]<typename P>(const char* name, P*, bool optimal = false) {
-      f[name] = {[](const ob::SpaceInformationPtr& si, std::uint32_t seed) { return std::make_shared<Seeded<P>>(si, seed); },
-                 optimal};
-    };
-    add("RRT", static_cast<og::RRT*>(nullptr));
-    add("RRTConnect", static_cast<og::RRTConnect*>(nullptr));
-    add("BKPIECE1", static_cast<og::BKPIECE1*>(nullptr));
-    add("KPIECE1", static_cast<og::KPIECE1*>(nullptr));
-    add("LBKPIECE1", static_cast<og::LBKPIECE1*>(nullptr));
-    add("EST", static_cast<og::EST*>(nullptr));
-    add("BiEST", static_cast<og::BiEST*>(nullptr));
-    add("ProjEST", static_cast<og::ProjEST*>(nullptr));
-    add("STRIDE", static_cast<og::STRIDE*>(nullptr));
-    add("PRM", static_cast<og::PRM*>(nullptr));
-    add("SBL", static_cast<og::SBL*>(nullptr));
-    add("LazyRRT", static_cast<og::LazyRRT*>(nullptr));
-    add("TRRT", static_cast<og::TRRT*>(nullptr));
-    add("PDST", static_cast<og::PDST*>(nullptr));
-    add("RRTstar", static_cast<og::RRTstar*>(nullptr), true);
-    add("RRTsharp", static_cast<og::RRTsharp*>(nullptr), true);
-    add("PRMstar", static_cast<og::PRMstar*>(nullptr), true);
-    // BIT* draws its samples from the state space's sampler, which is seeded here already; its
-    // default k-nearest variant is OMPL's "kBITstar".
-    f["BITstar"] = {[](const ob::SpaceInformationPtr& si, std::uint32_t) { return std::make_shared<og::BITstar>(si, "kBITstar"); },
-                    true};
-    return f;
-  }();
-  return factories;
-}
-
-/// Path length in the state space's distance, with informed sampling by rejection: OMPL's direct
-/// informed sampler takes only real-vector and SE(2)/SE(3) spaces, not this compound one, and
-/// BIT* asks for one.
-class PathLengthWithRejectionSampling : public ob::PathLengthOptimizationObjective {
- public:
-  using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
-  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& problem,
-                                                   unsigned int maxCalls) const override {
-    return std::make_shared<ob::RejectionInfSampler>(problem, maxCalls);
-  }
-};
-
-/// Whether an asymptotically optimal planner has a solution yet, read from its "best cost"
-/// progress property (RRT*, PRM*, BIT* publish one; infinite until the first solution).
-bool hasFoundSolution(const ob::Planner& planner) {
-  for (const auto& [name, property] : planner.getPlannerProgressProperties()) {
-    if (name.rfind("best cost", 0) != 0) continue;
-    const std::string value = property();
-    char* end = nullptr;
-    const double cost = std::strtod(value.c_str(), &end);
-    return end != value.c_str() && std::isfinite(cost);
-  }
-  return false;
-}
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   std::uint64_t z = a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
@@ -961,18 +879,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     }
     r.metrics = resolution.metrics;
     r.validation = std::move(validation);
-    const auto& team = *problem.team;
-    for (int i = 0; i < team.size(); ++i) {
-      RobotTrajectory t;
-      t.robot = team.members[static_cast<std::size_t>(i)].name;
-      t.jointNames = team.members[static_cast<std::size_t>(i)].robot->coordinateNames();
-      for (std::size_t k = 0; k < resolution.configurations.size(); ++k) {
-        t.positions.push_back(resolution.configurations[k][static_cast<std::size_t>(i)]);
-        t.velocities.push_back(resolution.timing.velocities[k][static_cast<std::size_t>(i)]);
-        t.accelerations.push_back(resolution.timing.accelerations[k][static_cast<std::size_t>(i)]);
-      }
-      r.trajectories.push_back(std::move(t));
-    }
+    r.trajectories = robotTrajectories(*problem.team, resolution.configurations, resolution.timing);
     break;
   }
   reporter.publish();

@@ -6,6 +6,27 @@
 
 namespace m3plan::planning {
 
+TransportPlanner::~TransportPlanner() = default;
+
+std::vector<RobotTrajectory> robotTrajectories(const model::Team& team,
+                                               const std::vector<std::vector<JointVector>>& configurations,
+                                               const trajectory::TeamTiming& timing) {
+  std::vector<RobotTrajectory> out;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    RobotTrajectory t;
+    t.robot = team.members[index].name;
+    t.jointNames = team.members[index].robot->coordinateNames();
+    for (std::size_t k = 0; k < configurations.size(); ++k) {
+      t.positions.push_back(configurations[k][index]);
+      t.velocities.push_back(timing.velocities[k][index]);
+      t.accelerations.push_back(timing.accelerations[k][index]);
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
 const char* toString(PlanStatus status) {
   switch (status) {
     case PlanStatus::ExactSolution: return "exact_solution";

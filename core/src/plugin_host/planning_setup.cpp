@@ -2,6 +2,8 @@
 
 #include <ostream>
 
+#include "m3plan/planning/object_motion_planner.hpp"
+
 namespace m3plan::plugin_host {
 
 PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& configured, std::ostream& log, bool verbose) {
@@ -11,7 +13,27 @@ PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& configured,
 }
 
 std::string frameworkSampler(const std::string& framework) {
-  return framework == "schf" ? kDefaultSampler : framework;
+  return framework == "schf" || baselines::constrainedMethodOf(framework) ? kDefaultSampler : framework;
+}
+
+std::vector<std::string> compositeFrameworks() {
+  std::vector<std::string> names;
+  for (auto m : {baselines::ConstrainedMethod::Projection, baselines::ConstrainedMethod::Atlas,
+                 baselines::ConstrainedMethod::TangentBundle}) {
+    names.emplace_back(baselines::frameworkName(m));
+  }
+  return names;
+}
+
+std::unique_ptr<planning::TransportPlanner> createTransportPlanner(planning::PlanningScene scene, const std::string& framework,
+                                                                   std::shared_ptr<const planning::AsrSampler> sampler,
+                                                                   const baselines::ConstrainedParams& composite) {
+  if (const auto method = baselines::constrainedMethodOf(framework)) {
+    baselines::ConstrainedParams params = composite;
+    params.method = *method;
+    return std::make_unique<baselines::ConstrainedCompositePlanner>(std::move(scene), std::move(sampler), params);
+  }
+  return std::make_unique<planning::ObjectMotionPlanner>(std::move(scene), std::move(sampler));
 }
 
 planning::PlanningScene createPlanningScene(const PluginRegistry& registry,

@@ -161,5 +161,20 @@ TEST_F(ClosedFormIkTest, BaseFixedIkTakesTheClosedFormWhereItAnswersAndTheIterat
   EXPECT_EQ(viaBaseFixed.iterations, iterative.iterations);
 }
 
+TEST_F(ClosedFormIkTest, WithoutTheClosedFormBaseFixedIkIsTheIterativeSolver) {
+  KinematicsWorkspace ws(*model);
+  std::mt19937_64 rng(17);
+  const JointVector reached = test::randomConfiguration(*model, rng, 0.5, 0.2, 0.3);
+  const Pose target = endEffectorPose(*model, reached, ws);
+  const JointVector seed = model->neutralConfiguration(0.5, 0.2, 0.3);
+  IkParams iterativeOnly;
+  iterativeOnly.closedForm = false;  // the paper's setting for the comparison with PJ / AT / TB
+  const IkResult r = solveBaseFixedIk(*model, target, seed, iterativeOnly, ws);
+  const IkResult iterative = solveIk(*model, target, seed, IkMode::BaseFixed, iterativeOnly, ws);
+  EXPECT_EQ(r.q, iterative.q);
+  EXPECT_EQ(r.iterations, iterative.iterations);
+  EXPECT_GT(r.iterations, 0);  // the closed form takes none
+}
+
 }  // namespace
 }  // namespace m3plan::kinematics

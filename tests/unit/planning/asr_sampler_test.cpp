@@ -177,6 +177,7 @@ TEST(AsrParams, ConfigurationTextRoundTrips) {
   p.lowDiscrepancy = true;
   p.ik.tolerance = 0.002;
   p.nonRedundantIkAttempts = 2;
+  p.ik.closedForm = false;
   auto map = config::ParameterMap::parse(formatAsrParams(p), "test");
   const AsrParams q = readAsrParams(map);
   EXPECT_NO_THROW(map.rejectUnused());
@@ -186,6 +187,7 @@ TEST(AsrParams, ConfigurationTextRoundTrips) {
   EXPECT_DOUBLE_EQ(q.ik.tolerance, 0.002);
   EXPECT_EQ(q.ik.maxAttempts, p.ik.maxAttempts);
   EXPECT_EQ(q.nonRedundantIkAttempts, 2);
+  EXPECT_FALSE(q.ik.closedForm);
 }
 
 TEST(AsrParams, NonRedundantArmsGetTheirOwnIkAttempts) {

@@ -36,8 +36,8 @@ bool hasClosedFormIk(const model::RobotModel& model);
 std::optional<IkResult> solveIkClosedForm(const model::RobotModel& model, const Pose& target, const JointVector& seed,
                                           const IkParams& params, KinematicsWorkspace& ws);
 
-/// \brief computeIK(t_g, q_b) as the planners call it: solveIkClosedForm where it answers, else
-/// solveIk in BaseFixed mode from the same seed.
+/// \brief computeIK(t_g, q_b) as the planners call it: solveIkClosedForm where it answers (and
+/// params.closedForm), else solveIk in BaseFixed mode from the same seed.
 IkResult solveBaseFixedIk(const model::RobotModel& model, const Pose& target, const JointVector& seed,
                           const IkParams& params, KinematicsWorkspace& ws);
 

@@ -40,6 +40,10 @@ struct IkParams {
   double dampingBias = 1e-6;
   /// \brief Seed of the restart sequence: equal inputs and seed give equal results on any thread.
   std::uint64_t randomSeed = 0x6d33706c616eULL;
+  /// \brief computeIK(t_g, q_b) (solveBaseFixedIk) answers in closed form where the arm has one
+  /// (UR type). False: the iterative solver only — the paper's setting when it compares SCHF with
+  /// the centralized baselines ("for the fairness of the comparison"). Default true.
+  bool closedForm = true;
 
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;

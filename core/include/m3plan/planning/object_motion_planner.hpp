@@ -13,13 +13,14 @@
 #include "m3plan/planning/plan_params.hpp"
 #include "m3plan/planning/plan_progress.hpp"
 #include "m3plan/planning/plan_result.hpp"
+#include "m3plan/planning/transport_planner.hpp"
 
 namespace m3plan::planning {
 
 /// \brief Plans cooperative transports on one scene with one compatibility condition. The
 /// planner is immutable; every plan() call owns its planner instances and workspaces, so one
 /// planner may serve concurrent calls.
-class ObjectMotionPlanner {
+class ObjectMotionPlanner : public TransportPlanner {
  public:
   ObjectMotionPlanner(PlanningScene scene, std::shared_ptr<const AsrSampler> sampler);
 
@@ -31,10 +32,10 @@ class ObjectMotionPlanner {
   /// polled by every long loop; once it is set, or the time limit has passed, the call returns
   /// within a few milliseconds. `progress` (may be null) receives the running counters.
   PlanResult plan(const PlanParams& params, const std::atomic<bool>* cancel = nullptr,
-                  PlanProgress* progress = nullptr) const;
+                  PlanProgress* progress = nullptr) const override;
 
   /// \brief The scene.
-  const PlanningScene& scene() const { return scene_; }
+  const PlanningScene& scene() const override { return scene_; }
 
  private:
   PlanningScene scene_;

@@ -38,6 +38,12 @@ struct RobotTrajectory {
   std::vector<JointVector> accelerations;   ///< one per waypoint [m/s², rad/s²]
 };
 
+/// \brief Each robot's trajectory (team order) from a composite path configurations[k][i] and
+/// its timing (velocities and accelerations per waypoint).
+std::vector<RobotTrajectory> robotTrajectories(const model::Team& team,
+                                               const std::vector<std::vector<JointVector>>& configurations,
+                                               const trajectory::TeamTiming& timing);
+
 /// \brief Where the time went and how much work was done.
 struct PlanTiming {
   double totalSeconds = 0.0;

@@ -7,7 +7,9 @@
 #include <memory>
 #include <string>
 
+#include "m3plan/baselines/constrained_composite_planner.hpp"
 #include "m3plan/planning/planning_scene.hpp"
+#include "m3plan/planning/transport_planner.hpp"
 #include "m3plan/plugin_host/plugin_registry.hpp"
 
 namespace m3plan::plugin_host {
@@ -28,9 +30,21 @@ inline constexpr const char* kDefaultSampler = "semi_coupled";
 PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& configured, std::ostream& log,
                            bool verbose = false);
 
-/// \brief The sampler plugin of a hierarchical framework's name: "schf" → "semi_coupled"; the
-/// others ("semi_coupled", "decoupled", "centralized", or any plugin's name) are themselves.
+/// \brief The sampler plugin of a framework's name: "schf" → "semi_coupled"; the fully
+/// centralized baselines "pj", "at", "tb" → "semi_coupled" too (it gives their goal
+/// configuration); the others ("semi_coupled", "decoupled", "centralized", or any plugin's name)
+/// are themselves.
 std::string frameworkSampler(const std::string& framework);
+
+/// \brief The fully centralized baselines' names: "pj", "at", "tb" (baselines/).
+std::vector<std::string> compositeFrameworks();
+
+/// \brief The planner of a framework on `scene`: a ConstrainedCompositePlanner for "pj", "at",
+/// "tb" (with `sampler` for the goal configuration and `composite` as its parameters, the method
+/// the framework's), else SCHF's ObjectMotionPlanner with `sampler` as its fCC.
+std::unique_ptr<planning::TransportPlanner> createTransportPlanner(planning::PlanningScene scene, const std::string& framework,
+                                                                   std::shared_ptr<const planning::AsrSampler> sampler,
+                                                                   const baselines::ConstrainedParams& composite = {});
 
 /// \brief PlanningScene::create with the metric plugin `metric`. Throws PluginError.
 planning::PlanningScene createPlanningScene(const PluginRegistry& registry,
