@@ -8,6 +8,7 @@
 #include "ik_benchmark.hpp"
 #include "plan_benchmark.hpp"
 #include "robot_load_benchmark.hpp"
+#include "tables_benchmark.hpp"
 #ifdef M3PLAN_BENCH_SERVICE
 #include "service_benchmark.hpp"
 #endif
@@ -18,7 +19,7 @@ void printSummary(const nlohmann::json& report, const std::string& prefix = {}) 
   for (const auto& [key, value] : report.items()) {
     if (!value.is_object()) {
       std::cout << prefix << key << ": " << value.dump() << '\n';
-    } else if (!prefix.empty() || key == "in_process" || key == "grpc" || key == "latency") {
+    } else if (!prefix.empty() || key == "in_process" || key == "grpc" || key == "latency" || key == "summary") {
       printSummary(value, prefix + key + ".");  // the service benchmarks' modes
     }
   }
@@ -63,10 +64,14 @@ int main(int argc, char** argv) {
   auto* planCommand = app.add_subcommand("plan", "repeated planning runs on a scene");
   planCommand->add_option("--scene", plan.scenePath, "problem YAML")->required()->check(CLI::ExistingFile);
   planCommand->add_option("--framework", plan.framework,
-                          "schf, decoupled, centralized, or a fully centralized baseline: pj, at, tb")
-      ->check(CLI::IsMember({"schf", "semi_coupled", "decoupled", "centralized", "pj", "at", "tb"}));
+                          "schf, decoupled, centralized, a fully centralized baseline (pj, at, tb) or the virtual-structure baseline (virtual)")
+      ->check(CLI::IsMember({"schf", "semi_coupled", "decoupled", "centralized", "pj", "at", "tb", "virtual"}));
   planCommand->add_flag("--paper-mode", plan.paperMode,
                         "SCHF as the paper compared it: iterative IK only, no corridor guide (guide bias 0)");
+  planCommand->add_option("--max-object-paths", plan.maxObjectPaths,
+                          "object paths handed to the robots before giving up (0 = until the time limit; 1 = the "
+                          "paper's single-attempt decoupled framework)")
+      ->check(CLI::NonNegativeNumber);
   planCommand->add_option("--composite-range", plan.composite.range,
                           "pj/at/tb: planner range in the composite space (0 = OMPL's default)")
       ->check(CLI::NonNegativeNumber);
@@ -97,6 +102,26 @@ int main(int argc, char** argv) {
   planCommand->add_option("--control-period", plan.controlPeriod, "resample the trajectory at this period [s]");
   planCommand->add_option("--min-base-clearance", plan.minBaseClearance, "base clearance from obstacles [m]");
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+
+  m3plan::bench::TablesOptions tables;
+  auto* tablesCommand = app.add_subcommand(
+      "tables", "the paper's Tables III-V measured here: results.jsonl (resumable) and tables.md in --out");
+  tablesCommand->add_option("--profile", tables.profile, "smoke (one cell, seconds), quick (< 10 min), paper (the full tables)")
+      ->check(CLI::IsMember({"smoke", "quick", "paper"}));
+  tablesCommand->add_option("--out", tables.outDir, "output directory (an interrupted run resumes from it)");
+  tablesCommand->add_option("--scenes-dir", tables.scenesDir, "where a.yaml ... f.yaml are")->check(CLI::ExistingDirectory);
+  tablesCommand->add_option("--paper-numbers", tables.paperNumbers, "the paper's tables as JSON");
+  tablesCommand->add_option("--table", tables.tables, "only this table: III, IV or V (repeatable)")
+      ->check(CLI::IsMember({"III", "IV", "V"}));
+  tablesCommand->add_option("--scene", tables.scenes, "only this scene: a ... f (repeatable)")
+      ->check(CLI::IsMember({"a", "b", "c", "d", "e", "f"}));
+  tablesCommand->add_option("--runs", tables.runs, "runs per cell (default: the profile's)")->check(CLI::PositiveNumber);
+  tablesCommand->add_option("--threads", tables.threads, "planner threads per run")->check(CLI::Range(1, 64));
+  tablesCommand->add_option("--seed", tables.seed, "seed of run 0 (run k: seed + k)");
+  tablesCommand->add_option("--progress", tables.progress, "auto (on a terminal), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+  tablesCommand->add_option("--plugin-path", tables.pluginDirs, "extra plugin directory (repeatable)");
+  tablesCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
 #ifdef M3PLAN_BENCH_SERVICE
   m3plan::bench::ResolveBenchmarkOptions resolve;
@@ -145,6 +170,8 @@ int main(int argc, char** argv) {
       report = m3plan::bench::runRobotLoadBenchmark(load);
     } else if (*planCommand) {
       report = m3plan::bench::runPlanBenchmark(plan);
+    } else if (*tablesCommand) {
+      report = m3plan::bench::runTablesBenchmark(tables);
     }
 #ifdef M3PLAN_BENCH_SERVICE
     else if (*resolveCommand) {

@@ -10,6 +10,41 @@
 
 namespace m3plan::bench {
 
+nlohmann::json runRecord(const planning::PlanResult& r) {
+  return {{"success", r.solved() && r.validation.valid},
+          {"status", planning::toString(r.status)},
+          {"message", r.message},
+          {"time_s", r.timing.totalSeconds},
+          {"guide_s", r.timing.guideSeconds},
+          {"guide_paths", r.timing.guidePathsFound},
+          {"centralized_s", r.timing.centralizedSeconds},
+          {"simplification_s", r.timing.simplificationSeconds},
+          {"decentralized_s", r.timing.decentralizedSeconds},
+          {"validation_s", r.timing.validationSeconds},
+          {"validity_checks", r.timing.validityChecks},
+          {"motion_checks", r.timing.motionChecks},
+          {"asr_samples", r.timing.asrSamples},
+          {"ik_calls", r.timing.ikCalls},
+          {"object_paths_found", r.timing.objectPathsFound},
+          {"waypoints", r.objectPath.size()},
+          {"path_length", r.quality.pathLength},
+          {"rotation", r.quality.rotation},
+          {"max_yaw_excursion", r.quality.maxYawExcursion},
+          {"execution_time_s", r.quality.executionSeconds},
+          {"velocity_limited_time_s", r.quality.velocityLimitedSeconds},
+          {"frc_min", r.quality.teamMetric.min},
+          {"frc_p5", r.quality.teamMetric.p5},
+          {"frc_median", r.quality.teamMetric.median},
+          {"checked_states", r.quality.checkedStates},
+          {"checked_states_not_above_thres", r.quality.checkedStatesNotAboveThreshold},
+          {"frc_checked_min", r.quality.checkedStateMetric.min},
+          {"max_closed_chain_residual_m", r.validation.maxPositionResidual},
+          {"resampled_max_residual_m", r.resampled ? r.resampled->maxPositionResidual : 0.0},
+          {"resampled_max_residual_rad", r.resampled ? r.resampled->maxOrientationResidual : 0.0},
+          {"min_base_clearance_m", r.validation.minBaseClearance},
+          {"max_joint_step_rad", r.validation.maxJointStep}};
+}
+
 nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   auto problem = std::make_shared<const world::Problem>(world::loadProblem(options.scenePath));
@@ -41,6 +76,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     if (options.range > 0.0) params.range = options.range;
     if (options.guideBias >= 0.0) params.guideBias = options.guideBias;
     if (options.paperMode) params.guideBias = 0.0;
+    params.maxObjectPaths = options.maxObjectPaths;
     if (options.guideSpread > 0.0) params.guideSpread = options.guideSpread;
     if (options.guideRotationSpread > 0.0) params.guideRotationSpread = options.guideRotationSpread;
     if (options.guideCandidates > 0) params.guideCandidates = options.guideCandidates;
@@ -67,40 +103,9 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
         quality[name].push_back(value);
       }
     }
-    runs.push_back({{"run", k},
-                    {"seed", params.seed},
-                    {"success", ok},
-                    {"status", planning::toString(r.status)},
-                    {"message", r.message},
-                    {"time_s", r.timing.totalSeconds},
-                    {"guide_s", r.timing.guideSeconds},
-                    {"guide_paths", r.timing.guidePathsFound},
-                    {"centralized_s", r.timing.centralizedSeconds},
-                    {"simplification_s", r.timing.simplificationSeconds},
-                    {"decentralized_s", r.timing.decentralizedSeconds},
-                    {"validation_s", r.timing.validationSeconds},
-                    {"validity_checks", r.timing.validityChecks},
-                    {"motion_checks", r.timing.motionChecks},
-                    {"asr_samples", r.timing.asrSamples},
-                    {"ik_calls", r.timing.ikCalls},
-                    {"object_paths_found", r.timing.objectPathsFound},
-                    {"waypoints", r.objectPath.size()},
-                    {"path_length", r.quality.pathLength},
-                    {"rotation", r.quality.rotation},
-                    {"max_yaw_excursion", r.quality.maxYawExcursion},
-                    {"execution_time_s", r.quality.executionSeconds},
-                    {"velocity_limited_time_s", r.quality.velocityLimitedSeconds},
-                    {"frc_min", r.quality.teamMetric.min},
-                    {"frc_p5", r.quality.teamMetric.p5},
-                    {"frc_median", r.quality.teamMetric.median},
-                    {"checked_states", r.quality.checkedStates},
-                    {"checked_states_not_above_thres", r.quality.checkedStatesNotAboveThreshold},
-                    {"frc_checked_min", r.quality.checkedStateMetric.min},
-                    {"max_closed_chain_residual_m", r.validation.maxPositionResidual},
-                    {"resampled_max_residual_m", r.resampled ? r.resampled->maxPositionResidual : 0.0},
-                    {"resampled_max_residual_rad", r.resampled ? r.resampled->maxOrientationResidual : 0.0},
-                    {"min_base_clearance_m", r.validation.minBaseClearance},
-                    {"max_joint_step_rad", r.validation.maxJointStep}});
+    nlohmann::json record = {{"run", k}, {"seed", params.seed}};
+    record.update(runRecord(r));
+    runs.push_back(std::move(record));
   }
   const auto all = summarize(times), solved = summarize(successTimes);
   nlohmann::json qualitySummary = nlohmann::json::object();
@@ -121,6 +126,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
            {{"scene", problem->name},
             {"framework", options.framework},
             {"paper_mode", options.paperMode},
+            {"max_object_paths", options.maxObjectPaths},
             {"composite_range", options.composite.range},
             {"composite_delta", options.composite.delta},
             {"planner", options.planner},

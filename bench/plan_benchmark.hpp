@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "m3plan/baselines/constrained_composite_planner.hpp"
+#include "m3plan/planning/plan_result.hpp"
 
 namespace m3plan::bench {
 
@@ -43,9 +44,14 @@ struct PlanBenchmarkOptions {
   /// SCHF as the paper ran it against the centralized baselines: iterative IK only
   /// (`ik_closed_form: false` for samplers that check robots) and no corridor guide (guide bias 0).
   bool paperMode = false;
+  int maxObjectPaths = 0;           ///< PlanParams::maxObjectPaths (1 = the paper's decoupled framework)
   /// PJ / AT / TB: the constrained spaces' parameters (range, delta, …; the method is the framework's).
   baselines::ConstrainedParams composite;
 };
+
+/// \brief One plan's record: success (solved and validated), status, message, time_s and its
+/// breakdown, counters, and the plan's quality (the per-run fields of runPlanBenchmark).
+nlohmann::json runRecord(const planning::PlanResult& result);
 
 /// \brief Runs the benchmark: `runs` (per run: success (validated), status, time_s and its
 /// breakdown, and the plan's quality: path_length, rotation, max_yaw_excursion,

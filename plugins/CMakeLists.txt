@@ -9,7 +9,8 @@ set(m3plan_builtin_plugins
   metric:dexterity_clearance
   sampler:semi_coupled
   sampler:decoupled
-  sampler:centralized)
+  sampler:centralized
+  sampler:virtual_structure)
 add_custom_target(m3plan_plugins)
 foreach(entry IN LISTS m3plan_builtin_plugins)
   string(REPLACE ":" ";" parts ${entry})

@@ -346,11 +346,14 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
         "optimize_time_s", "within [0, 600] s");
   params.optimizeTime = tuning.optimize_time_s();
   if (const auto error = params.validate(); !error.empty()) fail(ErrorCode::InvalidArgument, "tuning: " + error);
-  const std::string samplerName = plugin_host::frameworkSampler(
-      !request.sampler().name().empty() ? request.sampler().name() : request.framework().empty() ? "schf" : request.framework());
+  const std::string framework = request.framework().empty() ? "schf" : request.framework();
+  // The fully centralized baselines (pj, at, tb) take the sampler for their goal configuration.
+  const std::string samplerName =
+      plugin_host::frameworkSampler(!request.sampler().name().empty() ? request.sampler().name() : framework);
   if (!registry_.find(plugin_host::PluginKind::Sampler, samplerName)) {
     fail(ErrorCode::NotFound, std::string(request.sampler().name().empty() ? "framework" : "sampler.name") +
                                   ": unknown sampler '" + samplerName + "' (known: schf, " +
+                                  joined(plugin_host::compositeFrameworks()) + ", virtual, " +
                                   joined(registry_.names(plugin_host::PluginKind::Sampler)) + ")");
   }
   const std::string metricName = metricOf(request.metric());
@@ -444,13 +447,18 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   // Loading and the scene took time: cap again.
   const auto now = Clock::now();
   params.timeLimit = deadlineCapped();
-  const planning::ObjectMotionPlanner planner(scene, sampler);
+  std::unique_ptr<planning::TransportPlanner> planner;
+  try {
+    planner = plugin_host::createTransportPlanner(scene, framework, sampler);
+  } catch (const std::invalid_argument& e) {
+    fail(ErrorCode::InvalidArgument, "framework '" + framework + "': " + e.what());  // e.g. pj with the decoupled sampler
+  }
   std::atomic<bool> cancel{false};
   planning::PlanProgress progress;
   planning::PlanResult result;
   std::atomic<bool> done{false};
   std::thread worker([&] {
-    result = planner.plan(params, &cancel, &progress);
+    result = planner->plan(params, &cancel, &progress);
     done = true;
   });
   auto nextReport = now;
@@ -792,6 +800,8 @@ v1::ListPlannersResponse PlannerService::listPlanners() const {
   for (const auto& name : planning::availablePlanners()) response.add_planners(name);
   response.set_default_planner("RRTConnect");
   response.add_frameworks("schf");
+  for (const auto& name : plugin_host::compositeFrameworks()) response.add_frameworks(name);
+  response.add_frameworks("virtual");  // the virtual_structure sampler, as "schf" is semi_coupled
   for (const auto& name : registry_.names(plugin_host::PluginKind::Sampler)) response.add_frameworks(name);
   return response;
 }

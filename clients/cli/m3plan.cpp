@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   what->require_option(1);
   planCmd->add_flag("--local", o.local, "run the service in this process instead of on a server");
   planCmd->add_option("--planner", o.planner, "OMPL planner (default RRTConnect)");
-  planCmd->add_option("--framework", o.framework, "schf (default), decoupled or centralized");
+  planCmd->add_option("--framework", o.framework, "schf (default), decoupled, centralized, virtual (the virtual-structure baseline), or a centralized baseline: pj, at, tb");
   planCmd->add_option("--sampler", o.sampler, "sampler (fCC) plugin, overrides --framework");
   planCmd->add_option("--sampler-config", o.samplerConfig, "sampler parameters, YAML/JSON text");
   planCmd->add_option("--metric", o.metric, "metric (fRC) plugin");

@@ -183,7 +183,7 @@ TEST_F(ServerTest, ListsWhatItPreloaded) {
     grpc::ClientContext context;
     v1::ListPluginsResponse response;
     ASSERT_TRUE(client().planner().ListPlugins(&context, {}, &response).ok());
-    EXPECT_EQ(response.plugins_size(), 6);
+    EXPECT_EQ(response.plugins_size(), 7);
     EXPECT_EQ(response.refused_size(), 0);
   }
   {
@@ -192,6 +192,7 @@ TEST_F(ServerTest, ListsWhatItPreloaded) {
     ASSERT_TRUE(client().planner().ListPlanners(&context, {}, &response).ok());
     EXPECT_THAT(response.planners(), ::testing::Contains("RRTConnect"));
     EXPECT_THAT(response.frameworks(), ::testing::Contains("decoupled"));
+    EXPECT_THAT(response.frameworks(), ::testing::IsSupersetOf({"schf", "pj", "at", "tb"}));
   }
   {
     grpc::ClientContext context;
@@ -557,6 +558,27 @@ TEST_F(ServerTest, ReflectionListsThePlannerService) {
 }
 
 // ---------------------------------------------------------------------------------------------
+TEST_F(ServerTest, PlansWithACentralizedBaseline) {
+  // The trap's team carried 2 m along the open side of the hall: AT follows the manifold straight.
+  auto request = planRequest("decoupled_trap", 30);
+  request.set_framework("at");
+  auto* goal = request.mutable_goal_object_pose();
+  goal->mutable_position()->set_x(5.0);
+  goal->mutable_position()->set_y(4.5);
+  goal->mutable_position()->set_z(1.0);
+  goal->mutable_orientation()->set_z(std::sqrt(0.5));
+  goal->mutable_orientation()->set_w(std::sqrt(0.5));
+  v1::PlanObjectPathResponse r;
+  ASSERT_TRUE(client().plan(request, r).ok());
+  ASSERT_EQ(r.status(), v1::PLAN_STATUS_SOLVED) << r.message();
+  EXPECT_EQ(r.framework(), "at");
+  EXPECT_TRUE(r.validation().valid());
+  EXPECT_NEAR(r.path_length_m(), 2.0, 0.05);
+  // A baseline needs a sampler that returns configurations for its goal.
+  request.mutable_sampler()->set_name("decoupled");
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "framework 'at'");
+}
+
 // Bad input: the right code, a message naming the field, and the server keeps serving.
 
 TEST_F(ServerTest, UnknownNamesAreNotFoundAndListTheKnownOnes) {

@@ -48,7 +48,7 @@ TEST(PluginLoader, EveryBuiltinLoadsWithItsDescriptor) {
   EXPECT_EQ(registry.names(PluginKind::Metric),
             (std::vector<std::string>{"dexterity_clearance", "dexterity_formation_obstacle", "manipulability"}));
   EXPECT_EQ(registry.names(PluginKind::Sampler),
-            (std::vector<std::string>{"centralized", "decoupled", "semi_coupled"}));
+            (std::vector<std::string>{"centralized", "decoupled", "semi_coupled", "virtual_structure"}));
   for (const auto& p : registry.plugins()) {
     EXPECT_EQ(p.version, "1.0.0") << p.name;
     EXPECT_THAT(p.buildId, HasSubstr("m3plan 0.1.0")) << p.name;
@@ -90,7 +90,7 @@ TEST(PluginLoader, MissingDirectoriesAndEnvironmentPathsAreHandled) {
   // A directory listed twice is read once (no "duplicate" refusals of its own plugins).
   const auto twice = PluginRegistry::load({builtinPluginDirectory(), builtinPluginDirectory() / "."});
   EXPECT_TRUE(twice.rejections().empty());
-  EXPECT_EQ(twice.plugins().size(), 6u);
+  EXPECT_EQ(twice.plugins().size(), 7u);
 
   ::setenv("M3PLAN_PLUGIN_PATH", ("/a/b::" + kFaultyDir.string()).c_str(), 1);
   const auto dirs = pluginSearchPath({"/from/config"});
@@ -106,7 +106,7 @@ TEST(PluginLoader, UnknownNamesAndFailingFactoriesAreErrorsNamingThePlugin) {
     FAIL();
   } catch (const PluginError& e) {
     EXPECT_EQ(e.code(), PluginError::Code::UnknownPlugin);
-    EXPECT_STREQ(e.what(), "unknown sampler 'rrt_magic' (loaded: centralized, decoupled, semi_coupled)");
+    EXPECT_STREQ(e.what(), "unknown sampler 'rrt_magic' (loaded: centralized, decoupled, semi_coupled, virtual_structure)");
   }
   try {
     registry.createMetric("failing_factory", contextOf(scene));

@@ -15,6 +15,8 @@ namespace m3plan::planning {
 
 AsrSampler::~AsrSampler() = default;  // out of line: one vtable, in libm3plan_core (see RedundancyMetric)
 
+std::string AsrSampler::objectPoseRefusal(const PlanningScene&, const Pose&) const { return {}; }
+
 RobotCheckingSampler::RobotCheckingSampler(AsrParams params) : params_(std::move(params)) {
   if (const auto error = params_.validate(); !error.empty()) throw std::invalid_argument(error);
 }

@@ -126,6 +126,10 @@ class PlannerInstance {
       if (why) *why = "the object collides with the environment";
       return false;
     }
+    if (auto refusal = sampler_.objectPoseRefusal(scene_, pose); !refusal.empty()) {
+      if (why) *why = std::move(refusal);
+      return false;
+    }
     std::vector<JointVector> witnesses;
     if (sampler_.checksRobots()) {
       const auto& team = *scene_.problem->team;
@@ -384,8 +388,8 @@ class PlannerInstance {
     return poses;
   }
 
-  /// The index of the last pose before the first one where the object collides (the last index
-  /// when none does); poses[0] is taken as checked.
+  /// The index of the last pose before the first one where the object collides or the sampler
+  /// refuses it (objectPoseRefusal; the last index when none does); poses[0] is taken as checked.
   std::size_t objectFreeUntil(const std::vector<Pose>& poses) const {
     // A pose the distance field proves free with margin m vouches for the following poses whose
     // points are all within m of it: |Δt| + r·‖ΔR‖_F bounds how far any point of the object
@@ -395,6 +399,7 @@ class PlannerInstance {
     double margin = 0.0;
     for (std::size_t k = 1; k < poses.size(); ++k) {
       const Pose& pose = poses[k];
+      if (!sampler_.objectPoseRefusal(scene_, pose).empty()) return k - 1;
       if (proven && (pose.translation() - proven->translation()).norm() +
                             radius * (pose.linear() - proven->linear()).norm() < margin) {
         continue;
@@ -559,6 +564,8 @@ struct RaceOutcome {
   std::string resamplingFailure;
   std::string fault;  ///< what a racer threw (the first one), which ends the race
   Counters total;
+  /// Object paths handed to the decentralized layer by all racers (PlanParams::maxObjectPaths).
+  std::atomic<int> handed{0};
 
   /// Lets the other racers wait while one turns its object path into a plan.
   detail::FinishingGate finishing;
@@ -731,15 +738,20 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   const auto improvedLongEnough = [&] {
     return anytime && seconds(Clock::now() - solveStart) - waited >= searchTime && hasFoundSolution(*planner);
   };
+  // With max_object_paths, a racer stops searching once that many paths were handed on (the one
+  // being resolved finishes: the race's stop is not set for it).
+  const auto pathLimitReached = [&] {
+    return params.maxObjectPaths > 0 && outcome.handed.load(std::memory_order_relaxed) >= params.maxObjectPaths;
+  };
   const ob::PlannerTerminationCondition ptc([&] {
     reporter.publish();
     waited += outcome.finishing.waitWhileFinishing(stopRequested);
-    if (stopRequested() || improvedLongEnough()) return true;
+    if (stopRequested() || improvedLongEnough() || pathLimitReached()) return true;
     // A guide refresh would interrupt an anytime search that has a path already.
     return refreshing && c.validityChecks >= refreshAt && !(anytime && hasFoundSolution(*planner));
   });
 
-  while (!stopRequested()) {
+  while (!stopRequested() && !pathLimitReached()) {
     auto t0 = Clock::now();
     solveStart = t0;
     waited = 0.0;
@@ -757,6 +769,8 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       pdef->clearSolutionPaths();
       continue;
     }
+    // Two racers may find paths at once: one beyond the limit is dropped.
+    if (params.maxObjectPaths > 0 && outcome.handed.fetch_add(1) >= params.maxObjectPaths) break;
     ++c.objectPathsFound;
     const detail::FinishingScope finishing(outcome.finishing);  // the others wait until this iteration ends
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
@@ -1069,9 +1083,13 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
                                            limit.str() + " s) ended the decentralized layer before a resolution was done");
   }
   if (c.objectPathsFound > 0) {
+    const bool limited = params.maxObjectPaths > 0 && c.objectPathsFound >= params.maxObjectPaths;
     return finish(PlanStatus::NotFollowable, std::to_string(c.objectPathsFound) +
                                                  " object paths found, the robots could follow none (last: " +
-                                                 outcome.lastFailure + ")");
+                                                 outcome.lastFailure + ")" +
+                                                 (limited ? "; max_object_paths " + std::to_string(params.maxObjectPaths) +
+                                                                " reached"
+                                                          : ""));
   }
   return finish(PlanStatus::Timeout, "no object path found in " + limit.str() + " s");
 }

@@ -55,6 +55,7 @@ std::string PlanParams::validate() const {
   if (!(guideTime >= 0.0) || !std::isfinite(guideTime)) return "guide_time must be ≥ 0 s";
   if (guideRefreshChecks < 0) return "guide_refresh_checks must be ≥ 0";
   if (!(closedChainTolerance > 0.0)) return "closed_chain_tolerance must be > 0";
+  if (maxObjectPaths < 0) return "max_object_paths must be ≥ 0";
   if (!(optimizeTime >= 0.0) || !std::isfinite(optimizeTime)) return "optimize_time must be ≥ 0 s";
   if (!(controlPeriod >= 0.0) || !std::isfinite(controlPeriod) || (controlPeriod > 0.0 && controlPeriod < 1e-4)) {
     return "control_period must be 0 or at least 0.0001 s";

@@ -13,6 +13,7 @@ PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& configured,
 }
 
 std::string frameworkSampler(const std::string& framework) {
+  if (framework == "virtual") return "virtual_structure";
   return framework == "schf" || baselines::constrainedMethodOf(framework) ? kDefaultSampler : framework;
 }
 

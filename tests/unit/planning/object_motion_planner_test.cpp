@@ -168,6 +168,21 @@ TEST(Planner, DecoupledFailsWhereSchfSucceeds) {
   EXPECT_THAT(decoupled.message, HasSubstr("cannot follow the object"));
 }
 
+TEST(Planner, TheSingleAttemptDecoupledFrameworkStopsAfterItsOnlyObjectPath) {
+  const auto& scene = test::planningScene(test::testDataPath("decoupled_trap.yaml"));
+  PlanParams params;
+  params.timeLimit = 30.0;
+  params.threads = 2;
+  params.maxObjectPaths = 1;  // the paper's decoupled framework (Table IV)
+  const auto r = planOn(scene, "decoupled", params);
+  EXPECT_EQ(r.status, PlanStatus::NotFollowable) << r.message;
+  EXPECT_EQ(r.timing.objectPathsFound, 1);
+  EXPECT_THAT(r.message, HasSubstr("max_object_paths 1 reached"));
+  EXPECT_LT(r.timing.totalSeconds, 15.0);  // it does not plan again until the time limit
+  params.maxObjectPaths = -1;
+  EXPECT_EQ(planOn(scene, "decoupled", params).status, PlanStatus::InvalidParameters);
+}
+
 TEST(Planner, ThresholdOneFailsAsThePaperSays) {
   PlanParams params;
   params.timeLimit = 5.0;

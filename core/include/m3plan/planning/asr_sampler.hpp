@@ -101,6 +101,11 @@ class AsrSampler {
   virtual double threshold() const = 0;
   /// \brief Runs the check; `ws` is the caller's.
   virtual AsrResult sample(const PlanningScene& scene, const AsrQuery& query, collision::TeamWorkspace& ws) const = 0;
+  /// \brief A condition on the object pose alone, which the object planner checks at every state
+  /// and at every step of every edge (after the object's own collision check), where sample()
+  /// sees the checked states only: e.g. the virtual-structure baseline's footprint, which must
+  /// stay clear along the whole path. Empty = admitted; else why not. Default: every pose.
+  virtual std::string objectPoseRefusal(const PlanningScene& scene, const Pose& objectPose) const;
 };
 
 }  // namespace m3plan::planning

@@ -74,6 +74,11 @@ struct PlanParams {
   /// refused (another object path is planned). Default false: the checked states and their
   /// witnesses beat thres, the trajectory between them is the decentralized layer's best.
   bool strictThreshold = false;
+  /// \brief Object paths the centralized layer hands to the decentralized layer before the plan
+  /// gives up (NotFollowable); 0 = no limit, planning again until the time limit. 1 is the paper's
+  /// fully decoupled framework (Table IV): one object path, and the robots follow it or fail.
+  /// Default 0.
+  int maxObjectPaths = 0;
   /// \brief Also sample the timed trajectory every controlPeriod seconds into
   /// PlanResult::resampled (e.g. 0.01: 100 Hz), with the closed chain measured at every sample;
   /// 0 = waypoints only. Default 0.

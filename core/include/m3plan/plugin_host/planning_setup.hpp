@@ -32,8 +32,8 @@ PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& configured,
 
 /// \brief The sampler plugin of a framework's name: "schf" → "semi_coupled"; the fully
 /// centralized baselines "pj", "at", "tb" → "semi_coupled" too (it gives their goal
-/// configuration); the others ("semi_coupled", "decoupled", "centralized", or any plugin's name)
-/// are themselves.
+/// configuration); "virtual" → "virtual_structure" (the virtual-structure baseline); the others
+/// ("semi_coupled", "decoupled", "centralized", or any plugin's name) are themselves.
 std::string frameworkSampler(const std::string& framework);
 
 /// \brief The fully centralized baselines' names: "pj", "at", "tb" (baselines/).

@@ -19,7 +19,7 @@ extern "C" {
 
 /* Bumped whenever the descriptor or an interface a plugin implements (RedundancyMetric,
  * AsrSampler and the types they take) changes incompatibly. */
-#define M3PLAN_PLUGIN_ABI_VERSION 4u
+#define M3PLAN_PLUGIN_ABI_VERSION 5u
 
 /* The symbol every plugin library exports. */
 #define M3PLAN_PLUGIN_ENTRY_POINT "m3plan_plugin_entry"

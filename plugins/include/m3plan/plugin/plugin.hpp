@@ -89,6 +89,16 @@ class ContainedSampler final : public planning::AsrSampler {
       return failed;
     }
   }
+  /// A throwing condition refuses the pose (the planner never sees the exception).
+  std::string objectPoseRefusal(const planning::PlanningScene& scene, const Pose& objectPose) const override {
+    try {
+      return inner_->objectPoseRefusal(scene, objectPose);
+    } catch (const std::exception& e) {
+      return std::string("sampler failed: ") + e.what();
+    } catch (...) {
+      return "sampler failed";
+    }
+  }
 
  private:
   std::unique_ptr<planning::AsrSampler> inner_;

@@ -1,0 +1,45 @@
+#pragma once
+/// \file
+/// \brief `m3plan-bench tables`: the paper's Tables III–V measured here — every framework with
+/// every planner of Table III on the six scenes, the decoupled framework (Table IV), SCHF's thres
+/// sweep (Table V) — run by run into a JSON-lines file that an interrupted run resumes from, then
+/// Markdown tables laid out like the paper's with its numbers beside ours.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace m3plan::bench {
+
+/// \brief What `tables` runs and where it writes.
+struct TablesOptions {
+  /// \brief "smoke" (one cell, seconds: CI), "quick" (a few cells, under ten minutes), "paper"
+  /// (the full tables, 10 runs per cell with the paper's time limits).
+  std::string profile = "quick";
+  /// \brief results.jsonl (one line per run, appended) and tables.md go here.
+  std::string outDir = "tables";
+  /// \brief Where the scenes a.yaml … f.yaml are.
+  std::string scenesDir = "configs/scenes";
+  /// \brief The paper's numbers (scripts/extract_paper_tables.py); missing = ours alone.
+  std::string paperNumbers = "docs/reference/paper-tables.json";
+  /// \brief Only these tables ("III", "IV", "V") and scenes ("a" … "f"); empty = the profile's.
+  std::vector<std::string> tables, scenes;
+  /// \brief Runs per cell; 0 = the profile's (smoke 1, quick 2, paper 10).
+  int runs = 0;
+  /// \brief Planner threads per run (the paper's planners ran on one). Default 1.
+  int threads = 1;
+  /// \brief Run k of a cell uses seed + k.
+  std::uint64_t seed = 1;
+  /// \brief Progress on standard error: "auto" (when it is a terminal), "always", "never".
+  std::string progress = "auto";
+  /// \brief Extra plugin directories.
+  std::vector<std::string> pluginDirs;
+};
+
+/// \brief Runs the cells not yet in outDir/results.jsonl, then writes outDir/tables.md. Returns
+/// a summary: cells, runs run now and before, the Markdown file's path.
+nlohmann::json runTablesBenchmark(const TablesOptions& options);
+
+}  // namespace m3plan::bench
