@@ -1,5 +1,8 @@
 add_subdirectory(unit)
 add_subdirectory(plugins)
+if(TARGET m3plan-bench)
+  add_subdirectory(bench)
+endif()
 if(M3PLAN_BUILD_SERVER)
   add_subdirectory(integration)
   add_subdirectory(fuzz)

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# `m3plan-bench tables --profile smoke`: the one cell runs, lands in results.jsonl and tables.md
+# (beside the paper's number) and an OMPL benchmark log; a second call resumes and runs nothing.
+#   tables_smoke_test.sh <m3plan-bench> <source dir> <scratch dir>
+set -uo pipefail
+bench="$1" src="$2" scratch="$3"
+rm -rf "$scratch"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+run() {
+  "$bench" --json tables --profile smoke --out "$scratch" --scenes-dir "$src/configs/scenes" \
+    --paper-numbers "$src/docs/reference/paper-tables.json" --progress never > "$scratch.json" 2> "$scratch.err"
+}
+run || fail "first run exited $?: $(cat "$scratch.err")"
+[ "$(wc -l < "$scratch/results.jsonl")" -eq 1 ] || fail "results.jsonl has $(wc -l < "$scratch/results.jsonl") lines, expected 1"
+grep -q '"success":true' "$scratch/results.jsonl" || fail "the smoke cell did not succeed: $(cat "$scratch/results.jsonl")"
+grep -q '| (a) | SCHF, default |  | 1/1 · ' "$scratch/tables.md" || fail "tables.md lacks the cell: $(cat "$scratch/tables.md")"
+grep -q '| | \*paper\* | 10/10 · 7.34 ± 4.34 | 10/10 · 0.97 ± 0.10 |' "$scratch/tables.md" && fail "the paper's SCHF row belongs to the paper mode only"
+grep -q 'properties for each run' "$scratch/ompl/tableIII-a.log" || fail "no OMPL benchmark log"
+grep -q '"runs_now":1' "$scratch.json" || fail "first run: $(cat "$scratch.json")"
+run || fail "second run exited $?"
+grep -q '"runs_now":0' "$scratch.json" || fail "the second run did not resume: $(cat "$scratch.json")"
+grep -q '"runs_before":1' "$scratch.json" || fail "the second run did not find the first: $(cat "$scratch.json")"
+[ "$(wc -l < "$scratch/results.jsonl")" -eq 1 ] || fail "the second run appended to results.jsonl"
+[ "$failures" -eq 0 ] && echo "tables smoke: ok"
+exit "$failures"
