@@ -6,6 +6,7 @@ add_executable(m3plan-bench
   plan_benchmark.cpp
   robot_load_benchmark.cpp
   tables_benchmark.cpp
+  scaling_benchmark.cpp
   timing_statistics.cpp
 )
 target_link_libraries(m3plan-bench PRIVATE m3plan::core m3plan_test_meshes m3plan::build_options CLI11::CLI11 nlohmann_json::nlohmann_json)

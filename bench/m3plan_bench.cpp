@@ -8,6 +8,7 @@
 #include "ik_benchmark.hpp"
 #include "plan_benchmark.hpp"
 #include "robot_load_benchmark.hpp"
+#include "scaling_benchmark.hpp"
 #include "tables_benchmark.hpp"
 #ifdef M3PLAN_BENCH_SERVICE
 #include "service_benchmark.hpp"
@@ -103,6 +104,21 @@ int main(int argc, char** argv) {
   planCommand->add_option("--min-base-clearance", plan.minBaseClearance, "base clearance from obstacles [m]");
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
+  m3plan::bench::ScalingOptions scaling;
+  auto* scalingCommand =
+      app.add_subcommand("scaling", "SCHF and PJ against the team size on generated corridor problems (log-log exponents)");
+  scalingCommand->add_option("--robots", scaling.robots, "team sizes (repeatable; default 2 3 4 6 8)")->check(CLI::Range(2, 16));
+  scalingCommand->add_option("--checks", scaling.checks, "validity checks timed per framework and size")
+      ->check(CLI::PositiveNumber);
+  scalingCommand->add_option("--plans", scaling.plans, "plans per framework and size (0: checks only)")
+      ->check(CLI::NonNegativeNumber);
+  scalingCommand->add_option("--time", scaling.planTime, "time limit per plan [s]")->check(CLI::PositiveNumber);
+  scalingCommand->add_option("--robots-dir", scaling.robotsDir, "where ur5_omni.yaml and iiwa14_omni.yaml are")
+      ->check(CLI::ExistingDirectory);
+  scalingCommand->add_option("--out", scaling.outFile, "JSON lines, one per framework and size (for plot_tables.py)");
+  scalingCommand->add_option("--seed", scaling.seed, "seed");
+  scalingCommand->add_flag("--json", json, "print one JSON object instead of a summary");
+
   m3plan::bench::TablesOptions tables;
   auto* tablesCommand = app.add_subcommand(
       "tables", "the paper's Tables III-V measured here: results.jsonl (resumable) and tables.md in --out");
@@ -170,6 +186,8 @@ int main(int argc, char** argv) {
       report = m3plan::bench::runRobotLoadBenchmark(load);
     } else if (*planCommand) {
       report = m3plan::bench::runPlanBenchmark(plan);
+    } else if (*scalingCommand) {
+      report = m3plan::bench::runScalingBenchmark(scaling);
     } else if (*tablesCommand) {
       report = m3plan::bench::runTablesBenchmark(tables);
     }

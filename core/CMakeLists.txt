@@ -47,6 +47,7 @@ add_library(m3plan_core SHARED
   src/trajectory/team_trajectory.cpp
   src/planning/ompl_object_space.cpp
   src/planning/planner_registry.cpp
+  src/planning/start_check.cpp
   src/planning/partial_shortcuts.cpp
   src/planning/corridor_guide.cpp
   src/planning/object_motion_planner.cpp

@@ -75,7 +75,7 @@ def bar_figure(records, table, frameworks, out):
                 rate, mean, sd = stats(runs)
                 xs.append(p_index + (k - (len(frameworks) - 1) / 2) * width)
                 success.append(rate)
-                means.append(mean)
+                means.append(0.0 if math.isnan(mean) else mean)  # no success: no bar
                 sds.append(sd)
             if not xs:
                 continue
@@ -86,7 +86,8 @@ def bar_figure(records, table, frameworks, out):
             axes[row][col].set_xticklabels(planners, rotation=30, fontsize=8)
         axes[0][col].set_title(f"scene ({scene})")
         axes[0][col].set_ylim(0, 1.05)
-        axes[1][col].set_yscale("log")
+        if any(bar.get_height() > 0 for bar in axes[1][col].patches):
+            axes[1][col].set_yscale("log")
     axes[0][0].set_ylabel("success rate")
     axes[1][0].set_ylabel("planning time of successes [s]")
     axes[0][0].legend(fontsize=8)
@@ -109,7 +110,7 @@ def threshold_figure(records, out):
         for t in thresholds:
             rate, mean, _ = stats(cells[(scene, "schf", t)])
             rates.append(rate)
-            means.append(mean)
+            means.append(mean)  # NaN where none succeeded: a gap in the line
         ax_s.plot(thresholds, rates, marker="o", label=f"({scene})")
         ax_t.plot(thresholds, means, marker="o", label=f"({scene})")
     ax_s.set_xlabel("thres")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `m3plan-bench tables --profile smoke`: the one cell runs, lands in results.jsonl and tables.md
 # (beside the paper's number) and an OMPL benchmark log; a second call resumes and runs nothing.
+# Then the scaling benchmark's smallest run.
 #   tables_smoke_test.sh <m3plan-bench> <source dir> <scratch dir>
 set -uo pipefail
 bench="$1" src="$2" scratch="$3"
@@ -22,5 +23,10 @@ run || fail "second run exited $?"
 grep -q '"runs_now":0' "$scratch.json" || fail "the second run did not resume: $(cat "$scratch.json")"
 grep -q '"runs_before":1' "$scratch.json" || fail "the second run did not find the first: $(cat "$scratch.json")"
 [ "$(wc -l < "$scratch/results.jsonl")" -eq 1 ] || fail "the second run appended to results.jsonl"
+# The scaling benchmark's smallest run: a generated 2-robot corridor, both frameworks' checks.
+"$bench" --json scaling --robots 2 --checks 5 --plans 0 --robots-dir "$src/configs/robots" > "$scratch.scaling.json" 2>&1 ||
+  fail "scaling exited $?: $(cat "$scratch.scaling.json")"
+grep -q '"framework":"pj"' "$scratch.scaling.json" && grep -q '"framework":"schf"' "$scratch.scaling.json" ||
+  fail "scaling rows: $(cat "$scratch.scaling.json")"
 [ "$failures" -eq 0 ] && echo "tables smoke: ok"
 exit "$failures"

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/SVD>
+
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
 
@@ -67,6 +69,18 @@ void ClosedChainFunction::jacobian(const Eigen::Ref<const Eigen::VectorXd>& c, E
     out.block<3, 3>(r, o + 3) = skew(offset) * rateToOmega;
     out.block<3, 3>(r + 3, o + 3) = -toRate * rotationError * rateToOmega;
   }
+}
+
+bool ClosedChainFunction::project(Eigen::Ref<Eigen::VectorXd> c, double tolerance, int maxIterations) {
+  Eigen::VectorXd f(rows());
+  Eigen::MatrixXd j(rows(), layout_.dimension());
+  value(c, f);
+  for (int k = 0; k < maxIterations && f.norm() > tolerance; ++k) {
+    jacobian(c, j);
+    c -= j.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(f);
+    value(c, f);
+  }
+  return f.norm() <= tolerance;
 }
 
 }  // namespace m3plan::baselines

@@ -29,7 +29,9 @@
 #include "m3plan/planning/base_candidate.hpp"
 #include "m3plan/redundancy/redundancy_resolver.hpp"
 #include "../planning/planner_registry.hpp"
+#include "../planning/seed_mixing.hpp"
 #include "../planning/seeded_ompl.hpp"
+#include "../planning/start_check.hpp"
 
 namespace m3plan::baselines {
 namespace {
@@ -41,15 +43,9 @@ using planning::PlanParams;
 using planning::PlanPhase;
 using planning::PlanResult;
 using planning::PlanStatus;
+using planning::detail::mix;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 std::string number(double v) {
   std::ostringstream s;
@@ -73,6 +69,11 @@ class OmplClosedChain : public ob::Constraint {
   }
   void jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> out) const override {
     f_.jacobian(x, out);
+  }
+  // The same Newton iteration as OMPL's, here so that the benchmark's scaling measures what PJ runs.
+  using ob::Constraint::project;
+  bool project(Eigen::Ref<Eigen::VectorXd> x) const override {
+    return f_.project(x, getTolerance(), static_cast<int>(getMaxIterations()));
   }
 
  private:
@@ -187,32 +188,64 @@ class CompositeInstance {
   bool isValid(const ob::State* s) {
     ++validityChecks_;
     if (progress_) progress_->validityChecks.fetch_add(1, std::memory_order_relaxed);
-    if (!space_->satisfiesBounds(s)) return false;
+    return refusal(s).empty();
+  }
+
+  /// Why the state is invalid (empty when it is valid): the checks of isValid, named.
+  std::string refusal(const ob::State* s) {
     const auto& x = *s->as<ob::ConstrainedStateSpace::StateType>();
+    if (!space_->satisfiesBounds(s)) {
+      const auto& bounds = space_->getSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+      for (int k = 0; k < layout_.dimension(); ++k) {
+        if (x[k] < bounds.low[static_cast<std::size_t>(k)] || x[k] > bounds.high[static_cast<std::size_t>(k)]) {
+          return "coordinate " + std::to_string(k) + " of c (" + number(x[k]) + ") is outside its bounds";
+        }
+      }
+      return "outside the bounds";
+    }
     const auto& checker = *scene_.checker;
     const Pose object = layout_.objectPose(x);
-    if (checker.objectCollides(object)) return false;
+    if (checker.objectCollides(object)) return "the object collides with the environment";
     const auto& team = *scene_.problem->team;
     const double clearance = params_.resolver.tracking.minBaseClearance;
     for (int i = 0; i < layout_.robots(); ++i) {
       const JointVector q = layout_.robotConfiguration(x, i);
-      if (checker.baseClearance(i, q[0], q[1], q[2]) < clearance) return false;
+      // Named only on failure: this is the baselines' innermost loop.
+      const auto robot = [&] { return "robot '" + team.members[static_cast<std::size_t>(i)].name + "'"; };
+      if (checker.baseClearance(i, q[0], q[1], q[2]) < clearance) return robot() + ": base closer than min_base_clearance";
       auto& kws = ws_.robots[static_cast<std::size_t>(i)];
       kinematics::computeLinkPoses(*team.members[static_cast<std::size_t>(i)].robot, q, kws);
-      if (checker.robotEnvironmentContact(i, kws.linkPoses) || checker.selfContact(i, kws.linkPoses) ||
-          checker.robotObjectContact(i, kws.linkPoses, object)) {
-        return false;
-      }
+      if (checker.robotEnvironmentContact(i, kws.linkPoses)) return robot() + " collides with the environment";
+      if (checker.selfContact(i, kws.linkPoses)) return robot() + " collides with itself";
+      if (checker.robotObjectContact(i, kws.linkPoses, object)) return robot() + " collides with the object";
     }
     for (int i = 0; i < layout_.robots(); ++i) {
       for (int j = i + 1; j < layout_.robots(); ++j) {
         if (checker.robotRobotContact(i, ws_.robots[static_cast<std::size_t>(i)].linkPoses, j,
                                       ws_.robots[static_cast<std::size_t>(j)].linkPoses)) {
-          return false;
+          return "robots '" + team.members[static_cast<std::size_t>(i)].name + "' and '" +
+                 team.members[static_cast<std::size_t>(j)].name + "' collide";
         }
       }
     }
-    return true;
+    return "";
+  }
+
+  /// Projects c onto the manifold and keeps it within the bounds: a joint at its limit may leave
+  /// it by the projection's step, so the bounds are enforced and c projected again.
+  bool projectWithinBounds(Eigen::VectorXd& c) const {
+    const auto& bounds = space_->getSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+    for (int round = 0; round < 5; ++round) {
+      if (!constraint_->isSatisfied(c) && !constraint_->project(c)) return false;
+      bool inside = true;
+      for (int k = 0; k < c.size(); ++k) {
+        const double clamped = std::clamp(c[k], bounds.low[static_cast<std::size_t>(k)], bounds.high[static_cast<std::size_t>(k)]);
+        inside = inside && clamped == c[k];
+        c[k] = clamped;
+      }
+      if (inside) return true;
+    }
+    return false;
   }
 
   void setProgress(planning::PlanProgress* progress) { progress_ = progress; }
@@ -406,20 +439,9 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
   const CompositeLayout layout(team);
   Endpoints ends;
   {
+    if (auto why = planning::detail::startRefusal(scene_, params); !why.empty()) return finish(PlanStatus::InvalidStart, why);
     collision::TeamWorkspace ws(team);
-    const auto report = collision::checkCompositeState(*scene_.checker, problem.startObjectPose, problem.startConfigurations,
-                                                       params.closedChainTolerance, &problem.objectBounds, ws);
-    if (!report.valid()) return finish(PlanStatus::InvalidStart, report.summary());
     const double minClearance = params.resolver.tracking.minBaseClearance;
-    for (int i = 0; i < team.size(); ++i) {
-      const JointVector& q = problem.startConfigurations[static_cast<std::size_t>(i)];
-      if (const double d = scene_.checker->baseClearance(i, q[0], q[1], q[2]); d < minClearance) {
-        return finish(PlanStatus::InvalidStart, "robot '" + team.members[static_cast<std::size_t>(i)].name +
-                                                    "': the base is " + number(std::max(d, 0.0)) +
-                                                    " m from an obstacle or the workspace edge at the start, closer than "
-                                                    "min_base_clearance (" + number(minClearance) + " m)");
-      }
-    }
     if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
       return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
     }
@@ -494,15 +516,21 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
     // The start and goal onto the manifold (both are on it within the validation's tolerance;
     // the constraint's is tighter). The true start stays the path's first waypoint.
     Eigen::VectorXd start = ends.start, goal = ends.goal;
-    const ob::Constraint& constraint = *instance.space()->getConstraint();
-    if (!constraint.isSatisfied(start) && !constraint.project(start)) {
-      throw std::runtime_error("the start does not project onto the closed-chain manifold");
+    if (!instance.projectWithinBounds(start)) {
+      throw std::runtime_error("the start does not project onto the closed-chain manifold within the joint limits");
     }
-    if (!constraint.isSatisfied(goal) && !constraint.project(goal)) {
-      throw std::runtime_error("the goal configuration does not project onto the closed-chain manifold");
+    if (!instance.projectWithinBounds(goal)) {
+      throw std::runtime_error("the goal configuration does not project onto the closed-chain manifold within the joint limits");
     }
     const auto startState = instance.makeState(start, true);
     const auto goalState = instance.makeState(goal, true);
+    // A start or goal the composite checks refuse would make every solve() return at once.
+    if (auto why = instance.refusal(startState.get()); !why.empty()) {
+      throw std::runtime_error("the start, on the manifold, is invalid for the composite planner: " + why);
+    }
+    if (auto why = instance.refusal(goalState.get()); !why.empty()) {
+      throw std::runtime_error("the goal configuration, on the manifold, is invalid for the composite planner: " + why);
+    }
     auto pdef = std::make_shared<ob::ProblemDefinition>(instance.spaceInformation());
     pdef->setStartAndGoalStates(startState, goalState);
     auto planner = planning::detail::plannerFactories().at(params.planner).make(instance.spaceInformation(),
@@ -518,6 +546,10 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
       auto t0 = Clock::now();
       const ob::PlannerStatus status = planner->solve(ptc);
       const double centralized = seconds(Clock::now() - t0);
+      if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL ||
+          status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE || status == ob::PlannerStatus::CRASH) {
+        throw std::runtime_error(std::string("the planner refused the problem: ") + status.asString());
+      }
       if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
         report(centralized, 0.0);
         continue;
@@ -595,13 +627,7 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
   result.timing.simplificationSeconds = outcome.simplification;
   result.timing.validationSeconds = outcome.validation;
   if (outcome.solved) {
-    result.quality = planning::measurePlanQuality(result.objectPath, result.times, result.metrics);
-    std::vector<std::vector<JointVector>> configurations(result.objectPath.size());
-    for (const auto& t : result.trajectories) {
-      for (std::size_t k = 0; k < t.positions.size(); ++k) configurations[k].push_back(t.positions[k]);
-    }
-    const auto before = redundancy::timeParameterize(team, configurations, params.resolver.velocityScale);
-    result.quality.velocityLimitedSeconds = before.empty() ? 0.0 : before.back();
+    planning::measureResultQuality(result, team, params.resolver.velocityScale, 0.0);
     return finish(PlanStatus::ExactSolution,
                   "validated composite path with " + std::to_string(result.objectPath.size()) + " waypoints");
   }

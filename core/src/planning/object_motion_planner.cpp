@@ -33,7 +33,9 @@
 #include "ompl_object_space.hpp"
 #include "partial_shortcuts.hpp"
 #include "planner_registry.hpp"
+#include "seed_mixing.hpp"
 #include "seeded_ompl.hpp"
+#include "start_check.hpp"
 
 namespace m3plan::planning {
 namespace {
@@ -42,6 +44,7 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
 using detail::edgeSteps;
+using detail::mix;
 using detail::Seeded;
 using detail::SeededSimplifier;
 using detail::PlannerEntry;
@@ -51,12 +54,6 @@ using detail::plannerFactories;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 /// The six coordinates of a state, bit-exact: the key of the witness cache.
 struct StateKey {
@@ -953,21 +950,10 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   std::vector<JointVector> goalWitness;  // the goal's, when its first ASR search failed (below)
   // Alg. 1: the start must be a valid composite configuration, the goal must pass validChecking.
   {
+    if (auto why = detail::startRefusal(scene_, params); !why.empty()) return finish(PlanStatus::InvalidStart, why);
     collision::TeamWorkspace ws(*problem.team);
-    const auto report = collision::checkCompositeState(*scene_.checker, problem.startObjectPose, problem.startConfigurations,
-                                                       params.closedChainTolerance, &problem.objectBounds, ws);
-    if (!report.valid()) return finish(PlanStatus::InvalidStart, report.summary());
-    const double minClearance = params.resolver.tracking.minBaseClearance;
     for (int i = 0; i < problem.team->size(); ++i) {
       const JointVector& q = problem.startConfigurations[static_cast<std::size_t>(i)];
-      if (const double d = scene_.checker->baseClearance(i, q[0], q[1], q[2]); d < minClearance) {
-        std::ostringstream why;
-        why.precision(3);
-        why << "robot '" << problem.team->members[static_cast<std::size_t>(i)].name << "': the base is " << std::fixed
-            << std::max(d, 0.0) << " m from an obstacle or the workspace edge at the start, closer than min_base_clearance ("
-            << minClearance << " m)";
-        return finish(PlanStatus::InvalidStart, why.str());
-      }
       if (params.strictThreshold && sampler_->checksRobots()) {
         const auto& model = *problem.team->members[static_cast<std::size_t>(i)].robot;
         kinematics::computeFrames(model, q, ws.robots[static_cast<std::size_t>(i)]);
@@ -1060,14 +1046,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   result.threads = threads;
   reportCounters(c, result.timing);
   if (outcome.solved) {
-    result.quality =
-        measurePlanQuality(result.objectPath, result.times, result.metrics, result.checkedWaypoints, sampler_->threshold());
-    std::vector<std::vector<JointVector>> configurations(result.objectPath.size());
-    for (const auto& t : result.trajectories) {
-      for (std::size_t k = 0; k < t.positions.size() && k < configurations.size(); ++k) configurations[k].push_back(t.positions[k]);
-    }
-    const auto before = redundancy::timeParameterize(*problem.team, configurations, params.resolver.velocityScale);
-    result.quality.velocityLimitedSeconds = before.empty() ? 0.0 : before.back();
+    measureResultQuality(result, *problem.team, params.resolver.velocityScale, sampler_->threshold());
     return finish(PlanStatus::ExactSolution,
                   "validated path with " + std::to_string(result.objectPath.size()) + " waypoints" +
                       (outcome.resamplingFailure.empty() ? "" : " (not resampled: " + outcome.resamplingFailure + ")"));

@@ -3,10 +3,21 @@
 #include <cmath>
 
 #include "m3plan/planning/object_motion_planner.hpp"
+#include "m3plan/redundancy/redundancy_resolver.hpp"
 
 namespace m3plan::planning {
 
 TransportPlanner::~TransportPlanner() = default;
+
+void measureResultQuality(PlanResult& result, const model::Team& team, double velocityScale, double threshold) {
+  result.quality = measurePlanQuality(result.objectPath, result.times, result.metrics, result.checkedWaypoints, threshold);
+  std::vector<std::vector<JointVector>> configurations(result.objectPath.size());
+  for (const auto& t : result.trajectories) {
+    for (std::size_t k = 0; k < t.positions.size() && k < configurations.size(); ++k) configurations[k].push_back(t.positions[k]);
+  }
+  const auto before = redundancy::timeParameterize(team, configurations, velocityScale);
+  result.quality.velocityLimitedSeconds = before.empty() ? 0.0 : before.back();
+}
 
 std::vector<RobotTrajectory> robotTrajectories(const model::Team& team,
                                                const std::vector<std::vector<JointVector>>& configurations,

@@ -36,6 +36,10 @@ class ClosedChainFunction {
   void value(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out);
   /// \brief J_C³(c) into `out` (rows() × layout().dimension()).
   void jacobian(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::MatrixXd> out);
+  /// \brief The paper's projection (Appendix A, Alg. app): c ← c − J_C³⁺(c) f_C³(c) until
+  /// ‖f_C³(c)‖ ≤ tolerance, at most `maxIterations` times (the pseudo-inverse by SVD, as OMPL's
+  /// Newton projection). True when it converged.
+  bool project(Eigen::Ref<Eigen::VectorXd> c, double tolerance, int maxIterations);
 
  private:
   const model::Team& team_;

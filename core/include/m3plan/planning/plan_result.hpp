@@ -44,6 +44,11 @@ std::vector<RobotTrajectory> robotTrajectories(const model::Team& team,
                                                const std::vector<std::vector<JointVector>>& configurations,
                                                const trajectory::TeamTiming& timing);
 
+struct PlanResult;
+/// \brief A solved plan's quality (measurePlanQuality, `threshold` the thres its checked states
+/// beat) and its velocity-limited execution time (redundancy::timeParameterize at velocityScale).
+void measureResultQuality(PlanResult& result, const model::Team& team, double velocityScale, double threshold);
+
 /// \brief Where the time went and how much work was done.
 struct PlanTiming {
   double totalSeconds = 0.0;
