@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include <Eigen/SVD>
+#include <Eigen/QR>
 
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
@@ -72,12 +72,19 @@ void ClosedChainFunction::jacobian(const Eigen::Ref<const Eigen::VectorXd>& c, E
 }
 
 bool ClosedChainFunction::project(Eigen::Ref<Eigen::VectorXd> c, double tolerance, int maxIterations) {
+  // The minimum-norm step J⁺ f of OMPL's SVD, by a complete orthogonal decomposition of a
+  // row-major copy: libm3plan_core must not instantiate the decompositions libompl uses on
+  // MatrixXd (JacobiSVD and its QR), whose exported copies would replace libompl's own (ELF
+  // interposition) — harmless while both are compiled alike, a bad free under ASan, where Eigen
+  // allocates with its own alignment.
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   Eigen::VectorXd f(rows());
   Eigen::MatrixXd j(rows(), layout_.dimension());
   value(c, f);
   for (int k = 0; k < maxIterations && f.norm() > tolerance; ++k) {
     jacobian(c, j);
-    c -= j.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(f);
+    const RowMajorMatrix rowMajor = j;
+    c -= rowMajor.completeOrthogonalDecomposition().solve(f);
     value(c, f);
   }
   return f.norm() <= tolerance;

@@ -37,7 +37,7 @@ class ClosedChainFunction {
   /// \brief J_C³(c) into `out` (rows() × layout().dimension()).
   void jacobian(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::MatrixXd> out);
   /// \brief The paper's projection (Appendix A, Alg. app): c ← c − J_C³⁺(c) f_C³(c) until
-  /// ‖f_C³(c)‖ ≤ tolerance, at most `maxIterations` times (the pseudo-inverse by SVD, as OMPL's
+  /// ‖f_C³(c)‖ ≤ tolerance, at most `maxIterations` times (the minimum-norm step of OMPL's
   /// Newton projection). True when it converged.
   bool project(Eigen::Ref<Eigen::VectorXd> c, double tolerance, int maxIterations);
 
