@@ -12,7 +12,7 @@ add_executable(m3plan-bench
 target_link_libraries(m3plan-bench PRIVATE m3plan::core m3plan_test_meshes m3plan::build_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(M3PLAN_BUILD_SERVER)
   # resolve and serve: the planning service in process and over gRPC.
-  target_sources(m3plan-bench PRIVATE service_benchmark.cpp)
+  target_sources(m3plan-bench PRIVATE service_benchmark.cpp tables_remote.cpp)
   target_link_libraries(m3plan-bench PRIVATE m3plan::client)
   target_compile_definitions(m3plan-bench PRIVATE M3PLAN_BENCH_SERVICE)
 endif()

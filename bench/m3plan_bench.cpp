@@ -137,6 +137,9 @@ int main(int argc, char** argv) {
   tablesCommand->add_option("--progress", tables.progress, "auto (on a terminal), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   tablesCommand->add_option("--plugin-path", tables.pluginDirs, "extra plugin directory (repeatable)");
+  tablesCommand->add_option("--server", tables.server,
+                            "send the runs to this planning server (or replicas behind one address) instead of planning here");
+  tablesCommand->add_option("--jobs", tables.jobs, "with --server: runs in flight at once")->check(CLI::Range(1, 256));
   tablesCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
 #ifdef M3PLAN_BENCH_SERVICE

@@ -8,13 +8,19 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <atomic>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "m3plan/version.hpp"
+#ifdef M3PLAN_BENCH_SERVICE
+#include "tables_remote.hpp"
+#endif
 #include "plan_benchmark.hpp"
 
 namespace m3plan::bench {
@@ -40,18 +46,7 @@ std::string label(const std::string& framework) {
   return it == labels.end() ? framework : it->second;
 }
 
-/// One cell of a table: what every one of its runs plans.
-struct Cell {
-  std::string table, scene, framework, planner;
-  double threshold = -1.0;  ///< Table V's thres; < 0: the sampler's default (0.4)
-  double timeLimit = 0.0;
-  std::string key(int run) const {
-    std::ostringstream k;
-    k << table << '|' << scene << '|' << framework << '|' << planner << '|' << threshold << '|' << timeLimit << '|'
-      << run;
-    return k.str();
-  }
-};
+using Cell = TableCell;
 
 bool wanted(const std::vector<std::string>& only, const std::string& name) {
   return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
@@ -115,6 +110,14 @@ std::string duration(double seconds) {
   return out.str();
 }
 
+/// What identifies a run in its record.
+nlohmann::json cellRecord(const Cell& cell, int run, std::uint64_t seed, int threads) {
+  return {{"table", cell.table},       {"scene", cell.scene}, {"framework", cell.framework},
+          {"planner", cell.planner},   {"threshold", cell.threshold}, {"time_limit_s", cell.timeLimit},
+          {"run", run},                {"seed", seed},        {"threads", threads},
+          {"key", cell.key(run)}};
+}
+
 /// Loads scenes and builds planners once per (scene, framework, thres).
 class CellRunner {
  public:
@@ -131,12 +134,8 @@ class CellRunner {
     if (cell.framework == "schf_paper") params.guideBias = 0.0;  // the paper's SCHF had no corridor guide
     if (cell.framework == "decoupled") params.maxObjectPaths = 1;  // Table IV: one object path, followed or not
     const auto result = planner.plan(params);
-    nlohmann::json record = {{"table", cell.table},       {"scene", cell.scene},
-                             {"framework", cell.framework}, {"planner", cell.planner},
-                             {"threshold", cell.threshold}, {"time_limit_s", cell.timeLimit},
-                             {"run", run},                  {"seed", params.seed},
-                             {"threads", options_.threads}, {"host", hostName()},
-                             {"key", cell.key(run)}};
+    nlohmann::json record = cellRecord(cell, run, params.seed, options_.threads);
+    record["host"] = hostName();
     record.update(runRecord(result));
     return record;
   }
@@ -423,6 +422,12 @@ std::vector<std::string> writeOmplLogs(const std::vector<Cell>& cells, const std
 
 }  // namespace
 
+std::string TableCell::key(int run) const {
+  std::ostringstream k;
+  k << table << '|' << scene << '|' << framework << '|' << planner << '|' << threshold << '|' << timeLimit << '|' << run;
+  return k.str();
+}
+
 nlohmann::json runTablesBenchmark(const TablesOptions& options) {
   const auto cells = cellsOf(options);
   const int runs = runsOf(options);
@@ -458,24 +463,72 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
       options.progress == "always" || (options.progress == "auto" && isatty(STDERR_FILENO) != 0);
   std::ofstream out(resultsPath, std::ios::app);
   if (!out) throw std::runtime_error("cannot append to " + resultsPath.string());
-  CellRunner runner(options);
   const auto start = Clock::now();
-  for (std::size_t n = 0; n < todo.size(); ++n) {
-    const auto& [cell, run] = todo[n];
-    if (showProgress) {
-      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-      const double eta = n == 0 ? 0.0 : elapsed / static_cast<double>(n) * static_cast<double>(todo.size() - n);
-      std::cerr << "\r\033[K[tables] run " << before + static_cast<int>(n) + 1 << "/"
-                << cells.size() * static_cast<std::size_t>(runs) << " · Table " << cell->table << " (" << cell->scene
-                << ") " << label(cell->framework) << ' ' << cell->planner
-                << (cell->threshold >= 0.0 ? " thres " + thresholdName(cell->threshold) : "") << " run " << run + 1
-                << " · " << duration(elapsed) << " elapsed" << (n > 0 ? ", ETA " + duration(eta) : "") << std::flush;
-    }
-    auto record = runner.run(*cell, run);
+  std::mutex mutex;  // the output, the records and the progress line
+  std::size_t done = 0;
+  const auto announce = [&](const Cell& cell, int run) {
+    if (!showProgress) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double eta = done == 0 ? 0.0 : elapsed / static_cast<double>(done) * static_cast<double>(todo.size() - done);
+    std::cerr << "\r\033[K[tables] run " << before + static_cast<int>(done) + 1 << "/"
+              << cells.size() * static_cast<std::size_t>(runs) << " · Table " << cell.table << " (" << cell.scene << ") "
+              << label(cell.framework) << ' ' << cell.planner
+              << (cell.threshold >= 0.0 ? " thres " + thresholdName(cell.threshold) : "") << " run " << run + 1 << " · "
+              << duration(elapsed) << " elapsed" << (done > 0 ? ", ETA " + duration(eta) : "") << std::flush;
+  };
+  const auto keep = [&](nlohmann::json record) {
     record["profile"] = options.profile;
-    out << record.dump() << '\n' << std::flush;  // one line per run: an interruption loses at most the current one
+    out << record.dump() << '\n' << std::flush;  // one line per run: an interruption loses at most the ones in flight
     const std::string key = record["key"].get<std::string>();
     records[key] = std::move(record);
+    ++done;
+  };
+  if (options.server.empty()) {
+    CellRunner runner(options);
+    for (const auto& [cell, run] : todo) {
+      announce(*cell, run);
+      keep(runner.run(*cell, run));
+    }
+  } else {
+#ifdef M3PLAN_BENCH_SERVICE
+    // `jobs` runs in flight, each its own connection; every scene self-contained in its requests.
+    std::map<std::string, v1::InlineProblem> problems;
+    for (const auto& c : cells) {
+      if (!problems.count(c.scene)) problems[c.scene] = remoteScene(std::filesystem::path(options.scenesDir) / (c.scene + ".yaml"));
+    }
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    const auto worker = [&] {
+      try {
+        const auto client = cli::connectRemote(options.server, 0.0);
+        for (std::size_t n = next++; n < todo.size(); n = next++) {
+          const auto& [cell, run] = todo[n];
+          {
+            std::lock_guard lock(mutex);
+            if (failure) return;
+            announce(*cell, run);
+          }
+          const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(run);
+          nlohmann::json record = cellRecord(*cell, run, seed, options.threads);
+          record.update(planRemotely(*client, problems.at(cell->scene), *cell, seed, options.threads));
+          std::lock_guard lock(mutex);
+          keep(std::move(record));
+        }
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    };
+    std::vector<std::thread> workers;
+    for (int k = 0; k < std::max(1, options.jobs); ++k) workers.emplace_back(worker);
+    for (auto& w : workers) w.join();
+    if (failure) {
+      if (showProgress) std::cerr << "\r\033[K";
+      std::rethrow_exception(failure);  // the finished runs are kept: the next call resumes
+    }
+#else
+    throw std::invalid_argument("tables --server: this m3plan-bench was built without the server (M3PLAN_BUILD_SERVER=OFF)");
+#endif
   }
   if (showProgress) std::cerr << "\r\033[K";
   nlohmann::json paper;
@@ -498,6 +551,7 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
             {"runs_per_cell", runs},
             {"runs_now", todo.size()},
             {"runs_before", before},
+            {"server", options.server},
             {"seconds", std::chrono::duration<double>(Clock::now() - start).count()},
             {"results", resultsPath.string()},
             {"tables", markdownPath.string()},

@@ -13,6 +13,16 @@
 
 namespace m3plan::bench {
 
+/// \brief One cell of a table: what each of its runs plans. `framework`: pj, at, tb, schf_paper,
+/// schf, decoupled (one attempt), decoupled_retrying.
+struct TableCell {
+  std::string table, scene, framework, planner;
+  double threshold = -1.0;  ///< Table V's thres; < 0: the sampler's default (0.4)
+  double timeLimit = 0.0;   ///< [s]
+  /// \brief The key of run `run` in results.jsonl.
+  std::string key(int run) const;
+};
+
 /// \brief What `tables` runs and where it writes.
 struct TablesOptions {
   /// \brief "smoke" (one cell, seconds: CI), "quick" (a few cells, under ten minutes), "paper"
@@ -36,6 +46,11 @@ struct TablesOptions {
   std::string progress = "auto";
   /// \brief Extra plugin directories.
   std::vector<std::string> pluginDirs;
+  /// \brief Send the runs to this planning server (one, or replicas behind one address) instead
+  /// of planning in this process; each scene goes self-contained in its request. Empty = here.
+  std::string server;
+  /// \brief Runs in flight at once with `server` (each with `threads` planner threads there).
+  int jobs = 1;
 };
 
 /// \brief Runs the cells not yet in outDir/results.jsonl, then writes outDir/tables.md. Returns

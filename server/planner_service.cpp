@@ -1,5 +1,7 @@
 #include "planner_service.hpp"
 
+#include <unistd.h>
+
 #include <ompl/config.h>
 #include <yaml-cpp/yaml.h>
 
@@ -84,6 +86,11 @@ std::string number(double v) {
   std::ostringstream out;
   out << v;
   return out.str();
+}
+
+std::string hostName() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string();
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -345,6 +352,8 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   check(std::isfinite(tuning.optimize_time_s()) && tuning.optimize_time_s() >= 0.0 && tuning.optimize_time_s() <= 600.0,
         "optimize_time_s", "within [0, 600] s");
   params.optimizeTime = tuning.optimize_time_s();
+  check(tuning.max_object_paths() >= 0 && tuning.max_object_paths() <= 1000, "max_object_paths", "within [0, 1000]");
+  params.maxObjectPaths = tuning.max_object_paths();
   if (const auto error = params.validate(); !error.empty()) fail(ErrorCode::InvalidArgument, "tuning: " + error);
   const std::string framework = request.framework().empty() ? "schf" : request.framework();
   // The fully centralized baselines (pj, at, tb) take the sampler for their goal configuration.
@@ -507,6 +516,7 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   response.set_threshold(sampler->threshold());
   response.mutable_timing()->set_queue_s(std::chrono::duration<double>(now - received).count());
   *response.mutable_server() = serverComponent();
+  response.set_server_host(hostName());
   *response.mutable_planner_library() = omplComponent();
   *response.mutable_sampler() = pluginVersion(registry_, plugin_host::PluginKind::Sampler, samplerName);
   *response.mutable_metric() = pluginVersion(registry_, plugin_host::PluginKind::Metric, metricName);

@@ -2,10 +2,11 @@
 # `m3plan-bench tables --profile smoke`: the one cell runs, lands in results.jsonl and tables.md
 # (beside the paper's number) and an OMPL benchmark log; a second call resumes and runs nothing.
 # Then the scaling benchmark's smallest run.
-#   tables_smoke_test.sh <m3plan-bench> <source dir> <scratch dir>
+# With a server binary, the same cell once more on a server (--server, --jobs), its host recorded.
+#   tables_smoke_test.sh <m3plan-bench> <source dir> <scratch dir> [<m3plan-server>]
 set -uo pipefail
-bench="$1" src="$2" scratch="$3"
-rm -rf "$scratch"
+bench="$1" src="$2" scratch="$3" server_bin="${4:-}"
+rm -rf "$scratch" "$scratch.remote"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 run() {
@@ -28,5 +29,18 @@ grep -q '"runs_before":1' "$scratch.json" || fail "the second run did not find t
   fail "scaling exited $?: $(cat "$scratch.scaling.json")"
 grep -q '"framework":"pj"' "$scratch.scaling.json" && grep -q '"framework":"schf"' "$scratch.scaling.json" ||
   fail "scaling rows: $(cat "$scratch.scaling.json")"
+if [ -n "$server_bin" ]; then
+  rm -f "$scratch.port"
+  "$server_bin" --config "$src/tests/data/server-test.yaml" --port-file "$scratch.port" 2> "$scratch.server.log" &
+  pid=$!
+  trap 'kill -9 $pid 2>/dev/null' EXIT
+  for _ in $(seq 600); do [ -s "$scratch.port" ] && break; sleep 0.1; done
+  "$bench" --json tables --profile smoke --out "$scratch.remote" --scenes-dir "$src/configs/scenes" \
+    --paper-numbers "$src/docs/reference/paper-tables.json" --progress never --server "127.0.0.1:$(cat "$scratch.port")" \
+    --jobs 2 > "$scratch.remote.json" 2>&1 || fail "remote run exited $?: $(cat "$scratch.remote.json")"
+  grep -q '"success":true' "$scratch.remote/results.jsonl" || fail "remote cell: $(cat "$scratch.remote/results.jsonl")"
+  grep -q "\"host\":\"$(hostname)\"" "$scratch.remote/results.jsonl" || fail "the remote record lacks the server's host"
+  grep -q '| (a) | SCHF, default |  | 1/1 · ' "$scratch.remote/tables.md" || fail "remote tables.md: $(cat "$scratch.remote/tables.md")"
+fi
 [ "$failures" -eq 0 ] && echo "tables smoke: ok"
 exit "$failures"

@@ -574,9 +574,22 @@ TEST_F(ServerTest, PlansWithACentralizedBaseline) {
   EXPECT_EQ(r.framework(), "at");
   EXPECT_TRUE(r.validation().valid());
   EXPECT_NEAR(r.path_length_m(), 2.0, 0.05);
+  EXPECT_FALSE(r.server_host().empty());  // which replica planned (the tables harness records it)
   // A baseline needs a sampler that returns configurations for its goal.
   request.mutable_sampler()->set_name("decoupled");
   expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "framework 'at'");
+}
+
+TEST_F(ServerTest, TheSingleAttemptDecoupledFrameworkIsATuning) {
+  auto request = longPlan(20.0);
+  request.mutable_tuning()->set_max_object_paths(1);  // the paper's Table IV: one object path
+  v1::PlanObjectPathResponse r;
+  ASSERT_TRUE(client().plan(request, r).ok());
+  EXPECT_EQ(r.status(), v1::PLAN_STATUS_NOT_FOLLOWABLE) << r.message();
+  EXPECT_EQ(r.timing().object_paths_found(), 1);
+  EXPECT_LT(r.timing().total_s(), 10.0);
+  request.mutable_tuning()->set_max_object_paths(-1);
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "max_object_paths");
 }
 
 // Bad input: the right code, a message naming the field, and the server keeps serving.
