@@ -441,6 +441,11 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
       try {
         auto record = nlohmann::json::parse(line);
         if (!record.contains("key")) continue;
+        // A run made with another --seed or --threads is not this one (it stays in the file).
+        if (record.value("seed", std::uint64_t{0}) != options.seed + record.value("run", std::uint64_t{0}) ||
+            record.value("threads", 0) != options.threads) {
+          continue;
+        }
         const std::string key = record["key"].get<std::string>();
         records[key] = std::move(record);
       } catch (const nlohmann::json::exception&) {

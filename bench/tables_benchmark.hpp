@@ -53,7 +53,8 @@ struct TablesOptions {
   int jobs = 1;
 };
 
-/// \brief Runs the cells not yet in outDir/results.jsonl, then writes outDir/tables.md. Returns
+/// \brief Runs the cells not yet in outDir/results.jsonl (runs recorded with another seed or
+/// thread count do not count), then writes outDir/tables.md. Returns
 /// a summary: cells, runs run now and before, the Markdown file's path.
 nlohmann::json runTablesBenchmark(const TablesOptions& options);
 

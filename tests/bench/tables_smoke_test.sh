@@ -24,6 +24,12 @@ run || fail "second run exited $?"
 grep -q '"runs_now":0' "$scratch.json" || fail "the second run did not resume: $(cat "$scratch.json")"
 grep -q '"runs_before":1' "$scratch.json" || fail "the second run did not find the first: $(cat "$scratch.json")"
 [ "$(wc -l < "$scratch/results.jsonl")" -eq 1 ] || fail "the second run appended to results.jsonl"
+# Another seed is another run: it is made, and both stay in the file.
+"$bench" --json tables --profile smoke --out "$scratch" --scenes-dir "$src/configs/scenes" --seed 2 \
+  --paper-numbers "$src/docs/reference/paper-tables.json" --progress never > "$scratch.json" 2> "$scratch.err" ||
+  fail "the run with seed 2 exited $?"
+grep -q '"runs_now":1' "$scratch.json" || fail "seed 2 reused seed 1's run: $(cat "$scratch.json")"
+[ "$(wc -l < "$scratch/results.jsonl")" -eq 2 ] || fail "results.jsonl should hold both seeds' runs"
 # The scaling benchmark's smallest run: a generated 2-robot corridor, both frameworks' checks.
 "$bench" --json scaling --robots 2 --checks 5 --plans 0 --robots-dir "$src/configs/robots" > "$scratch.scaling.json" 2>&1 ||
   fail "scaling exited $?: $(cat "$scratch.scaling.json")"
