@@ -1,5 +1,7 @@
 #include "plan_report.hpp"
 
+#include <cctype>
+
 #include <google/protobuf/util/json_util.h>
 
 #include <cstdio>
@@ -26,12 +28,26 @@ std::string shortStatus(v1::PlanStatus status) {
   return name.starts_with("PLAN_STATUS_") ? name.substr(12) : name;
 }
 
+/// What planned: the sampler (SCHF and the hierarchical frameworks), or a centralized baseline
+/// with the sampler that gave its goal.
+std::string frameworkLabel(const v1::PlanObjectPathResponse& r) {
+  const std::string& f = r.framework();
+  if (f == "pj" || f == "at" || f == "tb") {
+    std::string upper = f;
+    for (auto& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return upper + " (goal by " + r.sampler().name() + ")";
+  }
+  return r.sampler().name();
+}
+
 }  // namespace
 
 void printPlanSummary(const v1::PlanObjectPathResponse& r, std::ostream& out) {
   const auto& t = r.timing();
   out << format("status %s: %s\n", shortStatus(r.status()).c_str(), r.message().c_str());
-  out << format("planner %s, sampler %s %s, metric %s %s, threshold %.2f, %d threads, seed %llu\n", r.planner().c_str(),
+  const bool baseline = r.framework() == "pj" || r.framework() == "at" || r.framework() == "tb";
+  out << format("planner %s, %s %s %s, metric %s %s, threshold %.2f, %d threads, seed %llu\n", r.planner().c_str(),
+                baseline ? ("framework " + r.framework() + ", goal sampler").c_str() : "sampler",
                 r.sampler().name().c_str(), r.sampler().version().c_str(), r.metric().name().c_str(),
                 r.metric().version().c_str(), r.threshold(), r.threads(), static_cast<unsigned long long>(r.seed()));
   out << format("time %.3f s (guide %.3f, centralized %.3f, simplification %.3f, decentralized %.3f, validation %.3f "
@@ -102,7 +118,7 @@ void renderPlan(const world::Problem& problem, const v1::PlanObjectPathResponse&
     for (std::size_t k = 0; k < path.objectPath.size(); ++k) snapshots.push_back({path.objectPath[k], path.configurations[k]});
   }
   render::TopViewOptions options;
-  options.subtitle = shortStatus(response.status()) + ", " + response.planner() + " with " + response.sampler().name() +
+  options.subtitle = shortStatus(response.status()) + ", " + response.planner() + " with " + frameworkLabel(response) +
                      format(": %.1f m and %.1f rad of object motion, %d waypoints, min f_RC %.3f, planned in %.2f s",
                             response.path_length_m(), response.path_rotation_rad(), response.object_path_size(),
                             response.min_metric(), response.timing().total_s());
@@ -121,7 +137,7 @@ void plotPlanMetrics(const v1::PlanObjectPathResponse& response, const std::file
     series.push_back(std::move(s));
   }
   render::plotMetrics(times, series, response.threshold(), picture,
-                      "f_RC and its factors per robot (" + response.sampler().name() + ", metric " + response.metric().name() +
+                      "f_RC and its factors per robot (" + frameworkLabel(response) + ", metric " + response.metric().name() +
                           ")");
 }
 
