@@ -27,7 +27,7 @@
 #include "m3plan/collision/state_check.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/base_candidate.hpp"
-#include "m3plan/redundancy/redundancy_resolver.hpp"
+#include "m3plan/redundancy/grasp_tracking.hpp"
 #include "../planning/planner_registry.hpp"
 #include "../planning/seed_mixing.hpp"
 #include "../planning/seeded_ompl.hpp"
@@ -273,10 +273,9 @@ class CompositeInstance {
     const auto& limits = params_.resolver.tracking;
     const auto tooFar = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
       for (int i = 0; i < layout_.robots(); ++i) {
-        const int o = layout_.robotOffset(i);
-        if ((b.segment<2>(o) - a.segment<2>(o)).norm() > limits.maxBaseStep) return true;
-        const int rest = layout_.robotDof(i) - 2;
-        if ((b.segment(o + 2, rest) - a.segment(o + 2, rest)).cwiseAbs().maxCoeff() > limits.maxJointStep) return true;
+        if (!redundancy::withinStepLimits(layout_.robotConfiguration(a, i), layout_.robotConfiguration(b, i), limits)) {
+          return true;
+        }
       }
       return false;
     };
@@ -290,11 +289,10 @@ class CompositeInstance {
       }
       // Bisect along the manifold's geodesic where a step is larger than tracking allows.
       for (int depth = 0; !points.empty() && tooFar(points.back(), x) && depth < 12; ++depth) {
+        const auto from = makeState(points.back(), false), to = makeState(x, false);
         double t = 0.5;
         Eigen::VectorXd mid;
         for (int halving = 0; halving < 12; ++halving, t *= 0.5) {
-          const auto from = makeState(points.back(), false);
-          const auto to = makeState(x, false);
           space_->interpolate(from.get(), to.get(), t, scratchState);
           mid = *scratchState;
           if (!constraint_->isSatisfied(mid)) constraint_->project(mid);
