@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 
+#include "m3plan/planning/deferred_release.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "timing_statistics.hpp"
 
@@ -89,6 +90,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     params.controlPeriod = options.controlPeriod;
     if (options.minBaseClearance >= 0.0) params.resolver.tracking.minBaseClearance = options.minBaseClearance;
     const auto r = planner->plan(params);
+    planning::waitForReleases();  // the last run's cleanup off the machine before the next
     const bool ok = r.solved() && r.validation.valid;
     successes += ok;
     times.push_back(r.timing.totalSeconds);

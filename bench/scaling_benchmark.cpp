@@ -15,6 +15,7 @@
 
 #include "m3plan/baselines/closed_chain_constraint.hpp"
 #include "m3plan/collision/state_check.hpp"
+#include "m3plan/planning/deferred_release.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "timing_statistics.hpp"
 
@@ -212,6 +213,7 @@ nlohmann::json runScalingBenchmark(const ScalingOptions& options) {
           params.threads = 1;
           params.seed = options.seed + static_cast<std::uint64_t>(k);
           const auto r = planner->plan(params);
+          planning::waitForReleases();  // the last run's cleanup off the machine before the next
           const bool ok = r.solved() && r.validation.valid;
           success += ok;
           if (ok) times.push_back(r.timing.totalSeconds);

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "m3plan/planning/deferred_release.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "m3plan/version.hpp"
 #ifdef M3PLAN_BENCH_SERVICE
@@ -134,6 +135,7 @@ class CellRunner {
     if (cell.framework == "schf_paper") params.guideBias = 0.0;  // the paper's SCHF had no corridor guide
     if (cell.framework == "decoupled") params.maxObjectPaths = 1;  // Table IV: one object path, followed or not
     const auto result = planner.plan(params);
+    planning::waitForReleases();  // the last run's cleanup off the machine before the next
     nlohmann::json record = cellRecord(cell, run, params.seed, options_.threads);
     record["host"] = hostName();
     record.update(runRecord(result));

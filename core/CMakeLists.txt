@@ -37,6 +37,7 @@ add_library(m3plan_core SHARED
   src/redundancy/path_smoothing.cpp
   src/redundancy/path_refinement.cpp
   src/planning/planning_scene.cpp
+  src/planning/deferred_release.cpp
   src/planning/base_candidate.cpp
   src/planning/mobile_base_region.cpp
   src/planning/asr_search.cpp

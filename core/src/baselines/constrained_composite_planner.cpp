@@ -27,6 +27,7 @@
 #include "m3plan/collision/state_check.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/base_candidate.hpp"
+#include "m3plan/planning/deferred_release.hpp"
 #include "m3plan/redundancy/grasp_tracking.hpp"
 #include "../planning/planner_registry.hpp"
 #include "../planning/seed_mixing.hpp"
@@ -501,7 +502,22 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
   RaceOutcome outcome;
   const auto race = [&](int index) {
     const std::uint64_t seed = index == 0 ? params.seed : mix(params.seed, static_cast<std::uint64_t>(index));
-    CompositeInstance instance(scene_, params_, params, seed);
+    // The planner's graph and the atlas are destroyed on the release thread (deferred_release.hpp):
+    // freeing an atlas after a long search takes seconds, past the time limit. `release` is
+    // declared first, so it hands them over once this racer's own references are gone; the
+    // leftovers are destroyed planner first (its states live in the space), the scene last.
+    struct Leftovers {
+      planning::PlanningScene scene;
+      std::shared_ptr<CompositeInstance> instance;
+      ob::ProblemDefinitionPtr pdef;
+      ob::PlannerPtr planner;
+    };
+    struct ReleaseOnExit {
+      std::shared_ptr<const Leftovers> leftovers;
+      ~ReleaseOnExit() { planning::releaseLater(std::move(leftovers)); }
+    } release;
+    const auto owned = std::make_shared<CompositeInstance>(scene_, params_, params, seed);
+    CompositeInstance& instance = *owned;
     instance.setProgress(progress);
     long reported = 0;
     const auto report = [&](double centralized, double simplification) {
@@ -538,6 +554,7 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
     }
     planner->setProblemDefinition(pdef);
     planner->setup();
+    release.leftovers = std::make_shared<Leftovers>(Leftovers{scene_, owned, pdef, planner});
     const ob::PlannerTerminationCondition ptc([&] { return stopRequested(); });
     while (!stopRequested()) {
       if (progress) progress->phase = PlanPhase::Centralized;
