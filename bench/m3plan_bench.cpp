@@ -131,6 +131,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"III", "IV", "V"}));
   tablesCommand->add_option("--scene", tables.scenes, "only this scene: a ... f (repeatable)")
       ->check(CLI::IsMember({"a", "b", "c", "d", "e", "f"}));
+  tablesCommand->add_option("--framework", tables.frameworks, "only this framework (repeatable)")
+      ->check(CLI::IsMember({"pj", "at", "tb", "schf_paper", "schf", "decoupled", "decoupled_retrying"}));
+  tablesCommand->add_option("--planner", tables.planners, "only this planner (repeatable)")
+      ->check(CLI::IsMember({"RRT", "RRTConnect", "BKPIECE1", "EST", "STRIDE", "PRM"}));
   tablesCommand->add_option("--runs", tables.runs, "runs per cell (default: the profile's)")->check(CLI::PositiveNumber);
   tablesCommand->add_option("--threads", tables.threads, "planner threads per run")->check(CLI::Range(1, 64));
   tablesCommand->add_option("--seed", tables.seed, "seed of run 0 (run k: seed + k)");

@@ -57,7 +57,9 @@ std::vector<Cell> cellsOf(const TablesOptions& o) {
   std::vector<Cell> cells;
   const auto add = [&](const std::string& table, const std::string& scene, const std::string& framework,
                        const std::string& planner, double threshold, double limit) {
-    if (wanted(o.tables, table) && wanted(o.scenes, scene)) cells.push_back({table, scene, framework, planner, threshold, limit});
+    if (wanted(o.tables, table) && wanted(o.scenes, scene) && wanted(o.frameworks, framework) && wanted(o.planners, planner)) {
+      cells.push_back({table, scene, framework, planner, threshold, limit});
+    }
   };
   if (o.profile == "smoke") {
     add("III", "a", "schf", "RRTConnect", -1.0, kTimeLimits.at("a"));

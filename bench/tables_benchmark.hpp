@@ -36,6 +36,9 @@ struct TablesOptions {
   std::string paperNumbers = "docs/reference/paper-tables.json";
   /// \brief Only these tables ("III", "IV", "V") and scenes ("a" … "f"); empty = the profile's.
   std::vector<std::string> tables, scenes;
+  /// \brief Only these frameworks (the records' names: pj, at, tb, schf_paper, schf, decoupled,
+  /// decoupled_retrying) and planners (RRT … PRM); empty = the profile's.
+  std::vector<std::string> frameworks, planners;
   /// \brief Runs per cell; 0 = the profile's (smoke 1, quick 2, paper 10).
   int runs = 0;
   /// \brief Planner threads per run (the paper's planners ran on one). Default 1.

@@ -8,6 +8,7 @@
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/base_candidate.hpp"
 #include "m3plan/trajectory/team_trajectory.hpp"
+#include "parallel_ranges.hpp"
 
 namespace m3plan::redundancy {
 
@@ -76,49 +77,54 @@ struct RebuiltPath {
 
 long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
                          std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
-                         const TrackingParams& tracking, const RefinementParams& params) {
+                         const TrackingParams& tracking, const RefinementParams& params, int threads) {
   if (params.maxAngleStep <= 0.0 || configurations.size() < 2) return 0;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   const auto& team = *scene.problem->team;
-  collision::TeamWorkspace ws(team);
-  RebuiltPath rebuilt;
-  rebuilt.add(objectPath.front(), configurations.front(), metrics.front());
-  long inserted = 0;
-  for (std::size_t k = 0; k + 1 < configurations.size(); ++k) {
-    double largest = 0.0;
-    for (std::size_t i = 0; i < configurations[k].size(); ++i) {
-      const JointVector& a = configurations[k][i];
-      const JointVector& b = configurations[k + 1][i];
-      largest = std::max(largest, (b.head<2>() - a.head<2>()).norm() / params.baseStepPerAngle);
-      largest = std::max(largest, std::abs(std::remainder(b[2] - a[2], kTwoPi)));
-      if (a.size() > kBaseDof) largest = std::max(largest, (b.tail(b.size() - kBaseDof) - a.tail(a.size() - kBaseDof)).cwiseAbs().maxCoeff());
-    }
-    const int pieces = std::min(params.maxInserted + 1, static_cast<int>(std::ceil(largest / params.maxAngleStep - 1e-9)));
-    RebuiltPath added;
-    bool solved = pieces > 1;
-    for (int p = 1; p < pieces && solved; ++p) {
-      const double f = static_cast<double>(p) / pieces;
-      const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], f);
-      std::vector<JointVector> seeds;
+  // Each interval is refined from its own two ends alone: the intervals are split over threads.
+  const std::size_t intervals = configurations.size() - 1;
+  std::vector<RebuiltPath> added(intervals);  // what interval k gets (nothing when IK fails)
+  detail::forEachRange(intervals, threads, [&](std::size_t begin, std::size_t end) {
+    collision::TeamWorkspace ws(team);
+    for (std::size_t k = begin; k < end; ++k) {
+      double largest = 0.0;
       for (std::size_t i = 0; i < configurations[k].size(); ++i) {
         const JointVector& a = configurations[k][i];
         const JointVector& b = configurations[k + 1][i];
-        seeds.push_back((1.0 - f) * a + f * b);
-        seeds.back()[2] = a[2] + f * std::remainder(b[2] - a[2], kTwoPi);
+        largest = std::max(largest, (b.head<2>() - a.head<2>()).norm() / params.baseStepPerAngle);
+        largest = std::max(largest, std::abs(std::remainder(b[2] - a[2], kTwoPi)));
+        if (a.size() > kBaseDof) largest = std::max(largest, (b.tail(b.size() - kBaseDof) - a.tail(a.size() - kBaseDof)).cwiseAbs().maxCoeff());
       }
-      std::vector<JointVector> atWaypoint;
-      std::vector<MetricValue> metricsAtWaypoint;
-      solved = solveInsertedWaypoint(scene, object, seeds, configurations[k], configurations[k + 1], tracking, tracking.ik, ws,
-                                     atWaypoint, metricsAtWaypoint);
-      added.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
-    }
-    if (solved) {
-      inserted += static_cast<long>(added.poses.size());
-      for (std::size_t j = 0; j < added.poses.size(); ++j) {
-        rebuilt.add(added.poses[j], std::move(added.configurations[j]), std::move(added.metrics[j]));
+      const int pieces = std::min(params.maxInserted + 1, static_cast<int>(std::ceil(largest / params.maxAngleStep - 1e-9)));
+      RebuiltPath inserted;
+      bool solved = pieces > 1;
+      for (int p = 1; p < pieces && solved; ++p) {
+        const double f = static_cast<double>(p) / pieces;
+        const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], f);
+        std::vector<JointVector> seeds;
+        for (std::size_t i = 0; i < configurations[k].size(); ++i) {
+          const JointVector& a = configurations[k][i];
+          const JointVector& b = configurations[k + 1][i];
+          seeds.push_back((1.0 - f) * a + f * b);
+          seeds.back()[2] = a[2] + f * std::remainder(b[2] - a[2], kTwoPi);
+        }
+        std::vector<JointVector> atWaypoint;
+        std::vector<MetricValue> metricsAtWaypoint;
+        solved = solveInsertedWaypoint(scene, object, seeds, configurations[k], configurations[k + 1], tracking, tracking.ik, ws,
+                                       atWaypoint, metricsAtWaypoint);
+        inserted.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
       }
+      if (solved) added[k] = std::move(inserted);
     }
-    rebuilt.add(objectPath[k + 1], configurations[k + 1], metrics[k + 1]);
+  });
+  RebuiltPath rebuilt;
+  rebuilt.add(objectPath.front(), std::move(configurations.front()), std::move(metrics.front()));
+  long inserted = 0;
+  for (std::size_t k = 0; k < intervals; ++k) {
+    auto& a = added[k];
+    inserted += static_cast<long>(a.poses.size());
+    for (std::size_t j = 0; j < a.poses.size(); ++j) rebuilt.add(a.poses[j], std::move(a.configurations[j]), std::move(a.metrics[j]));
+    rebuilt.add(objectPath[k + 1], std::move(configurations[k + 1]), std::move(metrics[k + 1]));
   }
   rebuilt.replace(objectPath, configurations, metrics);
   return inserted;
@@ -126,10 +132,9 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
 
 long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
                          std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
-                         const TrackingParams& tracking, const RefinementParams& params) {
+                         const TrackingParams& tracking, const RefinementParams& params, int threads) {
   if (!(params.interpolationTolerance > 0.0) || configurations.size() < 2) return 0;
   const auto& team = *scene.problem->team;
-  collision::TeamWorkspace ws(team);
   // Tracking's IK budget (40 iterations, 0.1 mm) leaves some arms near singular poses just short
   // of its tolerance, where the interpolation is off by millimetres: more iterations, and half
   // the tolerance sought here is close enough.
@@ -140,38 +145,51 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
   // The interpolation's error vanishes at the waypoints and mostly peaks halfway, but not always
   // (an S-shaped interval): a quarter and three quarters along are checked too.
   constexpr double kFractions[] = {0.25, 0.5, 0.75};
+  /// The waypoint a round inserts into one interval, if any.
+  struct Insertion {
+    bool made = false;
+    Pose object = Pose::Identity();
+    std::vector<JointVector> configurations;
+    std::vector<MetricValue> metrics;
+  };
   for (int round = 0; round < params.interpolationRounds; ++round) {
-    std::vector<std::vector<std::vector<JointVector>>> along;
-    for (const double f : kFractions) along.push_back(trajectory::teamPointsWithinIntervals(team, configurations, f));
-    RebuiltPath rebuilt;
-    rebuilt.add(objectPath.front(), configurations.front(), metrics.front());
-    long added = 0;
-    for (std::size_t k = 0; k + 1 < configurations.size(); ++k) {
-      double worst = 0.0;
-      std::size_t worstAt = 1;
-      for (std::size_t f = 0; f < std::size(kFractions); ++f) {
-        const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], kFractions[f]);
-        for (int i = 0; i < team.size(); ++i) {
-          const auto index = static_cast<std::size_t>(i);
-          const Pose& tip = kinematics::endEffectorPose(*team.members[index].robot, along[f][k][index], ws.robots[index]);
-          const Vector6 error = poseError(team.graspInWorld(i, object), tip);
-          if (const double e = std::max(error.head<3>().norm(), error.tail<3>().norm()); e > worst) {
-            worst = e;
-            worstAt = f;
+    const auto along = trajectory::teamPointsWithinIntervals(team, configurations, kFractions);
+    // Each interval is checked and refined from its own two ends: split over threads.
+    const std::size_t intervals = configurations.size() - 1;
+    std::vector<Insertion> insertions(intervals);
+    detail::forEachRange(intervals, threads, [&](std::size_t begin, std::size_t end) {
+      collision::TeamWorkspace ws(team);
+      for (std::size_t k = begin; k < end; ++k) {
+        double worst = 0.0;
+        std::size_t worstAt = 1;
+        for (std::size_t f = 0; f < std::size(kFractions); ++f) {
+          const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], kFractions[f]);
+          for (int i = 0; i < team.size(); ++i) {
+            const auto index = static_cast<std::size_t>(i);
+            const Pose& tip = kinematics::endEffectorPose(*team.members[index].robot, along[f][k][index], ws.robots[index]);
+            const Vector6 error = poseError(team.graspInWorld(i, object), tip);
+            if (const double e = std::max(error.head<3>().norm(), error.tail<3>().norm()); e > worst) {
+              worst = e;
+              worstAt = f;
+            }
           }
         }
+        if (!(worst > params.interpolationTolerance)) continue;
+        Insertion& insertion = insertions[k];
+        insertion.object = interpolatePose(objectPath[k], objectPath[k + 1], kFractions[worstAt]);
+        insertion.made = solveInsertedWaypoint(scene, insertion.object, along[worstAt][k], configurations[k], configurations[k + 1],
+                                               tracking, ik, ws, insertion.configurations, insertion.metrics);
       }
-      std::vector<JointVector> atWaypoint;
-      std::vector<MetricValue> metricsAtWaypoint;
-      const Pose object = interpolatePose(objectPath[k], objectPath[k + 1], kFractions[worstAt]);
-      if (worst > params.interpolationTolerance) {
-        if (solveInsertedWaypoint(scene, object, along[worstAt][k], configurations[k], configurations[k + 1], tracking, ik, ws,
-                                  atWaypoint, metricsAtWaypoint)) {
-          rebuilt.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
-          ++added;
-        }
+    });
+    RebuiltPath rebuilt;
+    rebuilt.add(objectPath.front(), std::move(configurations.front()), std::move(metrics.front()));
+    long added = 0;
+    for (std::size_t k = 0; k < intervals; ++k) {
+      if (Insertion& insertion = insertions[k]; insertion.made) {
+        rebuilt.add(insertion.object, std::move(insertion.configurations), std::move(insertion.metrics));
+        ++added;
       }
-      rebuilt.add(objectPath[k + 1], configurations[k + 1], metrics[k + 1]);
+      rebuilt.add(objectPath[k + 1], std::move(configurations[k + 1]), std::move(metrics[k + 1]));
     }
     rebuilt.replace(objectPath, configurations, metrics);
     inserted += added;

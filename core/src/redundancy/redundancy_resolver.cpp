@@ -384,8 +384,8 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
     return out;
   }
   out.objectPath = objectPath;
-  refineCompositePath(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement);
-  refineInterpolation(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement);
+  refineCompositePath(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
+  refineInterpolation(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
   trajectory::TeamTimingParams timingParams;
   timingParams.velocityScale = params.velocityScale;
   timingParams.accelerationScale = params.accelerationScale;

@@ -162,20 +162,21 @@ ResampledTrajectory resampleTeamPath(const model::Team& team, const TeamTiming& 
   return out;
 }
 
-std::vector<std::vector<JointVector>> teamPointsWithinIntervals(const model::Team& team,
-                                                                const std::vector<std::vector<JointVector>>& configurations,
-                                                                double fraction) {
+std::vector<std::vector<std::vector<JointVector>>> teamPointsWithinIntervals(
+    const model::Team& team, const std::vector<std::vector<JointVector>>& configurations, std::span<const double> fractions) {
   std::vector<Eigen::VectorXd> offsets;
   const std::vector<Eigen::VectorXd> composite = compositePath(team, configurations, offsets);
   const auto start = offsetsOf(team);
-  std::vector<std::vector<JointVector>> out;
-  const std::vector<Eigen::VectorXd> points = pointsWithinIntervals(composite, fraction);
-  out.reserve(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Eigen::VectorXd q = points[k] - offsets[k];  // back to waypoint k's convention for wrapped angles
-    std::vector<JointVector> robots;
-    for (std::size_t i = 0; i < team.members.size(); ++i) robots.push_back(q.segment(start[i], team.members[i].robot->dof()));
-    out.push_back(std::move(robots));
+  const auto points = pointsWithinIntervals(composite, fractions);
+  std::vector<std::vector<std::vector<JointVector>>> out(points.size());
+  for (std::size_t f = 0; f < points.size(); ++f) {
+    out[f].reserve(points[f].size());
+    for (std::size_t k = 0; k < points[f].size(); ++k) {
+      const Eigen::VectorXd q = points[f][k] - offsets[k];  // back to waypoint k's convention for wrapped angles
+      std::vector<JointVector> robots;
+      for (std::size_t i = 0; i < team.members.size(); ++i) robots.push_back(q.segment(start[i], team.members[i].robot->dof()));
+      out[f].push_back(std::move(robots));
+    }
   }
   return out;
 }

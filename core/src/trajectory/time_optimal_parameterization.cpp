@@ -276,25 +276,18 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
   // of the tests stay within 1 %). Each point takes q′ and q″ from the stage's own segment: q″
   // jumps at knots (the path is C¹).
   constexpr std::array<double, 5> kFractions{0.0, 0.25, 0.5, 0.75, 1.0};
-  constexpr auto kPoints = static_cast<Eigen::Index>(kFractions.size());
-  Eigen::MatrixXd firstAt(n, static_cast<Eigen::Index>(stages) * kPoints), secondAt(n, static_cast<Eigen::Index>(stages) * kPoints);
-  for (std::size_t i = 0; i < stages; ++i) {
+  // q′ and q″ at a stage's points, computed where the stage's constraints are built (twice per
+  // stage: cheaper than keeping them for every stage, which page-faulted megabytes per plan).
+  Eigen::VectorXd d1f(n), d2f(n);
+  const auto constraintsOf = [&](std::size_t i, std::vector<StageConstraint>& out) {
+    out.clear();
+    const double delta = path.gridS_[i + 1] - path.gridS_[i];
     const std::size_t segment = i / static_cast<std::size_t>(perSegment);
     const auto& c = path.coefficients_[segment];
     for (std::size_t f = 0; f < kFractions.size(); ++f) {
       const double at = path.gridS_[i] + kFractions[f] * (path.gridS_[i + 1] - path.gridS_[i]) - path.knots_[segment];
-      const Eigen::Index column = static_cast<Eigen::Index>(i) * kPoints + static_cast<Eigen::Index>(f);
-      firstAt.col(column) = c.col(1) + at * (2.0 * c.col(2) + 3.0 * at * c.col(3));
-      secondAt.col(column) = 2.0 * c.col(2) + 6.0 * at * c.col(3);
-    }
-  }
-  const auto constraintsOf = [&](std::size_t i, std::vector<StageConstraint>& out) {
-    out.clear();
-    const double delta = path.gridS_[i + 1] - path.gridS_[i];
-    for (std::size_t f = 0; f < kFractions.size(); ++f) {
-      const Eigen::Index column = static_cast<Eigen::Index>(i) * kPoints + static_cast<Eigen::Index>(f);
-      const auto d1f = firstAt.col(column);
-      const auto d2f = secondAt.col(column);
+      d1f = c.col(1) + at * (2.0 * c.col(2) + 3.0 * at * c.col(3));
+      d2f = 2.0 * c.col(2) + 6.0 * at * c.col(3);
       const double reach = 2.0 * kFractions[f] * delta;
       for (Eigen::Index j = 0; j < n; ++j) {
         const double a = accelerationLimit[static_cast<std::size_t>(j)];
@@ -345,21 +338,25 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
   return path;
 }
 
-std::vector<Eigen::VectorXd> pointsWithinIntervals(const std::vector<Eigen::VectorXd>& waypoints, double fraction) {
-  std::vector<Eigen::VectorXd> out;
+std::vector<std::vector<Eigen::VectorXd>> pointsWithinIntervals(const std::vector<Eigen::VectorXd>& waypoints,
+                                                                std::span<const double> fractions) {
+  std::vector<std::vector<Eigen::VectorXd>> out(fractions.size());
   if (waypoints.size() < 2) return out;
   const HermiteSpline spline = hermiteThrough(waypoints);
-  const double f = std::clamp(fraction, 0.0, 1.0);
-  out.reserve(waypoints.size() - 1);
-  for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
-    const std::size_t a = spline.pointOf[k];
-    if (spline.pointOf[k + 1] == a) {  // no motion between the two
-      out.push_back(waypoints[k]);
-      continue;
+  for (std::size_t f = 0; f < fractions.size(); ++f) {
+    const double fraction = std::clamp(fractions[f], 0.0, 1.0);
+    auto& points = out[f];
+    points.reserve(waypoints.size() - 1);
+    for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
+      const std::size_t a = spline.pointOf[k];
+      if (spline.pointOf[k + 1] == a) {  // no motion between the two
+        points.push_back(waypoints[k]);
+        continue;
+      }
+      const auto& c = spline.coefficients[a];
+      const double h = fraction * (spline.knots[a + 1] - spline.knots[a]);
+      points.push_back(c.col(0) + h * (c.col(1) + h * (c.col(2) + h * c.col(3))));
     }
-    const auto& c = spline.coefficients[a];
-    const double h = f * (spline.knots[a + 1] - spline.knots[a]);
-    out.push_back(c.col(0) + h * (c.col(1) + h * (c.col(2) + h * c.col(3))));
   }
   return out;
 }

@@ -115,7 +115,8 @@ TEST(PathRefinement, BoundsTheJointStepsWithExactWaypoints) {
 double worstHalfwayResidual(const planning::PlanningScene& s, const std::vector<Pose>& path,
                             const std::vector<std::vector<JointVector>>& q) {
   const auto& team = *s.problem->team;
-  const auto halfway = trajectory::teamPointsWithinIntervals(team, q, 0.5);
+  constexpr double kHalfway[] = {0.5};
+  const auto halfway = trajectory::teamPointsWithinIntervals(team, q, kHalfway).front();
   std::vector<Pose> objects;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) objects.push_back(interpolatePose(path[k], path[k + 1], 0.5));
   return worstResidual(s, objects, halfway);
@@ -143,6 +144,33 @@ TEST(PathRefinement, WaypointsWhereTheInterpolationLeavesTheClosedChain) {
   RefinementParams bad;
   bad.interpolationRounds = -1;
   EXPECT_FALSE(bad.validate().empty());
+}
+
+TEST(PathRefinement, AnyThreadCountGivesTheSameRefinedPath) {
+  const auto& s = test::shippedPlanningScene("a");
+  const auto raw = rawPath(s);
+  ASSERT_TRUE(raw.ok) << raw.failure;
+  RefinementParams params;
+  params.maxAngleStep = 0.01;
+  params.interpolationTolerance = 2e-4;
+  const auto refined = [&](int threads) {
+    auto r = raw;
+    const long steps = refineCompositePath(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params, threads);
+    const long interpolation = refineInterpolation(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params, threads);
+    EXPECT_GT(steps, 0);
+    EXPECT_GT(interpolation, 0);
+    return r;
+  };
+  const auto one = refined(1);
+  for (const int threads : {2, 3}) {
+    const auto many = refined(threads);
+    ASSERT_EQ(many.configurations.size(), one.configurations.size()) << threads << " threads";
+    for (std::size_t k = 0; k < one.configurations.size(); ++k) {
+      EXPECT_EQ(many.objectPath[k].matrix(), one.objectPath[k].matrix()) << "waypoint " << k;
+      EXPECT_EQ(many.configurations[k], one.configurations[k]) << "waypoint " << k;
+      for (std::size_t i = 0; i < one.metrics[k].size(); ++i) EXPECT_EQ(many.metrics[k][i].value, one.metrics[k][i].value);
+    }
+  }
 }
 
 }  // namespace

@@ -110,9 +110,16 @@ TEST(TeamTiming, PointsWithinIntervalsFollowTheTimedInterpolation) {
   const auto timing = timeTeamPath(team, configurations);
   // At the ends of each interval the points are the waypoints; halfway, what the time law
   // passes when intervalAt says it is halfway.
-  const auto starts = teamPointsWithinIntervals(team, configurations, 0.0);
-  const auto ends = teamPointsWithinIntervals(team, configurations, 1.0);
+  // One call for all three fractions: [0] the starts, [1] halfway, [2] the ends.
+  constexpr double kFractions[] = {0.0, 0.5, 1.0};
+  const auto points = teamPointsWithinIntervals(team, configurations, kFractions);
+  ASSERT_EQ(points.size(), 3u);
+  const auto& starts = points[0];
+  const auto& halfway = points[1];
+  const auto& ends = points[2];
   ASSERT_EQ(starts.size(), configurations.size() - 1);
+  ASSERT_EQ(halfway.size(), starts.size());
+  ASSERT_EQ(ends.size(), starts.size());
   for (std::size_t k = 0; k + 1 < configurations.size(); ++k) {
     for (std::size_t i = 0; i < team.members.size(); ++i) {
       EXPECT_LT((starts[k][i] - configurations[k][i]).cwiseAbs().maxCoeff(), 1e-9) << k;
@@ -121,7 +128,6 @@ TEST(TeamTiming, PointsWithinIntervalsFollowTheTimedInterpolation) {
       for (Eigen::Index j = 0; j < d.size(); ++j) EXPECT_LT(std::abs(std::remainder(d[j], 2 * std::numbers::pi)), 1e-9) << k;
     }
   }
-  const auto halfway = teamPointsWithinIntervals(team, configurations, 0.5);
   Eigen::VectorXd q, qd, qdd;
   int compared = 0;
   for (double t = 0.0; t < timing.times.back(); t += 0.01) {

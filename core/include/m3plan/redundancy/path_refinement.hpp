@@ -40,19 +40,21 @@ struct RefinementParams {
 
 /// \brief Inserts waypoints into objectPath / configurations[k][i] / metrics[k][i] where an
 /// interval needs them; an interval where some arm's IK fails stays as it was. Returns the
-/// number of waypoints inserted.
+/// number of waypoints inserted. The intervals are spread over `threads` threads (the same
+/// result for any count).
 long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
                          std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
-                         const TrackingParams& tracking, const RefinementParams& params);
+                         const TrackingParams& tracking, const RefinementParams& params, int threads = 1);
 
 /// \brief Inserts a waypoint into every interval whose timed interpolation
 /// (trajectory::teamPointsWithinIntervals) leaves the closed chain by more than
 /// params.interpolationTolerance (checked at a quarter, half and three quarters; inserted where
 /// it is worst), solved by IK from the interpolated configuration; an interval
 /// where an arm's IK fails or leaves the step limits stays as it was. Returns the number of
-/// waypoints inserted.
+/// waypoints inserted. The intervals are spread over `threads` threads (the same result for any
+/// count).
 long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
                          std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
-                         const TrackingParams& tracking, const RefinementParams& params);
+                         const TrackingParams& tracking, const RefinementParams& params, int threads = 1);
 
 }  // namespace m3plan::redundancy

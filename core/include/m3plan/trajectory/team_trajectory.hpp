@@ -6,6 +6,7 @@
 /// a fixed control period with the closed chain measured at every sample.
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,12 +47,12 @@ struct TeamTiming {
 TeamTiming timeTeamPath(const model::Team& team, const std::vector<std::vector<JointVector>>& configurations,
                         const TeamTimingParams& params = {});
 
-/// \brief Each robot's configuration where the team's timed path passes at `fraction` of each
-/// waypoint interval ([k][i] for the interval from waypoint k to k + 1): the interpolation that
-/// timeTeamPath's time law follows, so the closed chain can be checked between waypoints.
-std::vector<std::vector<JointVector>> teamPointsWithinIntervals(const model::Team& team,
-                                                                const std::vector<std::vector<JointVector>>& configurations,
-                                                                double fraction);
+/// \brief Each robot's configuration where the team's timed path passes at each of `fractions` of
+/// each waypoint interval ([f][k][i] for fraction f and the interval from waypoint k to k + 1):
+/// the interpolation that timeTeamPath's time law follows, so the closed chain can be checked
+/// between waypoints.
+std::vector<std::vector<std::vector<JointVector>>> teamPointsWithinIntervals(
+    const model::Team& team, const std::vector<std::vector<JointVector>>& configurations, std::span<const double> fractions);
 
 /// \brief The team's trajectory sampled every `period` seconds, from 0 to its end (the end
 /// always included), with the closed chain measured at every sample.

@@ -10,6 +10,7 @@
 /// says why this one.
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,9 +76,11 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
                                   const std::vector<PlanarSpeedLimit>& planar = {}, const TimeOptimalParams& params = {});
 
 /// \brief Where the path through `waypoints` — the spline parameterizeTimeOptimal times — passes
-/// at `fraction` ∈ [0, 1] of each waypoint interval by path parameter (what TimedPath::intervalAt
-/// reports): one point per interval, waypoints.size() − 1 of them; a zero-length interval gives
-/// its waypoint. Lets a caller check the path between waypoints before timing it.
-std::vector<Eigen::VectorXd> pointsWithinIntervals(const std::vector<Eigen::VectorXd>& waypoints, double fraction);
+/// at each of `fractions` ∈ [0, 1] of each waypoint interval by path parameter (what
+/// TimedPath::intervalAt reports): [f][k] for fraction f and interval k, waypoints.size() − 1
+/// points per fraction; a zero-length interval gives its waypoint. One spline for all fractions.
+/// Lets a caller check the path between waypoints before timing it.
+std::vector<std::vector<Eigen::VectorXd>> pointsWithinIntervals(const std::vector<Eigen::VectorXd>& waypoints,
+                                                                std::span<const double> fractions);
 
 }  // namespace m3plan::trajectory
