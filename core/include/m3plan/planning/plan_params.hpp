@@ -55,8 +55,10 @@ struct PlanParams {
   double guideTime = 1.0;
   /// \brief After this many validity checks without an object path, a new relaxed path (another
   /// seed) replaces the guide and the search goes on with its trees; 0 = never. Counted in checks,
-  /// not seconds, so that runs stay reproducible. Default 10000.
-  long guideRefreshChecks = 10000;
+  /// not seconds, so that runs stay reproducible. Default 4000 (10000 before: a wrong guide then
+  /// held one-thread searches up to 11 s on scenes (c) and (f), and a made-up four-robot team
+  /// failed 1 run in 6 in 30 s; docs/benchmarks.md "Faster still").
+  long guideRefreshChecks = 4000;
   /// \brief Shortcut the object path before the decentralized layer (OMPL's shortcutting and
   /// vertex reduction, every shortcut checked like an edge). Default true.
   bool simplify = true;
