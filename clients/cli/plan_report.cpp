@@ -28,12 +28,17 @@ std::string shortStatus(v1::PlanStatus status) {
   return name.starts_with("PLAN_STATUS_") ? name.substr(12) : name;
 }
 
+/// Whether a centralized baseline (PJ, AT, TB) planned: its sampler only gave the goal.
+bool centralizedBaseline(const v1::PlanObjectPathResponse& r) {
+  const std::string& f = r.framework();
+  return f == "pj" || f == "at" || f == "tb";
+}
+
 /// What planned: the sampler (SCHF and the hierarchical frameworks), or a centralized baseline
 /// with the sampler that gave its goal.
 std::string frameworkLabel(const v1::PlanObjectPathResponse& r) {
-  const std::string& f = r.framework();
-  if (f == "pj" || f == "at" || f == "tb") {
-    std::string upper = f;
+  if (centralizedBaseline(r)) {
+    std::string upper = r.framework();
     for (auto& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     return upper + " (goal by " + r.sampler().name() + ")";
   }
@@ -45,7 +50,7 @@ std::string frameworkLabel(const v1::PlanObjectPathResponse& r) {
 void printPlanSummary(const v1::PlanObjectPathResponse& r, std::ostream& out) {
   const auto& t = r.timing();
   out << format("status %s: %s\n", shortStatus(r.status()).c_str(), r.message().c_str());
-  const bool baseline = r.framework() == "pj" || r.framework() == "at" || r.framework() == "tb";
+  const bool baseline = centralizedBaseline(r);
   out << format("planner %s, %s %s %s, metric %s %s, threshold %.2f, %d threads, seed %llu\n", r.planner().c_str(),
                 baseline ? ("framework " + r.framework() + ", goal sampler").c_str() : "sampler",
                 r.sampler().name().c_str(), r.sampler().version().c_str(), r.metric().name().c_str(),
