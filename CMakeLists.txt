@@ -30,6 +30,14 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(M3planBuildOptions)
 include(M3planPlugin)
+
+# The commit this tree builds (at configure time), reported by the server and recorded by the
+# bench's tables with every run.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
+  OUTPUT_VARIABLE M3PLAN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT M3PLAN_GIT_COMMIT)
+  set(M3PLAN_GIT_COMMIT unknown)
+endif()
 # Where the built-in plugins go, relative to the library directory (builtinPluginDirectory()).
 set(M3PLAN_PLUGIN_SUBDIR m3plan/plugins)
 set(M3PLAN_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/${M3PLAN_PLUGIN_SUBDIR})

@@ -104,6 +104,14 @@ std::string hostName() {
   return name;
 }
 
+#ifndef M3PLAN_GIT_COMMIT
+#define M3PLAN_GIT_COMMIT "unknown"
+#endif
+
+/// The code that plans an in-process run, in the server's build-id format (commit, compiler), so
+/// that runs resumed by another build are told apart in tables.md.
+std::string localBuild() { return std::string(M3PLAN_GIT_COMMIT) + ", gcc " + __VERSION__; }
+
 std::string duration(double seconds) {
   const long s = std::lround(std::max(seconds, 0.0));
   std::ostringstream out;
@@ -140,6 +148,7 @@ class CellRunner {
     planning::waitForReleases();  // the last run's cleanup off the machine before the next
     nlohmann::json record = cellRecord(cell, run, params.seed, options_.threads);
     record["host"] = hostName();
+    record["build"] = localBuild();
     record.update(runRecord(result));
     return record;
   }
@@ -247,12 +256,29 @@ std::string renderTables(const std::vector<Cell>& cells, const std::map<std::str
     const std::string column = c.table == "V" ? thresholdName(c.threshold) : c.planner;
     layout[c.table][c.scene][c.framework][column] = &c;
   }
+  // Which machines and builds planned the runs shown: a resumed profile may mix them.
+  std::map<std::string, int> hosts, builds;
+  for (const auto& c : cells) {
+    for (const auto* r : runsOfCell(c)) {
+      ++hosts[r->value("host", std::string())];
+      ++builds[r->value("build", std::string())];
+    }
+  }
+  const auto list = [](const std::map<std::string, int>& counts) {
+    std::string text;
+    for (const auto& [name, n] : counts) {
+      text += (text.empty() ? "" : "; ") + (name.empty() ? std::string("not recorded") : "`" + name + "`") + " (" +
+              std::to_string(n) + ")";
+    }
+    return text.empty() ? std::string("none yet") : text;
+  };
   std::ostringstream md;
   md << "# The paper's Tables III–V, measured here\n\n"
      << "Profile `" << o.profile << "`, " << runs << " run(s) per cell, " << o.threads
-     << " planner thread(s) per run; host " << hostName() << ". Each cell: successes/runs · mean ± sd of the "
+     << " planner thread(s) per run. Each cell: successes/runs · mean ± sd of the "
      << "successful runs' planning time [s] (validated composite paths only). *paper*: the paper's number "
-     << "(Intel i7-8700; its scenes, which ours rebuild from its text).\n";
+     << "(Intel i7-8700; its scenes, which ours rebuild from its text).\n\n"
+     << "Hosts (runs): " << list(hosts) << ".\nBuilds (runs): " << list(builds) << ".\n";
   const auto columnsOf = [&](const std::string& table) {
     if (table == "V") {
       std::vector<std::string> v;
@@ -510,6 +536,8 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
     const auto worker = [&] {
       try {
         const auto client = cli::connectRemote(options.server, 0.0);
+        // Replicas behind one address are one image: the build asked once stands for all.
+        const std::string build = client->serverInfo().server().build_id();
         for (std::size_t n = next++; n < todo.size(); n = next++) {
           const auto& [cell, run] = todo[n];
           {
@@ -520,6 +548,7 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
           const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(run);
           nlohmann::json record = cellRecord(*cell, run, seed, options.threads);
           record.update(planRemotely(*client, problems.at(cell->scene), *cell, seed, options.threads));
+          record["build"] = build;
           std::lock_guard lock(mutex);
           keep(std::move(record));
         }

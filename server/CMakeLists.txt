@@ -1,11 +1,5 @@
 # The planning server: service logic (libm3plan_service, shared by the CLI's --local mode and the
 # tests) and the m3plan-server program.
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
-  OUTPUT_VARIABLE M3PLAN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT M3PLAN_GIT_COMMIT)
-  set(M3PLAN_GIT_COMMIT unknown)
-endif()
-
 add_library(m3plan_service STATIC
   access_control.cpp
   call_log.cpp

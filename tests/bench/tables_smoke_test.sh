@@ -2,7 +2,8 @@
 # `m3plan-bench tables --profile smoke`: the one cell runs, lands in results.jsonl and tables.md
 # (beside the paper's number) and an OMPL benchmark log; a second call resumes and runs nothing.
 # Then the scaling benchmark's smallest run.
-# With a server binary, the same cell once more on a server (--server, --jobs), its host recorded.
+# Every record names the build that planned it. With a server binary, the same cell once more on
+# a server (--server, --jobs), its host and build recorded.
 #   tables_smoke_test.sh <m3plan-bench> <source dir> <scratch dir> [<m3plan-server>]
 set -uo pipefail
 bench="$1" src="$2" scratch="$3" server_bin="${4:-}"
@@ -18,6 +19,8 @@ run || fail "first run exited $?: $(cat "$scratch.err")"
 grep -q '"success":true' "$scratch/results.jsonl" || fail "the smoke cell did not succeed: $(cat "$scratch/results.jsonl")"
 grep -q '| (a) | SCHF, default |  | 1/1 · ' "$scratch/tables.md" || fail "tables.md lacks the cell: $(cat "$scratch/tables.md")"
 grep -q '| | \*paper\* | 10/10 · 7.34 ± 4.34 | 10/10 · 0.97 ± 0.10 |' "$scratch/tables.md" && fail "the paper's SCHF row belongs to the paper mode only"
+grep -q '"build":"[^"]*, gcc ' "$scratch/results.jsonl" || fail "the record lacks the build: $(cat "$scratch/results.jsonl")"
+grep -q '^Builds (runs): `[^`]*, gcc [^`]*` (1)\.$' "$scratch/tables.md" || fail "tables.md does not name the build: $(head -8 "$scratch/tables.md")"
 grep -q 'properties for each run' "$scratch/ompl/tableIII-a.log" || fail "no OMPL benchmark log"
 grep -q '"runs_now":1' "$scratch.json" || fail "first run: $(cat "$scratch.json")"
 run || fail "second run exited $?"
@@ -46,6 +49,7 @@ if [ -n "$server_bin" ]; then
     --jobs 2 > "$scratch.remote.json" 2>&1 || fail "remote run exited $?: $(cat "$scratch.remote.json")"
   grep -q '"success":true' "$scratch.remote/results.jsonl" || fail "remote cell: $(cat "$scratch.remote/results.jsonl")"
   grep -q "\"host\":\"$(hostname)\"" "$scratch.remote/results.jsonl" || fail "the remote record lacks the server's host"
+  grep -q '"build":"[^"]*, gcc ' "$scratch.remote/results.jsonl" || fail "the remote record lacks the server's build"
   grep -q '| (a) | SCHF, default |  | 1/1 · ' "$scratch.remote/tables.md" || fail "remote tables.md: $(cat "$scratch.remote/tables.md")"
 fi
 [ "$failures" -eq 0 ] && echo "tables smoke: ok"
