@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -79,7 +80,7 @@ class RelaxedMotion : public ob::MotionValidator {
 }  // namespace
 
 GuidePath::GuidePath(std::vector<MinimalPose> poses, double rotationWeight, std::vector<double> density)
-    : poses_(std::move(poses)) {
+    : poses_(std::move(poses)), rotationWeight_(rotationWeight) {
   if (poses_.empty()) throw std::invalid_argument("a guide path needs at least one pose");
   if (!density.empty() && density.size() != poses_.size()) {
     throw std::invalid_argument("a guide path needs one density per pose");
@@ -88,27 +89,95 @@ GuidePath::GuidePath(std::vector<MinimalPose> poses, double rotationWeight, std:
     if (!(d > 0.0) || !std::isfinite(d)) throw std::invalid_argument("a guide path's densities must be finite and > 0");
   }
   cumulative_.reserve(poses_.size());
-  double length = 0.0;
+  arc_.reserve(poses_.size());
+  double length = 0.0, arc = 0.0;
   for (std::size_t k = 0; k < poses_.size(); ++k) {
     if (k > 0) {
-      const double weight = density.empty() ? 1.0 : 0.5 * (density[k - 1] + density[k]);
-      length += weight * distance(poses_[k - 1], poses_[k], rotationWeight);
+      const double step = distance(poses_[k - 1], poses_[k], rotationWeight);
+      length += (density.empty() ? 1.0 : 0.5 * (density[k - 1] + density[k])) * step;
+      arc += step;
     }
     cumulative_.push_back(length);
+    arc_.push_back(arc);
   }
 }
 
-MinimalPose GuidePath::pointAt(double fraction) const {
-  if (poses_.size() < 2 || !(cumulative_.back() > 0.0)) return poses_.front();
-  const double at = std::clamp(fraction, 0.0, 1.0) * cumulative_.back();
-  const auto upper = std::upper_bound(cumulative_.begin(), cumulative_.end(), at);
-  if (upper == cumulative_.end()) return poses_.back();
-  const auto k = static_cast<std::size_t>(upper - cumulative_.begin());  // ≥ 1: cumulative_[0] = 0 ≤ at
-  const double span = cumulative_[k] - cumulative_[k - 1];
-  const double t = span > 0.0 ? (at - cumulative_[k - 1]) / span : 0.0;
-  MinimalPose m = poses_[k - 1] + t * (poses_[k] - poses_[k - 1]);
-  m[5] = wrapAngle(poses_[k - 1][5] + t * wrapAngle(poses_[k][5] - poses_[k - 1][5]));
+namespace {
+
+/// The pose a fraction t of the way from a to b, the yaw the short way round.
+MinimalPose between(const MinimalPose& a, const MinimalPose& b, double t) {
+  MinimalPose m = a + t * (b - a);
+  m[5] = wrapAngle(a[5] + t * wrapAngle(b[5] - a[5]));
   return m;
+}
+
+/// The point at `at` along `cumulative` (one nondecreasing value per pose, the first 0).
+MinimalPose interpolateAlong(const std::vector<MinimalPose>& poses, const std::vector<double>& cumulative, double at) {
+  if (poses.size() < 2 || !(cumulative.back() > 0.0)) return poses.front();
+  at = std::clamp(at, 0.0, cumulative.back());
+  const auto upper = std::upper_bound(cumulative.begin(), cumulative.end(), at);
+  if (upper == cumulative.end()) return poses.back();
+  const auto k = static_cast<std::size_t>(upper - cumulative.begin());  // ≥ 1: cumulative[0] = 0 ≤ at
+  const double span = cumulative[k] - cumulative[k - 1];
+  const double t = span > 0.0 ? (at - cumulative[k - 1]) / span : 0.0;
+  return between(poses[k - 1], poses[k], t);
+}
+
+}  // namespace
+
+MinimalPose GuidePath::pointAt(double fraction) const {
+  return interpolateAlong(poses_, cumulative_, std::clamp(fraction, 0.0, 1.0) * cumulative_.back());
+}
+
+MinimalPose GuidePath::pointAtArcLength(double s) const { return interpolateAlong(poses_, arc_, s); }
+
+GuidePath::Nearest GuidePath::nearest(const MinimalPose& m) const {
+  // Called for most near samples, so cheap: the nearest pose by the squared difference in
+  // coordinates scaled like the distance (angles at rotationWeight_, yaw the short way), then the
+  // nearest point of the two segments at that pose. On a dense guide (poses 0.1 m apart) that is
+  // the path's nearest point but where the path passes close to itself.
+  const auto scaledDelta = [&](const MinimalPose& from, const MinimalPose& to) {
+    MinimalPose d = to - from;
+    if (d[5] > std::numbers::pi) {
+      d[5] -= 2.0 * std::numbers::pi;
+    } else if (d[5] < -std::numbers::pi) {
+      d[5] += 2.0 * std::numbers::pi;
+    }
+    if (std::abs(d[5]) > std::numbers::pi) d[5] = wrapAngle(d[5]);  // an unwrapped input
+    d.tail<3>() *= rotationWeight_;
+    return d;
+  };
+  std::size_t at = 0;
+  double nearestSquared = std::numeric_limits<double>::infinity();
+  const double w2 = rotationWeight_ * rotationWeight_;
+  for (std::size_t k = 0; k < poses_.size(); ++k) {
+    const MinimalPose& p = poses_[k];
+    double yaw = std::abs(m[5] - p[5]);
+    if (yaw > std::numbers::pi) yaw = 2.0 * std::numbers::pi - yaw;  // both within ±π: a ranking, not the distance
+    const double d = (m.head<3>() - p.head<3>()).squaredNorm() + w2 * ((m.segment<2>(3) - p.segment<2>(3)).squaredNorm() + yaw * yaw);
+    if (d < nearestSquared) {
+      nearestSquared = d;
+      at = k;
+    }
+  }
+  Nearest best{arc_[at], distance(poses_[at], m, rotationWeight_)};
+  for (std::size_t k = std::max<std::size_t>(at, 1); k <= std::min(at + 1, poses_.size() - 1); ++k) {
+    const MinimalPose segment = scaledDelta(poses_[k - 1], poses_[k]);
+    const double squared = segment.squaredNorm();
+    const double t = squared > 0.0 ? std::clamp(segment.dot(scaledDelta(poses_[k - 1], m)) / squared, 0.0, 1.0) : 0.0;
+    if (const double d = distance(between(poses_[k - 1], poses_[k], t), m, rotationWeight_); d < best.distance) {
+      best = {arc_[k - 1] + t * (arc_[k] - arc_[k - 1]), d};
+    }
+  }
+  return best;
+}
+
+void GuideSlot::replace(std::shared_ptr<const GuidePath> next) {
+  if (path) {
+    earlier.push_back(std::move(path));
+    if (earlier.size() > kept) earlier.erase(earlier.begin());
+  }
+  path = std::move(next);
 }
 
 RelaxedTeamCheck::RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen::Vector3d> nominalOffsets, double baseRadius)

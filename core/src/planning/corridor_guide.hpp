@@ -27,16 +27,35 @@ class GuidePath {
   /// A point of the path at `fraction` of its (weighted) length.
   MinimalPose pointAt(double fraction) const;
   MinimalPose randomPoint(ompl::RNG& random) const { return pointAt(random.uniform01()); }
+  /// The path's length in state-space distance (densities ignored).
+  double arcLength() const { return arc_.back(); }
+  /// The path's point nearest `m`: its arc length from the start and its distance from `m`
+  /// (state-space distance), searched on the two segments at the nearest pose (exact on a dense
+  /// path but where it passes close to itself).
+  struct Nearest {
+    double arcLength, distance;
+  };
+  Nearest nearest(const MinimalPose& m) const;
+  /// The point at arc length `s` from the start, `s` clamped to the path.
+  MinimalPose pointAtArcLength(double s) const;
 
  private:
   std::vector<MinimalPose> poses_;
-  std::vector<double> cumulative_;  // length from the start to each pose
+  double rotationWeight_;
+  std::vector<double> cumulative_;  // density-weighted length from the start to each pose
+  std::vector<double> arc_;         // plain length from the start to each pose
 };
 
 /// The guide one planner instance's samplers draw from; the instance replaces the path when its
-/// search is stuck (PlanParams::guideRefreshChecks). Null path: uniform sampling.
+/// search is stuck (PlanParams::guideRefreshChecks). Null path: uniform sampling. The replaced
+/// paths stay for near samples (a tree grown along one keeps following it, see
+/// ObjectStateSampler::sampleUniformNear), the latest `kept` of them.
 struct GuideSlot {
   std::shared_ptr<const GuidePath> path;
+  std::vector<std::shared_ptr<const GuidePath>> earlier;
+  static constexpr std::size_t kept = 4;
+  /// Makes `next` the guide, keeping the current one among the earlier.
+  void replace(std::shared_ptr<const GuidePath> next);
 };
 
 /// The relaxation of validChecking (Alg. 1) the guide is planned with: the object free of the

@@ -140,6 +140,10 @@ void ObjectStateSampler::sampleUniform(ob::State* state) {
 }
 
 void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+  if (guide_ && guide_->path && random_.uniform01() < guideBias_) {
+    sampleAlongGuide(state, near, distance);
+    return;
+  }
   // Uniform in the box of half-width distance / weight around `near`, cut by the bounds (not
   // clamped to them: clamping would pile samples up on the bounds, e.g. at the largest tilt).
   MinimalPose m = stateToMinimal(near);
@@ -154,6 +158,35 @@ void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* ne
   }
   space_->copyState(state, near);
   writeMinimal(state, m);
+}
+
+void ObjectStateSampler::sampleAlongGuide(ob::State* state, const ob::State* near, double distance) {
+  // Planners that grow a tree by samples near its states (EST, KPIECE, STRIDE, PRM's expansion)
+  // never draw a uniform sample, so the guide steers them here: a point of the guide up to
+  // `distance` ahead of or behind the guide's pose nearest `near` (a tree may grow either way),
+  // moved like a guide sample, then pulled to within `distance` of `near`. A state off the guide
+  // is thus drawn back towards it, one on it moves along the corridor instead of in all six
+  // directions.
+  // Of the current and the earlier guides, the one nearest `near`: the guide is replaced when the
+  // search is stuck, and a tree grown along the old one would otherwise be pulled off its route.
+  const MinimalPose from = stateToMinimal(near);
+  const GuidePath* path = guide_->path.get();
+  GuidePath::Nearest best = path->nearest(from);
+  for (const auto& earlier : guide_->earlier) {
+    if (const auto n = earlier->nearest(from); n.distance < best.distance) {
+      best = n;
+      path = earlier.get();
+    }
+  }
+  MinimalPose m = path->pointAtArcLength(best.arcLength + random_.uniformReal(-distance, distance));
+  for (int k = 0; k < 6; ++k) {
+    const double h = (k < 3 ? guideSpread_ : guideRotationSpread_) * perUnitDistance_[k];
+    m[k] += random_.uniformReal(-h, h);
+  }
+  space_->copyState(state, near);
+  writeMinimal(state, m);
+  clampAndWrap(state);
+  if (const double d = space_->distance(near, state); d > distance) space_->interpolate(near, state, distance / d, state);
 }
 
 void ObjectStateSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) {

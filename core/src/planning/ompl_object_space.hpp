@@ -39,9 +39,11 @@ class ObjectStateSampler : public ob::StateSampler {
   /// path (when it has one) moved by up to `spread` (state-space distance) in each coordinate.
   /// Guide samples move by up to `spread` in each position coordinate and `rotationSpread` in
   /// each angle (state-space distance).
+  /// Near samples follow the guide with the same probability `bias` (sampleAlongGuide).
   void setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread, double rotationSpread);
 
  private:
+  void sampleAlongGuide(ob::State* state, const ob::State* near, double distance);
   void clampAndWrap(ob::State* state) const;
   ompl::RNG random_;
   MinimalPose lower_, upper_;

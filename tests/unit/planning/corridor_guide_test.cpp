@@ -49,6 +49,21 @@ TEST(GuidePath, DrawsInProportionToLengthTimesDensity) {
   EXPECT_THROW(GuidePath({minimal(0, 0, 1, 0), minimal(1, 0, 1, 0)}, 1.0, {1.0, std::nan("")}), std::invalid_argument);
 }
 
+TEST(GuidePath, ArcLengthsIgnoreTheDensityAndFindTheNearestPoint) {
+  const GuidePath path({minimal(0, 0, 1, 0), minimal(1, 0, 1, 0), minimal(2, 0, 1, 0), minimal(2, 0, 1, 1.0)}, 0.5,
+                       {1.0, 1.0, 3.0, 3.0});
+  EXPECT_NEAR(path.arcLength(), 2.5, 1e-12);  // 2 m + 1 rad at 0.5 m/rad
+  EXPECT_NEAR(path.pointAtArcLength(1.5)[0], 1.5, 1e-12);
+  EXPECT_NEAR(path.pointAtArcLength(2.25)[5], 0.5, 1e-12);
+  EXPECT_TRUE(path.pointAtArcLength(-1.0).isApprox(minimal(0, 0, 1, 0)));
+  EXPECT_TRUE(path.pointAtArcLength(9.0).isApprox(minimal(2, 0, 1, 1.0)));
+  EXPECT_NEAR(path.nearest(minimal(0.7, 0.4, 1, 0)).arcLength, 0.7, 1e-12);
+  EXPECT_NEAR(path.nearest(minimal(0.7, 0.4, 1, 0)).distance, 0.4, 1e-12);
+  const GuidePath::Nearest turning = path.nearest(minimal(2.1, 0, 1, 0.9));
+  EXPECT_NEAR(turning.arcLength, 2.45, 1e-12);  // 0.9 rad into the turn
+  EXPECT_NEAR(turning.distance, 0.1, 1e-12);
+}
+
 TEST(GuidePath, NeedsAPoseAndASinglePoseIsEveryPoint) {
   EXPECT_THROW(GuidePath({}, 1.0), std::invalid_argument);
   const GuidePath one({minimal(1, 2, 1, 0.3)}, 1.0);
@@ -278,6 +293,64 @@ TEST(ObjectStateSamplerGuide, DrawsItsShareOfUniformSamplesNearTheGuide) {
   // Half the samples from the guide, plus the few uniform ones that land in its box by chance
   // (box: 10.6 m × 0.6 m × 0.2 rad of 24 m × 14 m × 2π: 0.06 %).
   EXPECT_NEAR(static_cast<double>(near) / n, 0.5, 0.04);
+}
+
+TEST(ObjectStateSamplerGuide, NearSamplesStepAlongTheGuideOrBackTowardsIt) {
+  world::PoseBounds b;
+  b.lower << 0.5, 0.5, 0.7, -0.25, -0.25, -std::numbers::pi;
+  b.upper << 24.5, 14.5, 1.4, 0.25, 0.25, std::numbers::pi;
+  auto space = makeObjectStateSpace(b, 1.2);
+  ObjectStateSampler sampler(space.get(), 5);
+  auto slot = std::make_shared<GuideSlot>();
+  slot->path = std::make_shared<const GuidePath>(std::vector<MinimalPose>{minimal(5, 7, 1, 0), minimal(15, 7, 1, 0)}, 1.2);
+  sampler.setGuide(slot, 1.0, 0.3, 0.12);
+  ob::State* near = space->allocState();
+  ob::State* s = space->allocState();
+  // On the guide: samples within the distance, in the guide's band, ahead and behind.
+  poseToState(fromMinimalPose(minimal(10, 7, 1, 0)), near);
+  int ahead = 0, behind = 0;
+  for (int k = 0; k < 2000; ++k) {
+    sampler.sampleUniformNear(s, near, 2.0);
+    const MinimalPose m = stateToMinimal(s);
+    ASSERT_LE(space->distance(near, s), 2.0 + 1e-9);
+    ASSERT_LE(std::abs(m[1] - 7.0), 0.3 + 1e-9);
+    ASSERT_LE(std::abs(m[5]), 0.1 + 1e-9);
+    ahead += m[0] > 11.0;
+    behind += m[0] < 9.0;
+  }
+  EXPECT_GT(ahead, 400);
+  EXPECT_GT(behind, 400);
+  // 3 m off the guide: every sample moves towards it (unguided, y would spread over 10 ± 2).
+  poseToState(fromMinimalPose(minimal(10, 10, 1, 0)), near);
+  double meanY = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    sampler.sampleUniformNear(s, near, 2.0);
+    ASSERT_LE(space->distance(near, s), 2.0 + 1e-9);
+    const double y = stateToMinimal(s)[1];
+    ASSERT_LT(y, 10.0);
+    meanY += y / 2000;
+  }
+  EXPECT_LT(meanY, 8.8);
+  // A new guide along y = 2 (a refresh): a state near it follows it, one near the old guide the
+  // old one; uniform samples come from the new one only.
+  slot->replace(std::make_shared<const GuidePath>(std::vector<MinimalPose>{minimal(5, 2, 1, 0), minimal(15, 2, 1, 0)}, 1.2));
+  ASSERT_EQ(slot->earlier.size(), 1U);
+  for (const double y : {2.4, 6.6}) {
+    poseToState(fromMinimalPose(minimal(10, y, 1, 0)), near);
+    const double guideY = y < 4.5 ? 2.0 : 7.0;
+    for (int k = 0; k < 500; ++k) {
+      sampler.sampleUniformNear(s, near, 2.0);
+      ASSERT_LE(std::abs(stateToMinimal(s)[1] - guideY), 0.3 + 1e-9) << "from y = " << y;
+    }
+  }
+  for (int k = 0; k < 500; ++k) {
+    sampler.sampleUniform(s);
+    ASSERT_LE(std::abs(stateToMinimal(s)[1] - 2.0), 0.3 + 1e-9);
+  }
+  for (std::size_t k = 0; k < 2 * GuideSlot::kept; ++k) slot->replace(slot->path);
+  EXPECT_EQ(slot->earlier.size(), GuideSlot::kept);
+  space->freeState(s);
+  space->freeState(near);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ TEST_P(EveryListedPlanner, SolvesWithGenerousTime) {
   const auto& [sceneName, planner] = GetParam();
   PlanParams params;
   params.planner = planner;
-  params.timeLimit = 240.0;  // generous: EST needs 30–40 s here, a sanitizer build several times more
+  params.timeLimit = 240.0;  // generous: EST took 30–40 s here before its near samples followed the guide (1–3 s now); a sanitizer build is several times slower
   params.threads = 2;
   const auto r = planOn(test::shippedPlanningScene(sceneName), "schf", params);
   ASSERT_EQ(r.status, PlanStatus::ExactSolution) << r.message;

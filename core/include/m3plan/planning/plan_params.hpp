@@ -29,8 +29,9 @@ struct PlanParams {
   double edgeResolution = 0.05;
   /// \brief Corridor guidance (docs/planning.md): the fraction of the planner's uniform samples
   /// drawn near a relaxed object path planned first (object free, every base centre at its
-  /// formation place ≥ 0.3 m from ground obstacles); 0 = off. Robot-checking samplers only.
-  /// Default 0.8 (0.5 before the calm guide: samples nearer it turn the object less).
+  /// formation place ≥ 0.3 m from ground obstacles), and of its samples near a tree's state (EST,
+  /// KPIECE, STRIDE, PRM's expansion) drawn along that path; 0 = off. Robot-checking samplers
+  /// only. Default 0.8 (0.5 before the calm guide: samples nearer it turn the object less).
   double guideBias = 0.8;
   /// \brief How far guide samples spread around the relaxed path in each coordinate, in
   /// state-space distance (m; rotations at the object's half length). Default 0.3.
