@@ -412,7 +412,8 @@ class PlannerInstance {
   /// tracking, the base easing toward `toward` (the ASR witness's offsets at the end followed
   /// to; the start formation when null), or with strict_threshold the decentralized layer's
   /// strict step, which must beat thres (see strictResolverParams); no two robots may touch.
-  /// Returns the index of the last pose reached (q is the configuration there); with `keep`
+  /// Returns the index of the last pose reached (q is the configuration there when all were;
+  /// after a failure it may hold some robots a step further); with `keep`
   /// (sorted pose indices), the configurations at those poses go to `kept`. `scheduled`: the
   /// bases are moved evenly to their places in `toward` instead of easing toward them.
   std::size_t follow(const std::vector<Pose>& poses, std::vector<JointVector>& q, const std::vector<Eigen::Vector3d>* toward,
