@@ -123,14 +123,18 @@ void ObjectStateSampler::setGuide(std::shared_ptr<const GuideSlot> guide, double
   guideRotationSpread_ = rotationSpread;
 }
 
+void ObjectStateSampler::spreadLikeGuideSample(MinimalPose& m) {
+  for (int k = 0; k < 6; ++k) {
+    const double h = (k < 3 ? guideSpread_ : guideRotationSpread_) * perUnitDistance_[k];
+    m[k] += random_.uniformReal(-h, h);
+  }
+}
+
 void ObjectStateSampler::sampleUniform(ob::State* state) {
   MinimalPose m;
   if (guide_ && guide_->path && random_.uniform01() < guideBias_) {
     m = guide_->path->randomPoint(random_);
-    for (int k = 0; k < 6; ++k) {
-      const double h = (k < 3 ? guideSpread_ : guideRotationSpread_) * perUnitDistance_[k];
-      m[k] += random_.uniformReal(-h, h);
-    }
+    spreadLikeGuideSample(m);
     writeMinimal(state, m);
     clampAndWrap(state);
     return;
@@ -163,7 +167,7 @@ void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* ne
 void ObjectStateSampler::sampleAlongGuide(ob::State* state, const ob::State* near, double distance) {
   // Planners that grow a tree by samples near its states (EST, KPIECE, STRIDE, PRM's expansion)
   // never draw a uniform sample, so the guide steers them here: a point of the guide up to
-  // `distance` ahead of or behind the guide's pose nearest `near` (a tree may grow either way),
+  // `distance` ahead of or behind the guide's point nearest `near` (a tree may grow either way),
   // moved like a guide sample, then pulled to within `distance` of `near`. A state off the guide
   // is thus drawn back towards it, one on it moves along the corridor instead of in all six
   // directions.
@@ -179,10 +183,7 @@ void ObjectStateSampler::sampleAlongGuide(ob::State* state, const ob::State* nea
     }
   }
   MinimalPose m = path->pointAtArcLength(best.arcLength + random_.uniformReal(-distance, distance));
-  for (int k = 0; k < 6; ++k) {
-    const double h = (k < 3 ? guideSpread_ : guideRotationSpread_) * perUnitDistance_[k];
-    m[k] += random_.uniformReal(-h, h);
-  }
+  spreadLikeGuideSample(m);
   space_->copyState(state, near);
   writeMinimal(state, m);
   clampAndWrap(state);

@@ -44,6 +44,8 @@ class ObjectStateSampler : public ob::StateSampler {
 
  private:
   void sampleAlongGuide(ob::State* state, const ob::State* near, double distance);
+  /// Moves m by up to guideSpread_ in each position coordinate, guideRotationSpread_ in each angle.
+  void spreadLikeGuideSample(MinimalPose& m);
   void clampAndWrap(ob::State* state) const;
   ompl::RNG random_;
   MinimalPose lower_, upper_;

@@ -22,6 +22,14 @@ MinimalPose minimal(double x, double y, double z, double yaw) {
   return m;
 }
 
+/// Object bounds like scene (c)'s: 24 m × 14 m, tilt within ±0.25 rad, a full turn of yaw.
+world::PoseBounds sceneCBounds() {
+  world::PoseBounds b;
+  b.lower << 0.5, 0.5, 0.7, -0.25, -0.25, -std::numbers::pi;
+  b.upper << 24.5, 14.5, 1.4, 0.25, 0.25, std::numbers::pi;
+  return b;
+}
+
 std::vector<Eigen::Vector3d> startFormation(const PlanningScene& scene) {
   const auto& p = *scene.problem;
   return redundancy::NominalFormation::fromConfiguration(*p.team, p.startObjectPose, p.startConfigurations).offsets;
@@ -267,9 +275,7 @@ TEST(CorridorGuide, NoGuideWhenTheStartFailsTheRelaxation) {
 }
 
 TEST(ObjectStateSamplerGuide, DrawsItsShareOfUniformSamplesNearTheGuide) {
-  world::PoseBounds b;
-  b.lower << 0.5, 0.5, 0.7, -0.25, -0.25, -std::numbers::pi;
-  b.upper << 24.5, 14.5, 1.4, 0.25, 0.25, std::numbers::pi;
+  const world::PoseBounds b = sceneCBounds();
   auto space = makeObjectStateSpace(b, 1.2);
   ObjectStateSampler sampler(space.get(), 3);
   // A straight guide along y = 7 at x ∈ [5, 15].
@@ -296,9 +302,7 @@ TEST(ObjectStateSamplerGuide, DrawsItsShareOfUniformSamplesNearTheGuide) {
 }
 
 TEST(ObjectStateSamplerGuide, NearSamplesStepAlongTheGuideOrBackTowardsIt) {
-  world::PoseBounds b;
-  b.lower << 0.5, 0.5, 0.7, -0.25, -0.25, -std::numbers::pi;
-  b.upper << 24.5, 14.5, 1.4, 0.25, 0.25, std::numbers::pi;
+  const world::PoseBounds b = sceneCBounds();
   auto space = makeObjectStateSpace(b, 1.2);
   ObjectStateSampler sampler(space.get(), 5);
   auto slot = std::make_shared<GuideSlot>();
