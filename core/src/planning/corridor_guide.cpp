@@ -138,12 +138,7 @@ GuidePath::Nearest GuidePath::nearest(const MinimalPose& m) const {
   // the path's nearest point but where the path passes close to itself.
   const auto scaledDelta = [&](const MinimalPose& from, const MinimalPose& to) {
     MinimalPose d = to - from;
-    if (d[5] > std::numbers::pi) {
-      d[5] -= 2.0 * std::numbers::pi;
-    } else if (d[5] < -std::numbers::pi) {
-      d[5] += 2.0 * std::numbers::pi;
-    }
-    if (std::abs(d[5]) > std::numbers::pi) d[5] = wrapAngle(d[5]);  // an unwrapped input
+    d[5] = wrapAngle(d[5]);  // twice a call, not in the scan: the slow remainder is fine here
     d.tail<3>() *= rotationWeight_;
     return d;
   };
