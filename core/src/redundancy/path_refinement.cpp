@@ -27,9 +27,12 @@ namespace {
 
 /// A waypoint inserted between waypoints k and k + 1 (`before`, `after`): the object at `object`,
 /// every arm solved by IK (`ik`) from its seed with the base where the seed puts it (the grasp
-/// held to the IK's tolerance). The solution must lie within the step limits of both neighbours —
-/// between them, not on another IK branch — and pass tracking's checks (base clearance, no
-/// collision, no two robots touching). False when some arm fails.
+/// held to the IK's tolerance); where that arm cannot (one pinned at a joint limit at both
+/// waypoints, or at the edge of its reach, cannot hold the grasp between them from the
+/// interpolated base), the base and arm together from the same seed, one attempt (the least
+/// motion from it: a restart would jump to another branch). The solution must lie within the step limits of both neighbours — between them, not on
+/// another IK branch — and pass tracking's checks (base clearance, no collision, no two robots
+/// touching). False when some arm fails.
 bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& object, const std::vector<JointVector>& seeds,
                            const std::vector<JointVector>& before, const std::vector<JointVector>& after,
                            const TrackingParams& tracking, const kinematics::IkParams& ik, collision::TeamWorkspace& ws,
@@ -37,14 +40,20 @@ bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& obj
   const auto& team = *scene.problem->team;
   configurations.clear();
   metrics.clear();
+  kinematics::IkParams wholeBodyIk = ik;
+  wholeBodyIk.maxAttempts = 1;
   for (int i = 0; i < team.size(); ++i) {
     const auto index = static_cast<std::size_t>(i);
     const auto& model = *team.members[index].robot;
-    const auto solution =
-        kinematics::solveIk(model, team.graspInWorld(i, object), seeds[index], kinematics::IkMode::BaseFixed, ik, ws.robots[index]);
-    if (solution.status != kinematics::IkStatus::Solved || !withinStepLimits(before[index], solution.q, tracking) ||
-        !withinStepLimits(solution.q, after[index], tracking)) {
-      return false;
+    const Pose target = team.graspInWorld(i, object);
+    const auto between = [&](const kinematics::IkResult& r) {
+      return r.status == kinematics::IkStatus::Solved && withinStepLimits(before[index], r.q, tracking) &&
+             withinStepLimits(r.q, after[index], tracking);
+    };
+    auto solution = kinematics::solveIk(model, target, seeds[index], kinematics::IkMode::BaseFixed, ik, ws.robots[index]);
+    if (!between(solution)) {
+      solution = kinematics::solveIk(model, target, seeds[index], kinematics::IkMode::WholeBody, wholeBodyIk, ws.robots[index]);
+      if (!between(solution)) return false;
     }
     // The base interpolated between two clear ones can still graze an obstacle's corner, and the
     // arm move: tracking's checks, so that the validation never refuses what this inserted.

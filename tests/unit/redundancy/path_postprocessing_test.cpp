@@ -8,6 +8,7 @@
 
 #include "common/test_planning.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
+#include "m3plan/kinematics/inverse_kinematics.hpp"
 #include "m3plan/redundancy/path_refinement.hpp"
 #include "m3plan/redundancy/path_smoothing.hpp"
 #include "m3plan/redundancy/redundancy_resolver.hpp"
@@ -144,6 +145,86 @@ TEST(PathRefinement, WaypointsWhereTheInterpolationLeavesTheClosedChain) {
   RefinementParams bad;
   bad.interpolationRounds = -1;
   EXPECT_FALSE(bad.validate().empty());
+}
+
+Pose poseOf(double x, double y, double z, double qw, double qx, double qy, double qz) {
+  Pose p = Pose::Identity();
+  p.translation() = Eigen::Vector3d(x, y, z);
+  p.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+  return p;
+}
+
+JointVector joints(std::initializer_list<double> values) {
+  JointVector q(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index j = 0;
+  for (const double v : values) q[j++] = v;
+  return q;
+}
+
+// One interval of a scene-(d) plan (seed 1, one thread), both ends exact: r3's shoulder pan sits
+// at its +2π limit at both, so between them its arm cannot hold the grasp from the interpolated
+// base; with the base free a few millimetres it can.
+TEST(PathRefinement, AnArmAtItsLimitBetweenWaypointsGetsItsBaseMoved) {
+  const auto& s = test::shippedPlanningScene("d");
+  std::vector<Pose> path = {poseOf(19.194472574746069, 7.8425865948394708, 1.0191744880494098, 0.99597161565295989,
+                                   -0.036942940678046716, 0.0084569542672958565, 0.081266474466485689),
+                            poseOf(19.21799467381085, 7.8349304837581091, 1.0180795061133892, 0.99582215070167091,
+                                   -0.037453721498012231, 0.0084314109313650618, 0.082851519162623261),
+                            poseOf(19.234294711855057, 7.8325381231598374, 1.017950366784008, 0.99540465423487268,
+                                   -0.037227613078163191, 0.0081858458555846333, 0.087844584805693557)};
+  std::vector<std::vector<JointVector>> q = {
+      {joints({17.073217078430297, 7.5912099839268476, -0.014906463962199497, -0.13685046648367866, -1.2525118412137248,
+               1.2173870680953791, -3.0824323810170724, -1.2571190995377042, 1.4910841225413378}),
+       joints({21.522648740739605, 8.3246326806701063, -3.0742311756544849, -0.38214199751416539, 1.5052333560894557,
+               -1.8333757884696218, 1.4968463577303512, -0.099332070710824255, 1.0278949293038122, -1.1834147120117695}),
+       joints({18.486033837822418, 9.1141222382974156, -0.80202661453901825, 6.1467341935602704, 6.2831999999999999,
+               -1.0238269134913289, -2.1987515822320818, -2.0381381280190141, -3.2010499526145502})},
+      {joints({17.094610715930717, 7.5709361396567774, -0.0016114260132492897, -0.13892898661750366, -1.2447787270868524,
+               1.2093522039879903, -3.0820303133939104, -1.2651628939659987, 1.4902497854061065}),
+       joints({21.54436722235069, 8.3252938700914019, -3.0693775553735692, -0.38306496808163404, 1.5074149472570517,
+               -1.8342115172293851, 1.4966444965805448, -0.10182712771813493, 1.0291242342888633, -1.181397657950245}),
+       joints({18.50314001935563, 9.1058171447222058, -0.79897804048472776, 6.1483948131029829, 6.2831999999999999,
+               -1.0149208785395429, -2.2088286270746988, -2.0396002978266541, -3.2018351220371835})},
+      {joints({17.111974574432928, 7.5425610942222825, 0.016351006445064792, -0.1405940676284384, -1.2395898066858784,
+               1.203148133614087, -3.0812487347591544, -1.2714208628679158, 1.4909877177822153}),
+       joints({21.555403238276799, 8.3457062267014308, -3.0608878735124261, -0.38153779490176154, 1.5071112369309194,
+               -1.834250087718539, 1.4970806143903859, -0.10135037716374357, 1.0294082315926021, -1.1820308339643029}),
+       joints({18.506779660908492, 9.0961563282650744, -0.78896185934829288, 6.1484004620967472, 6.2827424404366443,
+               -1.0146479411611127, -2.2080583621183205, -2.0396254557013886, -3.201405332204752})}};
+  std::vector<std::vector<MetricValue>> metrics(3, std::vector<MetricValue>(3));
+  ASSERT_LT(worstResidual(s, path, q), 1e-3);  // the ends hold the grasp
+  const RefinementParams params;
+  const double before = worstHalfwayResidual(s, path, q);
+  ASSERT_GT(before, params.interpolationTolerance);  // else this test proves nothing
+  // Where the timed interpolation of r3 leaves the chain, its arm alone cannot hold the grasp from
+  // the interpolated base (the point of the test).
+  const auto& team = *s.problem->team;
+  const auto& r3 = *team.members[2].robot;
+  kinematics::KinematicsWorkspace ws(r3);
+  kinematics::IkParams ik;
+  ik.tolerance = 0.5 * params.interpolationTolerance;
+  ik.maxIterations = 200;
+  const TrackingParams tracking;
+  constexpr double kFractions[] = {0.25, 0.5, 0.75};
+  const auto along = trajectory::teamPointsWithinIntervals(team, q, kFractions);
+  int armOnlyFails = 0;
+  for (std::size_t f = 0; f < std::size(kFractions); ++f) {
+    for (std::size_t k = 0; k + 1 < q.size(); ++k) {
+      const Pose grasp = team.graspInWorld(2, interpolatePose(path[k], path[k + 1], kFractions[f]));
+      if (poseError(grasp, kinematics::endEffectorPose(r3, along[f][k][2], ws)).head<3>().norm() <= params.interpolationTolerance) continue;
+      const auto armOnly = kinematics::solveIk(r3, grasp, along[f][k][2], kinematics::IkMode::BaseFixed, ik, ws);
+      if (!(armOnly.status == kinematics::IkStatus::Solved && withinStepLimits(q[k][2], armOnly.q, tracking) &&
+            withinStepLimits(armOnly.q, q[k + 1][2], tracking))) {
+        ++armOnlyFails;
+      }
+    }
+  }
+  ASSERT_GT(armOnlyFails, 0);
+  const long inserted = refineInterpolation(s, path, q, metrics, tracking, params);
+  EXPECT_GT(inserted, 0);
+  EXPECT_LT(worstResidual(s, path, q), 1e-3);
+  EXPECT_LE(worstHalfwayResidual(s, path, q), params.interpolationTolerance);
+  for (std::size_t k = 1; k < q.size(); ++k) EXPECT_TRUE(withinStepLimits(q[k - 1][2], q[k][2], tracking));
 }
 
 TEST(PathRefinement, AnyThreadCountGivesTheSameRefinedPath) {

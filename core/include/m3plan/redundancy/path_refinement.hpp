@@ -49,8 +49,9 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
 /// \brief Inserts a waypoint into every interval whose timed interpolation
 /// (trajectory::teamPointsWithinIntervals) leaves the closed chain by more than
 /// params.interpolationTolerance (checked at a quarter, half and three quarters; inserted where
-/// it is worst), solved by IK from the interpolated configuration; an interval
-/// where an arm's IK fails or leaves the step limits stays as it was. Returns the number of
+/// it is worst), solved by IK from the interpolated configuration (an arm that cannot from the
+/// interpolated base moves its base too); an interval where that fails or leaves the step limits
+/// stays as it was. Returns the number of
 /// waypoints inserted. The intervals are spread over `threads` threads (the same result for any
 /// count).
 long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
