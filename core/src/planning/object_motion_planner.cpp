@@ -84,6 +84,7 @@ double teamRadius(const world::Problem& problem);
 redundancy::ResolverParams strictResolverParams(const PlanParams& params, const AsrSampler& sampler) {
   redundancy::ResolverParams p = params.resolver;
   p.optimizeBelow = sampler.threshold();
+  p.refinement.metricFloor = sampler.threshold();  // inserted waypoints too must beat thres
   return p;
 }
 
@@ -725,6 +726,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   planner->setup();
   // The decentralized layer spreads the robots over the plan's threads (same result for any count).
   redundancy::ResolverParams resolver = params.strictThreshold ? strictResolverParams(params, sampler) : params.resolver;
+  if (params.strictThreshold) resolver.rescueEvaluations = 4 * resolver.maxEvaluations;
   resolver.smoothing.metricFloor = sampler.threshold();  // smoothing may not take f_RC,i below thres
   resolver.threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.

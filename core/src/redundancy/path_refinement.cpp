@@ -20,6 +20,7 @@ std::string RefinementParams::validate() const {
     return "refinement.interpolation_tolerance must be ≥ 0";
   }
   if (interpolationRounds < 0 || interpolationRounds > 20) return "refinement.interpolation_rounds must be in [0, 20]";
+  if (!(metricFloor >= 0.0 && metricFloor <= 1.0)) return "refinement.metric_floor must be in [0, 1]";
   return {};
 }
 
@@ -31,12 +32,15 @@ namespace {
 /// waypoints, or at the edge of its reach, cannot hold the grasp between them from the
 /// interpolated base), the base and arm together from the same seed, one attempt (the least
 /// motion from it: a restart would jump to another branch). The solution must lie within the step limits of both neighbours — between them, not on
-/// another IK branch — and pass tracking's checks (base clearance, no collision, no two robots
-/// touching). False when some arm fails.
+/// another IK branch — pass tracking's checks (base clearance, no collision, no two robots
+/// touching) and leave every f_RC,i at least min(both neighbours' f_RC,i, metricFloor). False when
+/// some arm fails.
 bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& object, const std::vector<JointVector>& seeds,
                            const std::vector<JointVector>& before, const std::vector<JointVector>& after,
-                           const TrackingParams& tracking, const kinematics::IkParams& ik, collision::TeamWorkspace& ws,
-                           std::vector<JointVector>& configurations, std::vector<MetricValue>& metrics) {
+                           const std::vector<MetricValue>& metricsBefore, const std::vector<MetricValue>& metricsAfter,
+                           double metricFloor, const TrackingParams& tracking, const kinematics::IkParams& ik,
+                           collision::TeamWorkspace& ws, std::vector<JointVector>& configurations,
+                           std::vector<MetricValue>& metrics) {
   const auto& team = *scene.problem->team;
   configurations.clear();
   metrics.clear();
@@ -59,7 +63,12 @@ bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& obj
     // arm move: tracking's checks, so that the validation never refuses what this inserted.
     if (!baseClearEnough(scene, i, solution.q, tracking) || !robotFree(scene, i, solution.q, object, ws)) return false;
     kinematics::computeFrames(model, solution.q, ws.robots[index]);
-    metrics.push_back(planning::safeMetric(scene, i, solution.q, object, ws.robots[index]));
+    const MetricValue m = planning::safeMetric(scene, i, solution.q, object, ws.robots[index]);
+    if (metricFloor > 0.0 &&
+        !(m.ok && m.value >= std::min({metricsBefore[index].value, metricsAfter[index].value, metricFloor}))) {
+      return false;
+    }
+    metrics.push_back(m);
     configurations.push_back(solution.q);
   }
   return !collision::firstRobotPairContact(*scene.checker, configurations, ws);
@@ -119,8 +128,8 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
         }
         std::vector<JointVector> atWaypoint;
         std::vector<MetricValue> metricsAtWaypoint;
-        solved = solveInsertedWaypoint(scene, object, seeds, configurations[k], configurations[k + 1], tracking, tracking.ik, ws,
-                                       atWaypoint, metricsAtWaypoint);
+        solved = solveInsertedWaypoint(scene, object, seeds, configurations[k], configurations[k + 1], metrics[k], metrics[k + 1],
+                                       params.metricFloor, tracking, tracking.ik, ws, atWaypoint, metricsAtWaypoint);
         inserted.add(object, std::move(atWaypoint), std::move(metricsAtWaypoint));
       }
       if (solved) added[k] = std::move(inserted);
@@ -187,7 +196,8 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
         Insertion& insertion = insertions[k];
         insertion.object = interpolatePose(objectPath[k], objectPath[k + 1], kFractions[worstAt]);
         insertion.made = solveInsertedWaypoint(scene, insertion.object, along[worstAt][k], configurations[k], configurations[k + 1],
-                                               tracking, ik, ws, insertion.configurations, insertion.metrics);
+                                               metrics[k], metrics[k + 1], params.metricFloor, tracking, ik, ws,
+                                               insertion.configurations, insertion.metrics);
       }
     });
     RebuiltPath rebuilt;

@@ -23,6 +23,7 @@ std::string ResolverParams::validate() const {
   if (!(velocityScale > 0.0 && velocityScale <= 1.0)) return "resolver.velocity_scale must be in (0, 1]";
   if (!(accelerationScale > 0.0 && accelerationScale <= 1.0)) return "resolver.acceleration_scale must be in (0, 1]";
   if (threads < 1 || threads > 64) return "resolver.threads must be in [1, 64]";
+  if (rescueEvaluations < 0) return "resolver.rescue_evaluations must be ≥ 0";
   if (const auto e = smoothing.validate(); !e.empty()) return "resolver." + e;
   if (const auto e = refinement.validate(); !e.empty()) return "resolver." + e;
   if (!(dynamicSafeDistance > 0.0) || !std::isfinite(dynamicSafeDistance)) return "resolver.dynamic_safe_distance must be > 0";
@@ -129,18 +130,19 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
     const MetricValue before = scoreWithDynamic(scene, robot, previous, previousObjectPose, kws, params, dynamic);
     degraded = !before.ok || objective.bestValue < before.value;
   }
-  if (params.maxEvaluations > 0 && degraded) {
+  // Eq. (13) by Nelder–Mead over the base from `from`, the best point seen kept in `objective`.
+  const auto optimize = [&](const JointVector& from, int evaluations, double step) {
     // Box: the base may move at most one step from where it was at the previous waypoint.
     const double s = params.tracking.maxBaseStep, r = params.tracking.maxJointStep;
     nlopt::opt opt(nlopt::LN_NELDERMEAD, 3);
     opt.set_lower_bounds({previous[0] - s, previous[1] - s, previous[2] - r});
     opt.set_upper_bounds({previous[0] + s, previous[1] + s, previous[2] + r});
     opt.set_max_objective(callObjective, &objective);
-    opt.set_maxeval(params.maxEvaluations);
+    opt.set_maxeval(evaluations);
     if (params.timeBudget > 0.0) opt.set_maxtime(params.timeBudget);
-    opt.set_initial_step({params.initialStep, params.initialStep, params.initialStep});
+    opt.set_initial_step({step, step, step});
     opt.set_xtol_abs(1e-4);
-    std::vector<double> x{tracked.q[0], tracked.q[1], tracked.q[2]};
+    std::vector<double> x{from[0], from[1], from[2]};
     for (int k = 0; k < 3; ++k) {
       x[static_cast<std::size_t>(k)] = std::clamp(x[static_cast<std::size_t>(k)], opt.get_lower_bounds()[static_cast<std::size_t>(k)],
                                                   opt.get_upper_bounds()[static_cast<std::size_t>(k)]);
@@ -150,6 +152,14 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
       opt.optimize(x, value);
     } catch (const std::exception&) {
       // NLopt reports round-off or forced stops by throwing; the best point seen is kept anyway.
+    }
+  };
+  if (params.maxEvaluations > 0 && degraded) {
+    optimize(tracked.q, params.maxEvaluations, params.initialStep);
+    if (params.rescueEvaluations > 0 && params.optimizeBelow >= 0.0 && objective.bestMetric.ok &&
+        objective.bestValue <= params.optimizeBelow) {
+      const JointVector from = objective.best;
+      optimize(from, params.rescueEvaluations, 2.0 * params.initialStep);
     }
   }
   out.ok = objective.bestMetric.ok;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -110,6 +111,66 @@ TEST(PathRefinement, BoundsTheJointStepsWithExactWaypoints) {
   RefinementParams bad;
   bad.maxInserted = 0;
   EXPECT_FALSE(bad.validate().empty());
+}
+
+/// Inserted waypoints whose f_RC,i falls below both neighbouring original waypoints' and `floor`
+/// (the originals are the waypoints whose object poses the path had before).
+int insertedDips(const std::vector<Pose>& original, const std::vector<Pose>& refined,
+                 const std::vector<std::vector<MetricValue>>& metrics, double floor) {
+  int dips = 0;
+  std::size_t previous = 0;  // index in `refined` of the last original waypoint passed
+  for (std::size_t k = 1, next = 1; k < refined.size(); ++k) {
+    if (next < original.size() && refined[k].isApprox(original[next], 0.0)) {
+      previous = k;
+      ++next;
+      continue;
+    }
+    // k lies between original waypoints next − 1 (at `previous`) and next, which comes later.
+    std::size_t after = k + 1;
+    while (after < refined.size() && !refined[after].isApprox(original[next], 0.0)) ++after;
+    for (std::size_t i = 0; i < metrics[k].size(); ++i) {
+      const double bound = std::min({metrics[previous][i].value, metrics[after][i].value, floor});
+      if (metrics[k][i].value < bound) ++dips;
+    }
+  }
+  return dips;
+}
+
+TEST(PathRefinement, AMetricFloorKeepsInsertedWaypointsAboveTheirNeighboursOrTheFloor) {
+  const auto& s = test::shippedPlanningScene("a");
+  const auto raw = rawPath(s);
+  ASSERT_TRUE(raw.ok) << raw.failure;
+  RefinementParams params;
+  params.maxAngleStep = 0.01;
+  auto free = raw;
+  const long freeInserted = refineCompositePath(s, free.objectPath, free.configurations, free.metrics, TrackingParams{}, params);
+  ASSERT_GT(freeInserted, 0);
+  params.metricFloor = 1.0;  // at least the lower neighbour's f_RC,i
+  auto floored = raw;
+  EXPECT_GT(refineCompositePath(s, floored.objectPath, floored.configurations, floored.metrics, TrackingParams{}, params), 0);
+  EXPECT_EQ(insertedDips(raw.objectPath, floored.objectPath, floored.metrics, params.metricFloor), 0);
+  // Neighbours recorded at f_RC 1 (none real reaches it): the floor alone bounds what is inserted.
+  auto high = raw;
+  for (auto& m : high.metrics) {
+    for (auto& v : m) v.value = 1.0;
+  }
+  auto refused = high;
+  EXPECT_EQ(refineCompositePath(s, refused.objectPath, refused.configurations, refused.metrics, TrackingParams{}, params), 0);
+  // A floor at the median over the refined waypoints of their lowest f_RC,i: some insertions go.
+  std::vector<double> lowest;
+  for (const auto& m : free.metrics) {
+    lowest.push_back(std::min_element(m.begin(), m.end(), [](const auto& x, const auto& y) { return x.value < y.value; })->value);
+  }
+  std::nth_element(lowest.begin(), lowest.begin() + static_cast<std::ptrdiff_t>(lowest.size() / 2), lowest.end());
+  params.metricFloor = lowest[lowest.size() / 2];
+  auto halfway = high;
+  const long kept = refineCompositePath(s, halfway.objectPath, halfway.configurations, halfway.metrics, TrackingParams{}, params);
+  EXPECT_GT(kept, 0);
+  EXPECT_LT(kept, freeInserted);
+  EXPECT_EQ(insertedDips(raw.objectPath, halfway.objectPath, halfway.metrics, params.metricFloor), 0);
+  RefinementParams bad;
+  bad.metricFloor = 1.5;
+  EXPECT_EQ(bad.validate(), "refinement.metric_floor must be in [0, 1]");
 }
 
 /// The worst tip-to-grasp distance halfway along the timed interpolation of each interval.

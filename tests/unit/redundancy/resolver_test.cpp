@@ -127,6 +127,40 @@ TEST(RedundancyResolution, AFloorOptimisesExactlyWhereTrackingFallsToIt) {
   }
 }
 
+TEST(RedundancyResolution, TheRescueSearchesAgainOnlyWhereTheOptimumStaysAtTheFloor) {
+  const auto& s = test::shippedPlanningScene("c");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  Pose to = from;
+  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  for (int i = 0; i < s.problem->team->size(); ++i) {
+    const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+    ResolverParams once;
+    once.optimizeBelow = 1.0;  // f_RC ≤ 1 always: optimise, and the optimum never beats the floor
+    const auto first = resolveRedundancy(s, i, q0, from, to, once, ws);
+    ASSERT_TRUE(first.ok) << first.reason;
+    ResolverParams rescued = once;
+    rescued.rescueEvaluations = 96;
+    const auto second = resolveRedundancy(s, i, q0, from, to, rescued, ws);
+    ASSERT_TRUE(second.ok) << second.reason;
+    EXPECT_GT(second.evaluations, first.evaluations) << "robot " << i;
+    EXPECT_LE(second.evaluations, first.evaluations + rescued.rescueEvaluations) << "robot " << i;
+    EXPECT_GE(second.metric.value, first.metric.value - 1e-12) << "robot " << i;  // it starts from the optimum
+    EXPECT_LT(residual(s, i, second.q, to), 1e-3);
+    // A floor the first optimum beats: no second search.
+    ResolverParams lowFloor = once;
+    lowFloor.optimizeBelow = 0.999 * first.metric.value;
+    ResolverParams lowFloorRescued = lowFloor;
+    lowFloorRescued.rescueEvaluations = 96;
+    EXPECT_EQ(resolveRedundancy(s, i, q0, from, to, lowFloorRescued, ws).evaluations,
+              resolveRedundancy(s, i, q0, from, to, lowFloor, ws).evaluations)
+        << "robot " << i;
+  }
+  ResolverParams bad;
+  bad.rescueEvaluations = -1;
+  EXPECT_EQ(bad.validate(), "resolver.rescue_evaluations must be ≥ 0");
+}
+
 TEST(GraspTracking, KeepsTheBaseClearance) {
   const auto& s = test::shippedPlanningScene("b");
   collision::TeamWorkspace ws(*s.problem->team);

@@ -33,6 +33,11 @@ struct RefinementParams {
   /// \brief Rounds of that refinement, until one inserts nothing (a new waypoint reshapes its
   /// neighbours' interpolation, which the next round checks). Default 10.
   int interpolationRounds = 10;
+  /// \brief An inserted waypoint must leave every robot's f_RC,i at least min(the value at both
+  /// neighbouring waypoints, metricFloor), else its interval stays as it was; 0 = no such rule.
+  /// Default 0; strict_threshold sets it to thres (an interpolated waypoint would otherwise dip
+  /// just below thres between two that beat it, and the whole resolution would be refused).
+  double metricFloor = 0.0;
 
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;

@@ -33,6 +33,12 @@ struct ResolverParams {
   /// most this value, so that a floor on f_RC,i costs optimisation only where it is needed (the
   /// planner's strict_threshold sets it to thres). Default −1 (off).
   double optimizeBelow = -1.0;
+  /// \brief With optimizeBelow set: where the optimum found is still at most optimizeBelow,
+  /// Nelder–Mead once more from it with this many evaluations and twice the initial step (a
+  /// waypoint left at f_RC 0.398 against thres 0.4 refuses a whole strict plan). Default 0 (off);
+  /// the planner's strict_threshold sets 4 × maxEvaluations for the decentralized layer (not for
+  /// the edge checks, where a failing step only refuses its edge).
+  int rescueEvaluations = 0;
   /// \brief Tracking (and step limits) used for every evaluation.
   TrackingParams tracking;
   /// \brief Fraction of the velocity limits (URDF, description) the timing uses, in (0, 1].
