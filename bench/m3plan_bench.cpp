@@ -144,6 +144,8 @@ int main(int argc, char** argv) {
   tablesCommand->add_option("--server", tables.server,
                             "send the runs to this planning server (or replicas behind one address) instead of planning here");
   tablesCommand->add_option("--jobs", tables.jobs, "with --server: runs in flight at once")->check(CLI::Range(1, 256));
+  tablesCommand->add_flag("--render-only", tables.renderOnly,
+                          "write tables.md from the runs already recorded in --out, running nothing (unfinished cells as they stand)");
   tablesCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
 #ifdef M3PLAN_BENCH_SERVICE

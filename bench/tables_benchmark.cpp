@@ -249,6 +249,14 @@ std::string renderTables(const std::vector<Cell>& cells, const std::map<std::str
     }
     return out;
   };
+  // A cell resumed from fewer runs than the profile's (a render-only look at a profile under way)
+  // says so.
+  const auto cellText = [&](const CellStats& stats) {
+    if (stats.total == 0) return std::string("…");
+    std::string text = formatStats(stats.success, stats.total, stats.mean, stats.sd);
+    if (stats.total < runs) text += " (" + std::to_string(stats.total) + " of " + std::to_string(runs) + " runs)";
+    return text;
+  };
   // table → scene → row → column → cell
   std::map<std::string, std::map<std::string, std::map<std::string, std::map<std::string, const Cell*>>>> layout;
   std::set<std::string> columnsSeen;
@@ -314,8 +322,7 @@ std::string renderTables(const std::vector<Cell>& cells, const std::map<std::str
             md << "  |";
             continue;
           }
-          const auto stats = statsOf(runsOfCell(*cellIt->second));
-          md << ' ' << (stats.total == 0 ? "…" : formatStats(stats.success, stats.total, stats.mean, stats.sd)) << " |";
+          md << ' ' << cellText(statsOf(runsOfCell(*cellIt->second))) << " |";
         }
         md << '\n';
         // The paper's row beside ours: its SCHF is our paper mode; its Table V is its SCHF.
@@ -359,11 +366,11 @@ std::string renderTables(const std::vector<Cell>& cells, const std::map<std::str
             bestName = label(baseline);
           }
         }
-        md << "| (" << scene << ") | " << planner << " | " << formatStats(schf.success, schf.total, schf.mean, schf.sd) << " | ";
+        md << "| (" << scene << ") | " << planner << " | " << cellText(schf) << " | ";
         if (!best) {
           md << (baselineRan ? "all fail" : "not run") << " | — |\n";
         } else {
-          md << bestName << ' ' << formatStats(best->success, best->total, best->mean, best->sd) << " | ";
+          md << bestName << ' ' << cellText(*best) << " | ";
           if (schf.success > 0 && schf.mean > 0.0) {
             char buf[32];
             std::snprintf(buf, sizeof buf, "%.1f×", best->mean / schf.mean);
@@ -489,7 +496,7 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
     for (int k = 0; k < runs; ++k) {
       if (records.count(c.key(k))) {
         ++before;
-      } else {
+      } else if (!options.renderOnly) {
         todo.emplace_back(&c, k);
       }
     }

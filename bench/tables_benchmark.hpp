@@ -54,6 +54,10 @@ struct TablesOptions {
   std::string server;
   /// \brief Runs in flight at once with `server` (each with `threads` planner threads there).
   int jobs = 1;
+  /// \brief Write tables.md and the OMPL logs from the runs already in results.jsonl and run
+  /// nothing: a selection with unfinished cells shows them as they stand ("…" for none yet, k/n
+  /// with fewer than the profile's runs).
+  bool renderOnly = false;
 };
 
 /// \brief Runs the cells not yet in outDir/results.jsonl (runs recorded with another seed or
