@@ -31,10 +31,10 @@ namespace {
 /// held to the IK's tolerance); where that arm cannot (one pinned at a joint limit at both
 /// waypoints, or at the edge of its reach, cannot hold the grasp between them from the
 /// interpolated base), the base and arm together from the same seed, one attempt (the least
-/// motion from it: a restart would jump to another branch). The solution must lie within the step limits of both neighbours — between them, not on
-/// another IK branch — pass tracking's checks (base clearance, no collision, no two robots
-/// touching) and leave every f_RC,i at least min(both neighbours' f_RC,i, metricFloor). False when
-/// some arm fails.
+/// motion from it: a restart would jump to another branch). The solution must lie within the
+/// step limits of both neighbours — between them, not on another IK branch — pass tracking's
+/// checks (base clearance, no collision, no two robots touching) and, with a metricFloor, leave
+/// every f_RC,i at least min(both neighbours' f_RC,i, metricFloor). False when some arm fails.
 bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& object, const std::vector<JointVector>& seeds,
                            const std::vector<JointVector>& before, const std::vector<JointVector>& after,
                            const std::vector<MetricValue>& metricsBefore, const std::vector<MetricValue>& metricsAfter,
