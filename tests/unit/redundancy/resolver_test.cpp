@@ -23,6 +23,13 @@ double residual(const planning::PlanningScene& s, int robot, const JointVector& 
   return poseError(s.problem->team->graspInWorld(robot, object), tip).norm();
 }
 
+/// The object 5 cm further along x: one step of the decentralized layer.
+Pose fiveCentimetresAlongX(const Pose& from) {
+  Pose to = from;
+  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  return to;
+}
+
 TEST(GraspTracking, FollowsASmallObjectMotionWithoutAJump) {
   const auto& s = test::shippedPlanningScene("b");
   collision::TeamWorkspace ws(*s.problem->team);
@@ -58,8 +65,7 @@ TEST(RedundancyResolution, NeverWorseThanTrackingAndKeepsTheChainClosed) {
   const auto& s = test::shippedPlanningScene("c");
   collision::TeamWorkspace ws(*s.problem->team);
   const Pose from = s.problem->startObjectPose;
-  Pose to = from;
-  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  const Pose to = fiveCentimetresAlongX(from);
   ResolverParams plain;
   plain.maxEvaluations = 0;  // tracking only
   ResolverParams optimised;
@@ -80,8 +86,7 @@ TEST(RedundancyResolution, OptimisesOnlyWhenTrackingLosesGround) {
   const auto& s = test::shippedPlanningScene("c");
   collision::TeamWorkspace ws(*s.problem->team);
   const Pose from = s.problem->startObjectPose;
-  Pose to = from;
-  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  const Pose to = fiveCentimetresAlongX(from);
   const ResolverParams params;  // default: optimise when degraded
   int optimised = 0, skipped = 0;
   for (int i = 0; i < s.problem->team->size(); ++i) {
@@ -109,8 +114,7 @@ TEST(RedundancyResolution, AFloorOptimisesExactlyWhereTrackingFallsToIt) {
   const auto& s = test::shippedPlanningScene("c");
   collision::TeamWorkspace ws(*s.problem->team);
   const Pose from = s.problem->startObjectPose;
-  Pose to = from;
-  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  const Pose to = fiveCentimetresAlongX(from);
   for (int i = 0; i < s.problem->team->size(); ++i) {
     const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
     ResolverParams trackingOnly;
@@ -131,8 +135,7 @@ TEST(RedundancyResolution, TheRescueSearchesAgainOnlyWhereTheOptimumStaysAtTheFl
   const auto& s = test::shippedPlanningScene("c");
   collision::TeamWorkspace ws(*s.problem->team);
   const Pose from = s.problem->startObjectPose;
-  Pose to = from;
-  to.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
+  const Pose to = fiveCentimetresAlongX(from);
   for (int i = 0; i < s.problem->team->size(); ++i) {
     const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
     ResolverParams once;
