@@ -728,6 +728,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   redundancy::ResolverParams resolver = params.strictThreshold ? strictResolverParams(params, sampler) : params.resolver;
   if (params.strictThreshold) resolver.rescueEvaluations = 4 * resolver.maxEvaluations;
   resolver.smoothing.metricFloor = sampler.threshold();  // smoothing may not take f_RC,i below thres
+  resolver.refinement.realignFloor = sampler.threshold();  // nor may realigning a waypoint
   resolver.threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
   const bool refreshing = guided && params.guideRefreshChecks > 0;

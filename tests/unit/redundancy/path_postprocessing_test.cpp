@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 #include "common/test_planning.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
@@ -173,15 +174,25 @@ TEST(PathRefinement, AMetricFloorKeepsInsertedWaypointsAboveTheirNeighboursOrThe
   EXPECT_EQ(bad.validate(), "refinement.metric_floor must be in [0, 1]");
 }
 
-/// The worst tip-to-grasp distance halfway along the timed interpolation of each interval.
+/// The worst tip-to-grasp distance at these fractions along the timed interpolation of each
+/// interval.
+double worstInterpolatedResidual(const planning::PlanningScene& s, const std::vector<Pose>& path,
+                                 const std::vector<std::vector<JointVector>>& q, std::span<const double> fractions) {
+  const auto& team = *s.problem->team;
+  const auto along = trajectory::teamPointsWithinIntervals(team, q, fractions);
+  double worst = 0.0;
+  for (std::size_t f = 0; f < fractions.size(); ++f) {
+    std::vector<Pose> objects;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) objects.push_back(interpolatePose(path[k], path[k + 1], fractions[f]));
+    worst = std::max(worst, worstResidual(s, objects, along[f]));
+  }
+  return worst;
+}
+
 double worstHalfwayResidual(const planning::PlanningScene& s, const std::vector<Pose>& path,
                             const std::vector<std::vector<JointVector>>& q) {
-  const auto& team = *s.problem->team;
   constexpr double kHalfway[] = {0.5};
-  const auto halfway = trajectory::teamPointsWithinIntervals(team, q, kHalfway).front();
-  std::vector<Pose> objects;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) objects.push_back(interpolatePose(path[k], path[k + 1], 0.5));
-  return worstResidual(s, objects, halfway);
+  return worstInterpolatedResidual(s, path, q, kHalfway);
 }
 
 TEST(PathRefinement, WaypointsWhereTheInterpolationLeavesTheClosedChain) {
@@ -288,6 +299,44 @@ TEST(PathRefinement, AnArmAtItsLimitBetweenWaypointsGetsItsBaseMoved) {
   for (std::size_t k = 1; k < q.size(); ++k) EXPECT_TRUE(withinStepLimits(q[k - 1][2], q[k][2], tracking));
 }
 
+// A waypoint resolved a little elsewhere in its self-motion than its neighbours (seen on scene
+// (d): an iiwa's joints 0.005 rad off their line over 2 cm of object motion) leaves the timed
+// interpolation off on both sides of it. Waypoints inserted beside it only move the kink — the
+// spline's tangents come from the neighbours — and on the whole (d) plan ten rounds of them left
+// 2.3 mm; solved again from its neighbours' interpolation, it lies in line with them.
+TEST(PathRefinement, AWaypointOutOfLineWithItsNeighboursIsSolvedAgainNotSurrounded) {
+  const auto& s = test::shippedPlanningScene("a");
+  auto r = rawPath(s);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const RefinementParams params;
+  refineInterpolation(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params);
+  constexpr double kQuarters[] = {0.25, 0.5, 0.75};
+  ASSERT_LE(worstInterpolatedResidual(s, r.objectPath, r.configurations, kQuarters), params.interpolationTolerance);
+  // The iiwa (r1, seven joints) at the middle waypoint: the same grasp from its base 2 cm aside
+  // and its elbow turned away.
+  const std::size_t j = r.configurations.size() / 2;
+  const auto& iiwa = *s.problem->team->members[0].robot;
+  ASSERT_EQ(iiwa.armDof(), 7);
+  kinematics::KinematicsWorkspace ws(iiwa);
+  JointVector seed = r.configurations[j][0];
+  seed[1] += 0.02;
+  seed[kBaseDof + 2] += 0.05;
+  kinematics::IkParams ik;
+  ik.tolerance = 1e-5;
+  ik.maxIterations = 200;
+  const auto moved = kinematics::solveIk(iiwa, s.problem->team->graspInWorld(0, r.objectPath[j]), seed, kinematics::IkMode::BaseFixed, ik, ws);
+  ASSERT_EQ(moved.status, kinematics::IkStatus::Solved);
+  r.configurations[j][0] = moved.q;
+  const auto before = r.configurations;
+  ASSERT_GT(worstInterpolatedResidual(s, r.objectPath, r.configurations, kQuarters), 2.0 * params.interpolationTolerance);
+  const long inserted = refineInterpolation(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params);
+  EXPECT_EQ(inserted, 0);  // put back in line, not surrounded
+  EXPECT_LE(worstInterpolatedResidual(s, r.objectPath, r.configurations, kQuarters), params.interpolationTolerance);
+  EXPECT_LT(worstResidual(s, r.objectPath, r.configurations), 1e-3);
+  ASSERT_EQ(r.configurations.size(), before.size());
+  EXPECT_GT((r.configurations[j][0] - before[j][0]).norm(), 0.01);
+}
+
 TEST(PathRefinement, AnyThreadCountGivesTheSameRefinedPath) {
   const auto& s = test::shippedPlanningScene("a");
   const auto raw = rawPath(s);
@@ -298,9 +347,10 @@ TEST(PathRefinement, AnyThreadCountGivesTheSameRefinedPath) {
   const auto refined = [&](int threads) {
     auto r = raw;
     const long steps = refineCompositePath(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params, threads);
-    const long interpolation = refineInterpolation(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params, threads);
     EXPECT_GT(steps, 0);
-    EXPECT_GT(interpolation, 0);
+    const auto stepped = r.configurations;
+    refineInterpolation(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, params, threads);
+    EXPECT_FALSE(r.configurations == stepped);  // waypoints inserted or solved again
     return r;
   };
   const auto one = refined(1);

@@ -38,6 +38,12 @@ struct RefinementParams {
   /// Default 0; strict_threshold sets it to thres (an interpolated waypoint would otherwise dip
   /// just below thres between two that beat it, and the whole resolution would be refused).
   double metricFloor = 0.0;
+  /// \brief A waypoint out of line with its neighbours (the interpolation off on both sides of it)
+  /// is first solved again from their interpolation, kept where that lowers the interpolation's
+  /// error around it; its f_RC,i may then fall at most 0.005 below its own, and not from above
+  /// this value to at or below it (a checked state must stay above thres). The planner sets
+  /// thres. Default 0.4.
+  double realignFloor = 0.4;
 
   /// \brief Empty when valid, else a message naming the bad field.
   std::string validate() const;
@@ -56,7 +62,8 @@ long refineCompositePath(const planning::PlanningScene& scene, std::vector<Pose>
 /// params.interpolationTolerance (checked at a quarter, half and three quarters; inserted where
 /// it is worst), solved by IK from the interpolated configuration (an arm that cannot from the
 /// interpolated base moves its base too); an interval where that fails or leaves the step limits
-/// stays as it was. Returns the number of
+/// stays as it was. A waypoint with such intervals on both sides is first solved again from its
+/// neighbours' interpolation (params.realignFloor). Returns the number of
 /// waypoints inserted. The intervals are spread over `threads` threads (the same result for any
 /// count).
 long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>& objectPath,
