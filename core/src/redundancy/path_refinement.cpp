@@ -35,7 +35,8 @@ namespace {
 /// motion from it: a restart would jump to another branch). The solution must lie within the
 /// step limits of both neighbours — between them, not on another IK branch — pass tracking's
 /// checks (base clearance, no collision, no two robots touching) and leave every f_RC,i at least
-/// floors[i] (empty: no such rule). False when some arm fails.
+/// floors[i] (empty: no such rule); an arm below its floor is solved again from either
+/// neighbour's configuration. False when some arm fails.
 bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& object, const std::vector<JointVector>& seeds,
                            const std::vector<JointVector>& before, const std::vector<JointVector>& after,
                            const std::vector<double>& floors, const TrackingParams& tracking, const kinematics::IkParams& ik,
@@ -54,17 +55,29 @@ bool solveInsertedWaypoint(const planning::PlanningScene& scene, const Pose& obj
       return r.status == kinematics::IkStatus::Solved && withinStepLimits(before[index], r.q, tracking) &&
              withinStepLimits(r.q, after[index], tracking);
     };
-    auto solution = kinematics::solveIk(model, target, seeds[index], kinematics::IkMode::BaseFixed, ik, ws.robots[index]);
-    if (!between(solution)) {
-      solution = kinematics::solveIk(model, target, seeds[index], kinematics::IkMode::WholeBody, wholeBodyIk, ws.robots[index]);
-      if (!between(solution)) return false;
-    }
-    // The base interpolated between two clear ones can still graze an obstacle's corner, and the
-    // arm move: tracking's checks, so that the validation never refuses what this inserted.
-    if (!baseClearEnough(scene, i, solution.q, tracking) || !robotFree(scene, i, solution.q, object, ws)) return false;
-    kinematics::computeFrames(model, solution.q, ws.robots[index]);
-    const MetricValue m = planning::safeMetric(scene, i, solution.q, object, ws.robots[index]);
-    if (!floors.empty() && !(m.ok && m.value >= floors[index])) return false;
+    enum class Outcome { Solved, Failed, BelowFloor };
+    kinematics::IkResult solution;
+    MetricValue m;
+    const auto solveFrom = [&](const JointVector& seed) {
+      solution = kinematics::solveIk(model, target, seed, kinematics::IkMode::BaseFixed, ik, ws.robots[index]);
+      if (!between(solution)) {
+        solution = kinematics::solveIk(model, target, seed, kinematics::IkMode::WholeBody, wholeBodyIk, ws.robots[index]);
+        if (!between(solution)) return Outcome::Failed;
+      }
+      // The base interpolated between two clear ones can still graze an obstacle's corner, and
+      // the arm move: tracking's checks, so that the validation never refuses what this inserted.
+      if (!baseClearEnough(scene, i, solution.q, tracking) || !robotFree(scene, i, solution.q, object, ws)) return Outcome::Failed;
+      kinematics::computeFrames(model, solution.q, ws.robots[index]);
+      m = planning::safeMetric(scene, i, solution.q, object, ws.robots[index]);
+      return floors.empty() || (m.ok && m.value >= floors[index]) ? Outcome::Solved : Outcome::BelowFloor;
+    };
+    Outcome outcome = solveFrom(seeds[index]);
+    // Between two configurations above a floor the interpolated one can dip just below it (f_RC
+    // is not concave along the self-motion): the grasp solved from either neighbour's own
+    // configuration stays nearer to where f_RC was high.
+    if (outcome == Outcome::BelowFloor) outcome = solveFrom(before[index]);
+    if (outcome == Outcome::BelowFloor) outcome = solveFrom(after[index]);
+    if (outcome != Outcome::Solved) return false;
     metrics.push_back(m);
     configurations.push_back(solution.q);
   }
