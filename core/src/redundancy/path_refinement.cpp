@@ -258,7 +258,7 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
   ik.maxIterations = std::max(ik.maxIterations, 200);
   ik.tolerance = std::max(ik.tolerance, 0.5 * params.interpolationTolerance);
   long inserted = 0;
-  /// The waypoint a round inserts into one interval, if any.
+  /// A waypoint a round inserts into an interval or solves again, if made.
   struct Insertion {
     bool made = false;
     Pose object = Pose::Identity();
