@@ -102,6 +102,8 @@ int main(int argc, char** argv) {
   planCommand->add_option("--optimize-time", plan.optimizeTime, "anytime path improvement [s]: an optimal planner's search, else more shortcuts");
   planCommand->add_option("--control-period", plan.controlPeriod, "resample the trajectory at this period [s]");
   planCommand->add_option("--min-base-clearance", plan.minBaseClearance, "base clearance from obstacles [m]");
+  planCommand->add_option("--reposition-reach", plan.repositionReach,
+                          "how far a robot below thres at a checked state may reposition there [m], 0 = never");
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
   m3plan::bench::ScalingOptions scaling;

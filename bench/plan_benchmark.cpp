@@ -38,6 +38,7 @@ nlohmann::json runRecord(const planning::PlanResult& r) {
           {"frc_median", r.quality.teamMetric.median},
           {"checked_states", r.quality.checkedStates},
           {"checked_states_not_above_thres", r.quality.checkedStatesNotAboveThreshold},
+          {"repositions", r.repositions},
           {"frc_checked_min", r.quality.checkedStateMetric.min},
           {"max_closed_chain_residual_m", r.validation.maxPositionResidual},
           {"resampled_max_residual_m", r.resampled ? r.resampled->maxPositionResidual : 0.0},
@@ -89,6 +90,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     params.optimizeTime = options.optimizeTime;
     params.controlPeriod = options.controlPeriod;
     if (options.minBaseClearance >= 0.0) params.resolver.tracking.minBaseClearance = options.minBaseClearance;
+    if (options.repositionReach >= 0.0) params.resolver.repositionReach = options.repositionReach;
     const auto r = planner->plan(params);
     planning::waitForReleases();  // the last run's cleanup off the machine before the next
     const bool ok = r.solved() && r.validation.valid;

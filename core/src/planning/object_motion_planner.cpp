@@ -213,13 +213,15 @@ class PlannerInstance {
   }
 
   /// The waypoints of a resolved `objectPath` that are checked vertices of `path` (their poses
-  /// are copied exactly into the dense and the refined path, in order).
+  /// are copied exactly into the dense and the refined path, in order); where robots repositioned
+  /// at one (its pose repeated), the last, which the team leaves it with.
   std::vector<std::size_t> checkedWaypoints(const og::PathGeometric& path, const std::vector<Pose>& objectPath) const {
     std::vector<std::size_t> out;
     for (std::size_t v = 1, k = 0; v < path.getStateCount(); ++v) {
       if (!asrWitness(path.getState(v))) continue;
       const Pose vertex = detail::stateToPose(path.getState(v));
       while (k < objectPath.size() && !objectPath[k].isApprox(vertex, 1e-12)) ++k;
+      while (k + 1 < objectPath.size() && objectPath[k + 1].isApprox(vertex, 1e-12)) ++k;
       if (k < objectPath.size()) out.push_back(k);
     }
     return out;
@@ -885,6 +887,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     r.objectPath = resolution.objectPath;
     r.times = resolution.times;
     r.checkedWaypoints = instance.checkedWaypoints(*resolvedPath, r.objectPath);
+    r.repositions = resolution.repositions;
     if (params.controlPeriod > 0.0) {
       try {
         r.resampled = trajectory::resampleTeamPath(*problem.team, resolution.timing, resolution.objectPath, params.controlPeriod);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -24,6 +25,8 @@ std::string ResolverParams::validate() const {
   if (!(accelerationScale > 0.0 && accelerationScale <= 1.0)) return "resolver.acceleration_scale must be in (0, 1]";
   if (threads < 1 || threads > 64) return "resolver.threads must be in [1, 64]";
   if (rescueEvaluations < 0) return "resolver.rescue_evaluations must be ≥ 0";
+  if (!(repositionReach >= 0.0 && repositionReach <= 5.0)) return "resolver.reposition_reach must be in [0, 5] m";
+  if (repositionEvaluations < 1) return "resolver.reposition_evaluations must be ≥ 1";
   if (const auto e = smoothing.validate(); !e.empty()) return "resolver." + e;
   if (const auto e = refinement.validate(); !e.empty()) return "resolver." + e;
   if (!(dynamicSafeDistance > 0.0) || !std::isfinite(dynamicSafeDistance)) return "resolver.dynamic_safe_distance must be > 0";
@@ -192,11 +195,19 @@ std::vector<double> timeParameterize(const model::Team& team, const std::vector<
 
 namespace {
 
+/// A robot's motion at a checked state while the object waits there: from the configuration it
+/// arrived with (the first) through the steps before the one it leaves with (RobotChain::q).
+struct Reposition {
+  std::vector<JointVector> q;
+  std::vector<MetricValue> metrics;
+};
+
 /// One robot's resolved chain along the path, up to where it failed or was told to stop.
 struct RobotChain {
   std::vector<JointVector> q;         // q[k - 1]: waypoint k
   std::vector<MetricValue> metrics;   // same indexing
   std::vector<int> evaluations;       // same indexing
+  std::map<std::size_t, Reposition> repositions;  // by waypoint
   std::size_t failedAt = 0;           // waypoint that failed, 0 = none
   std::size_t lastAnchor = 0;         // the last checked state (PathHints::witnesses) passed
   std::string reason;
@@ -266,6 +277,86 @@ void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<
   r.metric = witness;
 }
 
+/// ResolverParams::repositionReach: robot i, resolved to r at a checked state (object at
+/// `objectPose`) at or below `threshold`, moves to the best configuration Eq. (13)'s objective
+/// finds near it, base up to `reach` away, the arm by IK warm-started from r's (its own branch);
+/// the way there in equal base steps within the step limits, the arm at each solved from the
+/// blend of both arms, each step passing tracking's checks. Returns the steps from r (first)
+/// up to the one before the better configuration, which becomes r; empty when nothing above
+/// `threshold` was found or reached.
+Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const Pose& objectPose, double threshold,
+                             const std::vector<const JointVector*>& hintedPlaces, const ResolverParams& params,
+                             collision::TeamWorkspace& ws, ResolvedConfiguration& r) {
+  const double reach = params.repositionReach;
+  const auto& tracking = params.tracking;
+  ResolverParams wide = params;
+  wide.tracking.maxBaseStep = reach;
+  wide.tracking.maxJointStep = std::max(reach, 2.0 * tracking.maxJointStep);
+  const Pose grasp = scene.problem->team->graspInWorld(i, objectPose);
+  Objective objective{scene, i, r.q, grasp, objectPose, wide, ws, {}, r.metric.value, r.q, r.metric, 0};
+  nlopt::opt opt(nlopt::LN_NELDERMEAD, 3);
+  opt.set_lower_bounds({r.q[0] - reach, r.q[1] - reach, r.q[2] - reach});
+  opt.set_upper_bounds({r.q[0] + reach, r.q[1] + reach, r.q[2] + reach});
+  opt.set_max_objective(callObjective, &objective);
+  opt.set_maxeval(params.repositionEvaluations);
+  opt.set_initial_step({0.3 * reach, 0.3 * reach, 0.3 * reach});
+  opt.set_xtol_abs(1e-4);
+  std::vector<double> x{r.q[0], r.q[1], r.q[2]};
+  // The hints' base places (where a good configuration exists, maybe on another branch) with
+  // the arm solved from r's: the search starts from the best of them and r.
+  for (const JointVector* place : hintedPlaces) {
+    if (!place || ((*place).head<2>() - r.q.head<2>()).cwiseAbs().maxCoeff() > reach ||
+        std::abs(std::remainder((*place)[2] - r.q[2], 2.0 * std::numbers::pi)) > reach) {
+      continue;
+    }
+    const double before = objective.bestValue;
+    const double base[3] = {(*place)[0], (*place)[1], r.q[2] + std::remainder((*place)[2] - r.q[2], 2.0 * std::numbers::pi)};
+    objective(base);
+    if (objective.bestValue > before) x = {base[0], base[1], base[2]};
+  }
+  double value = 0.0;
+  try {
+    opt.optimize(x, value);
+  } catch (const std::exception&) {
+    // As in resolveRedundancy: the best point seen is kept.
+  }
+  r.evaluations += objective.evaluations;
+  Reposition out;
+  if (!(objective.bestValue > threshold)) return out;
+  const JointVector& target = objective.best;
+  JointVector d = target - r.q;
+  d[2] = std::remainder(d[2], 2.0 * std::numbers::pi);
+  double largest = std::max(d.head<2>().norm() / tracking.maxBaseStep, std::abs(d[2]) / tracking.maxJointStep);
+  if (d.size() > kBaseDof) largest = std::max(largest, d.tail(d.size() - kBaseDof).cwiseAbs().maxCoeff() / tracking.maxJointStep);
+  // Twice the steps the limits need: IK from a blended seed does not land on the blend.
+  const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * largest)));
+  const auto& model = *scene.problem->team->members[static_cast<std::size_t>(i)].robot;
+  auto& kws = ws.robots[static_cast<std::size_t>(i)];
+  out.q.push_back(r.q);
+  out.metrics.push_back(r.metric);
+  JointVector q = r.q;
+  for (int s = 1; s < steps; ++s) {
+    JointVector seed = r.q + (static_cast<double>(s) / steps) * d;
+    auto ik = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, tracking.ik, kws);
+    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(q, ik.q, tracking)) {
+      seed.tail(seed.size() - kBaseDof) = q.tail(q.size() - kBaseDof);  // the arm from the last step instead
+      ik = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, tracking.ik, kws);
+    }
+    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(q, ik.q, tracking) || !baseClearEnough(scene, i, ik.q, tracking) ||
+        !robotFree(scene, i, ik.q, objectPose, ws)) {
+      return {};
+    }
+    q = ik.q;
+    kinematics::computeFrames(model, q, kws);
+    out.q.push_back(q);
+    out.metrics.push_back(planning::safeMetric(scene, i, q, objectPose, kws));
+  }
+  if (!withinStepLimits(q, target, tracking)) return {};
+  r.q = target;
+  r.metric = objective.bestMetric;
+  return out;
+}
+
 }  // namespace
 
 PathResolution resolvePath(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
@@ -322,6 +413,14 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
               takeWitness(scene, i, objectPath, k, hints->followed[k][static_cast<std::size_t>(i)], hints->threshold, start,
                           params.tracking, workspace, chain, r);
             }
+            if (!(r.metric.value > hints->threshold) && params.repositionReach > 0.0) {
+              const std::vector<const JointVector*> places{
+                  &hints->witnesses[k][static_cast<std::size_t>(i)],
+                  followedKnown && !hints->followed[k].empty() ? &hints->followed[k][static_cast<std::size_t>(i)] : nullptr};
+              if (auto moved = repositionInPlace(scene, i, objectPath[k], hints->threshold, places, params, workspace, r); !moved.q.empty()) {
+                chain.repositions.emplace(k, std::move(moved));
+              }
+            }
             chain.lastAnchor = k;
           }
           chain.evaluations.push_back(r.evaluations);
@@ -359,7 +458,18 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   if (error) std::rethrow_exception(error);
 
   // Assemble waypoint by waypoint, as if the robots had been resolved in turn at each one: the
-  // first failing robot, or else a robot–robot contact, ends the resolution there.
+  // first failing robot, or else a robot–robot contact, ends the resolution there. Robots that
+  // reposition at a waypoint do so together while the object waits there (its pose repeated),
+  // each holding its last configuration once its own move has ended.
+  std::vector<Pose> poses{objectPath.front()};
+  const auto robotsApart = [&](const std::vector<JointVector>& q, std::size_t k) {
+    if (const auto pair = collision::firstRobotPairContact(*scene.checker, q, ws)) {
+      out.failure = "robots '" + team.members[static_cast<std::size_t>(pair->first)].name + "' and '" +
+                    team.members[static_cast<std::size_t>(pair->second)].name + "' collide at waypoint " + std::to_string(k);
+      return false;
+    }
+    return true;
+  };
   for (std::size_t k = 1; k < waypoints; ++k) {
     std::vector<JointVector> resolved(static_cast<std::size_t>(n));
     std::vector<MetricValue> metrics(static_cast<std::size_t>(n));
@@ -379,21 +489,40 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
       resolved[static_cast<std::size_t>(i)] = chain.q[k - 1];
       metrics[static_cast<std::size_t>(i)] = chain.metrics[k - 1];
     }
-    // Robots were optimised independently (Eq. (13) per robot): check them against each other.
-    if (const auto pair = collision::firstRobotPairContact(*scene.checker, resolved, ws)) {
-      out.failure = "robots '" + team.members[static_cast<std::size_t>(pair->first)].name + "' and '" +
-                    team.members[static_cast<std::size_t>(pair->second)].name + "' collide at waypoint " + std::to_string(k);
-      return out;
+    std::size_t pause = 0;
+    for (const auto& chain : chains) {
+      if (const auto it = chain.repositions.find(k); it != chain.repositions.end()) {
+        pause = std::max(pause, it->second.q.size());
+        ++out.repositions;
+      }
     }
+    for (std::size_t step = 0; step < pause; ++step) {
+      std::vector<JointVector> waiting = resolved;
+      std::vector<MetricValue> waitingMetrics = metrics;
+      for (int i = 0; i < n; ++i) {
+        const auto& repositions = chains[static_cast<std::size_t>(i)].repositions;
+        const auto it = repositions.find(k);
+        if (it == repositions.end() || step >= it->second.q.size()) continue;
+        waiting[static_cast<std::size_t>(i)] = it->second.q[step];
+        waitingMetrics[static_cast<std::size_t>(i)] = it->second.metrics[step];
+      }
+      if (!robotsApart(waiting, k)) return out;
+      poses.push_back(objectPath[k]);
+      out.configurations.push_back(std::move(waiting));
+      out.metrics.push_back(std::move(waitingMetrics));
+    }
+    // Robots were optimised independently (Eq. (13) per robot): check them against each other.
+    if (!robotsApart(resolved, k)) return out;
+    poses.push_back(objectPath[k]);
     out.configurations.push_back(std::move(resolved));
     out.metrics.push_back(std::move(metrics));
   }
-  smoothJointPaths(scene, objectPath, out.configurations, out.metrics, params.tracking, params.smoothing, cancel);
+  smoothJointPaths(scene, poses, out.configurations, out.metrics, params.tracking, params.smoothing, cancel);
   if (cancel && cancel->load(std::memory_order_relaxed)) {
     out.failure = "cancelled";
     return out;
   }
-  out.objectPath = objectPath;
+  out.objectPath = std::move(poses);
   refineCompositePath(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
   refineInterpolation(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
   trajectory::TeamTimingParams timingParams;

@@ -114,6 +114,37 @@ TEST(PlanQuality, APlanReportsItsQuality) {
   EXPECT_LE(q.checkedStatesNotAboveThreshold, q.checkedStates);
 }
 
+TEST(PlanQuality, ACheckedStateWhereRobotsRepositionedIsTheWaypointTheTeamLeavesItFrom) {
+  // Scene (b), one thread: the first of seeds 1-4 whose plan repositions a robot at a checked
+  // state (seed 1 at the time of writing). The state's pose is repeated while the robot moves; the
+  // checked waypoint reported is the last of them, and the plan with repositioning leaves no more
+  // checked states at or below thres than the same seed's without.
+  const auto& scene = test::shippedPlanningScene("b");
+  const ObjectMotionPlanner planner(scene, test::makeSampler("schf"));
+  PlanParams params;
+  params.threads = 1;
+  for (params.seed = 1; params.seed <= 4; ++params.seed) {
+    const auto r = planner.plan(params);
+    ASSERT_TRUE(r.solved()) << r.message;
+    if (r.repositions == 0) continue;
+    EXPECT_TRUE(r.validation.valid) << r.validation.firstFailure;
+    int repeated = 0;
+    for (std::size_t k = 1; k < r.objectPath.size(); ++k) repeated += r.objectPath[k].isApprox(r.objectPath[k - 1], 1e-12);
+    EXPECT_GT(repeated, 0);
+    for (const std::size_t k : r.checkedWaypoints) {
+      EXPECT_TRUE(k + 1 == r.objectPath.size() || !r.objectPath[k + 1].isApprox(r.objectPath[k], 1e-12)) << "waypoint " << k;
+    }
+    PlanParams without = params;
+    without.resolver.repositionReach = 0.0;
+    const auto before = planner.plan(without);
+    ASSERT_TRUE(before.solved()) << before.message;
+    EXPECT_EQ(before.repositions, 0);
+    EXPECT_LT(r.quality.checkedStatesNotAboveThreshold, before.quality.checkedStatesNotAboveThreshold);
+    return;
+  }
+  FAIL() << "no plan of seeds 1-4 repositioned a robot: this test checks nothing";
+}
+
 TEST(BaseClearance, TheValidationRefusesABaseCloserThanTheMinimum) {
   const auto& scene = test::shippedPlanningScene("a");
   const PlanParams params;

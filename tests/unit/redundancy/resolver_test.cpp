@@ -350,6 +350,7 @@ TEST(RedundancyResolution, TheFollowedConfigurationIsTriedWhereTheWitnessLeavesA
   const std::vector<Pose> path = pushedAlongX(s);
   ResolverParams tracking = unrefined();
   tracking.maxEvaluations = 0;
+  tracking.repositionReach = 0.0;  // what follows neither hint: the next test
   const auto tracked = resolvePath(s, path, s.problem->startConfigurations, tracking);
   ASSERT_TRUE(tracked.ok) << tracked.failure;
   const std::size_t last = path.size() - 1;
@@ -380,6 +381,52 @@ TEST(RedundancyResolution, TheFollowedConfigurationIsTriedWhereTheWitnessLeavesA
     taken += isFollowed;
   }
   EXPECT_GT(taken, 0);  // else this test proves nothing
+}
+
+TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateRepositionsThereWhileTheObjectWaits) {
+  // At the last waypoint, a checked state, the witnesses score lower than tracking and the
+  // threshold is just above what tracking reaches: each robot moves there, the object still, to a
+  // better configuration of its own, in steps within the step limits, the grasp held at each.
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  const std::vector<Pose> path = pushedAlongX(s);
+  ResolverParams params = unrefined();
+  params.maxEvaluations = 0;
+  params.repositionReach = 0.0;
+  const auto tracked = resolvePath(s, path, s.problem->startConfigurations, params);
+  ASSERT_TRUE(tracked.ok) << tracked.failure;
+  const std::size_t last = path.size() - 1;
+  const auto nearby = nearbyConfigurations(s, path, tracked, last);
+  double threshold = 0.0;
+  for (int i = 0; i < team.size(); ++i) threshold = std::max(threshold, tracked.metrics[last][static_cast<std::size_t>(i)].value);
+  PathHints hints;
+  hints.threshold = threshold + 1e-9;
+  hints.witnesses.resize(path.size());
+  hints.witnesses[last] = nearby.worst;
+  params.repositionReach = ResolverParams{}.repositionReach;
+  const auto moved = resolvePath(s, path, s.problem->startConfigurations, params, nullptr, &hints);
+  ASSERT_TRUE(moved.ok) << moved.failure;
+  ASSERT_GT(moved.repositions, 0);
+  // The path up to the checked state as before; its pose then repeated while robots move.
+  ASSERT_GT(moved.objectPath.size(), path.size());
+  for (std::size_t k = 0; k < moved.objectPath.size(); ++k) {
+    EXPECT_TRUE(moved.objectPath[k].isApprox(path[std::min(k, last)], 1e-12)) << "waypoint " << k;
+  }
+  for (std::size_t k = 0; k <= last; ++k) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_LT((moved.configurations[k][i] - tracked.configurations[k][i]).cwiseAbs().maxCoeff(), 1e-12) << k << " " << i;
+    }
+  }
+  int above = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t k = last + 1; k < moved.configurations.size(); ++k) {
+      EXPECT_TRUE(withinStepLimits(moved.configurations[k - 1][i], moved.configurations[k][i], params.tracking)) << k << " " << i;
+      EXPECT_LT(residual(s, static_cast<int>(i), moved.configurations[k][i], path[last]), 1e-3) << k << " " << i;
+    }
+    EXPECT_GE(moved.metrics.back()[i].value, tracked.metrics[last][i].value) << "robot " << i;
+    above += moved.metrics.back()[i].value > hints.threshold;
+  }
+  EXPECT_EQ(above, moved.repositions);  // each robot that moved beats the threshold where it stops
 }
 
 /// Scene (c)'s three robots along a short turning path; `jumpAt` > 0 teleports the object there.
@@ -483,6 +530,12 @@ TEST(ResolverParams, ValidationNamesTheField) {
   p = ResolverParams{};
   p.threads = 0;
   EXPECT_EQ(p.validate(), "resolver.threads must be in [1, 64]");
+  p = ResolverParams{};
+  p.repositionReach = -0.1;
+  EXPECT_EQ(p.validate(), "resolver.reposition_reach must be in [0, 5] m");
+  p = ResolverParams{};
+  p.repositionEvaluations = 0;
+  EXPECT_EQ(p.validate(), "resolver.reposition_evaluations must be ≥ 1");
 }
 
 }  // namespace

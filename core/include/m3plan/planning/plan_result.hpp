@@ -84,6 +84,9 @@ struct PlanResult {
   /// vertices with witnesses that beat thres for every robot — found by Alg. 1's validChecking,
   /// or followed there by a partial shortcut — the goal among them, not the start.
   std::vector<std::size_t> checkedWaypoints;
+  /// \brief How many times a robot repositioned at a checked state while the object waited
+  /// there (ResolverParams::repositionReach); each shows as the state's pose repeated.
+  int repositions = 0;
   /// \brief One trajectory per robot, in team order.
   std::vector<RobotTrajectory> trajectories;
   /// \brief metrics[k][i]: f_RC,i with μ, F, B at waypoint k.

@@ -39,6 +39,14 @@ struct ResolverParams {
   /// the planner's strict_threshold sets 4 × maxEvaluations for the decentralized layer (not for
   /// the edge checks, where a failing step only refuses its edge).
   int rescueEvaluations = 0;
+  /// \brief A robot that reaches a checked state (PathHints::witnesses) at or below thres and
+  /// cannot take either hint repositions there while the object waits: Eq. (13)'s objective over
+  /// base places up to this far [m] (and as many radians of yaw) from where it is, the arm by IK
+  /// from its own configuration (so on its own branch), then its base moved there in steps
+  /// within the step limits, the arm solved at each. Default 0.5; 0 = off.
+  double repositionReach = 0.5;
+  /// \brief Objective evaluations of that search. Default 60.
+  int repositionEvaluations = 60;
   /// \brief Tracking (and step limits) used for every evaluation.
   TrackingParams tracking;
   /// \brief Fraction of the velocity limits (URDF, description) the timing uses, in (0, 1].
@@ -86,8 +94,12 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
 /// \brief Every robot's joint trajectory along an object path.
 struct PathResolution {
   bool ok = false;
-  /// \brief The object at each waypoint: the input path with the waypoints refinement inserted.
+  /// \brief The object at each waypoint: the input path with the waypoints refinement inserted,
+  /// and a checked state's pose repeated where robots reposition there
+  /// (ResolverParams::repositionReach).
   std::vector<Pose> objectPath;
+  /// \brief How many robots repositioned at a checked state while the object waited.
+  int repositions = 0;
   /// \brief configurations[k][i]: robot i at waypoint k (waypoint 0 = the start).
   std::vector<std::vector<JointVector>> configurations;
   /// \brief metrics[k][i].
