@@ -278,6 +278,7 @@ void writePlanResult(const planning::PlanResult& r, v1::PlanObjectPathResponse* 
   for (const std::size_t k : r.checkedWaypoints) response->add_checked_waypoints(static_cast<std::uint32_t>(k));
   response->set_checked_metric_min(r.quality.checkedStateMetric.min);
   response->set_checked_not_above_threshold(r.quality.checkedStatesNotAboveThreshold);
+  response->set_repositions(r.repositions);
   const std::size_t n = r.objectPath.size();
   for (std::size_t k = 0; k < n; ++k) {
     auto* w = response->add_object_path();

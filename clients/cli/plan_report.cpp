@@ -75,8 +75,10 @@ void printPlanSummary(const v1::PlanObjectPathResponse& r, std::ostream& out) {
   out << format("  team   min_i f_RC,i min %.3f, 5th percentile %.3f, median %.3f (threshold %.2f)\n", r.min_metric(),
                 r.team_metric_p5(), r.team_metric_median(), r.threshold());
   if (r.checked_waypoints_size() > 0) {
-    out << format("  at the %d checked states: min_i f_RC,i min %.3f, %d not above the threshold\n", r.checked_waypoints_size(),
+    out << format("  at the %d checked states: min_i f_RC,i min %.3f, %d not above the threshold", r.checked_waypoints_size(),
                   r.checked_metric_min(), r.checked_not_above_threshold());
+    if (r.repositions() > 0) out << format(" (%d robot moves there while the object waited)", r.repositions());
+    out << "\n";
   }
   for (const auto& m : r.metrics()) {
     out << format("  %-6s f_RC min %.3f, 5th percentile %.3f, median %.3f\n", m.robot().c_str(), m.min(), m.p5(),
