@@ -301,6 +301,13 @@ NearbyConfigurations nearbyConfigurations(const planning::PlanningScene& s, cons
   return out;
 }
 
+/// The highest f_RC,i of any robot at waypoint k (a threshold just above it no robot beats there).
+double highestMetricAt(const PathResolution& r, std::size_t k) {
+  double highest = 0.0;
+  for (const auto& m : r.metrics[k]) highest = std::max(highest, m.value);
+  return highest;
+}
+
 TEST(RedundancyResolution, AWitnessOneStepAwayIsTakenWhereItScoresHigher) {
   const auto& s = test::shippedPlanningScene("a");
   const auto& team = *s.problem->team;
@@ -346,7 +353,6 @@ TEST(RedundancyResolution, TheFollowedConfigurationIsTriedWhereTheWitnessLeavesA
   // configuration scores higher, one step away: taken when the robot is at or below the
   // threshold, left when followed configurations are not given.
   const auto& s = test::shippedPlanningScene("a");
-  const auto& team = *s.problem->team;
   const std::vector<Pose> path = pushedAlongX(s);
   ResolverParams tracking = unrefined();
   tracking.maxEvaluations = 0;
@@ -356,8 +362,7 @@ TEST(RedundancyResolution, TheFollowedConfigurationIsTriedWhereTheWitnessLeavesA
   const std::size_t last = path.size() - 1;
   const auto [best, worst, bestValue, worstValue] = nearbyConfigurations(s, path, tracked, last);
   // A threshold no robot's tracked configuration beats.
-  double threshold = 0.0;
-  for (int i = 0; i < team.size(); ++i) threshold = std::max(threshold, tracked.metrics[last][static_cast<std::size_t>(i)].value);
+  const double threshold = highestMetricAt(tracked, last);
   const auto resolveWith = [&](bool withFollowed) {
     PathHints hints;
     hints.threshold = threshold + 1e-9;
@@ -388,7 +393,6 @@ TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateRepositionsTher
   // threshold is just above what tracking reaches: each robot moves there, the object still, to a
   // better configuration of its own, in steps within the step limits, the grasp held at each.
   const auto& s = test::shippedPlanningScene("a");
-  const auto& team = *s.problem->team;
   const std::vector<Pose> path = pushedAlongX(s);
   ResolverParams params = unrefined();
   params.maxEvaluations = 0;
@@ -397,10 +401,8 @@ TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateRepositionsTher
   ASSERT_TRUE(tracked.ok) << tracked.failure;
   const std::size_t last = path.size() - 1;
   const auto nearby = nearbyConfigurations(s, path, tracked, last);
-  double threshold = 0.0;
-  for (int i = 0; i < team.size(); ++i) threshold = std::max(threshold, tracked.metrics[last][static_cast<std::size_t>(i)].value);
   PathHints hints;
-  hints.threshold = threshold + 1e-9;
+  hints.threshold = highestMetricAt(tracked, last) + 1e-9;
   hints.witnesses.resize(path.size());
   hints.witnesses[last] = nearby.worst;
   params.repositionReach = ResolverParams{}.repositionReach;
