@@ -280,8 +280,8 @@ void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<
 /// ResolverParams::repositionReach: robot i, resolved to r at a checked state (object at
 /// `objectPose`) at or below `threshold`, moves to the best configuration Eq. (13)'s objective
 /// finds near it, base up to `reach` away, the arm by IK warm-started from r's (its own branch);
-/// the way there in equal base steps within the step limits, the arm at each solved from the
-/// blend of both arms, each step passing tracking's checks. Returns the steps from r (first)
+/// the way there in equal steps of at most half the step limits, the arm at each solved from the
+/// blend of both arms (else from the last step's), each step passing tracking's checks. Returns the steps from r (first)
 /// up to the one before the better configuration, which becomes r; empty when nothing above
 /// `threshold` was found or reached.
 Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const Pose& objectPose, double threshold,
@@ -289,6 +289,8 @@ Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const 
                              collision::TeamWorkspace& ws, ResolvedConfiguration& r) {
   const double reach = params.repositionReach;
   const auto& tracking = params.tracking;
+  // The search's own step rule: the base anywhere in the box, each arm joint within
+  // max(reach, two steps) rad of r's (what the move below can still take in small steps).
   ResolverParams wide = params;
   wide.tracking.maxBaseStep = reach;
   wide.tracking.maxJointStep = std::max(reach, 2.0 * tracking.maxJointStep);

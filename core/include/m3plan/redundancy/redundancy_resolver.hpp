@@ -98,7 +98,7 @@ struct PathResolution {
   /// and a checked state's pose repeated where robots reposition there
   /// (ResolverParams::repositionReach).
   std::vector<Pose> objectPath;
-  /// \brief How many robots repositioned at a checked state while the object waited.
+  /// \brief How many times a robot repositioned at a checked state while the object waited.
   int repositions = 0;
   /// \brief configurations[k][i]: robot i at waypoint k (waypoint 0 = the start).
   std::vector<std::vector<JointVector>> configurations;
