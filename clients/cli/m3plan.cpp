@@ -151,6 +151,8 @@ int main(int argc, char** argv) {
   render->add_option("out", out, "PNG file")->required();
   auto* solve = app.add_subcommand("solve-start", "print start configurations that close the chain");
   solve->add_option("scene", scene, "problem YAML")->required();
+  bool keepBases = false;
+  solve->add_flag("--keep-bases", keepBases, "keep each base where the problem's start puts it; solve only the arms");
   auto* plugins = app.add_subcommand("plugins", "list the plugins that load here (and those refused)");
   plugins->add_option("--plugin-path", pluginDirs, "extra plugin directory (repeatable)");
   auto* planners = app.add_subcommand("planners", "list the OMPL planners");
@@ -224,7 +226,7 @@ int main(int argc, char** argv) {
     if (*check) return checkScene(scene, pluginDirs);
     if (*checkRobotCmd) return checkRobot(robotCheck);
     if (*render) return renderScene(scene, out);
-    if (*solve) return solveStart(scene);
+    if (*solve) return solveStart(scene, keepBases);
     if (*plugins) return listPlugins(pluginDirs);
     if (*planners) return listPlanners();
     if (*validate) return validatePlan(planFile, scene);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <iostream>
 
@@ -29,6 +30,30 @@ std::shared_ptr<collision::SceneCollisionChecker> makeChecker(const world::Probl
   auto world = std::make_shared<const collision::CollisionWorld>(p.environment);
   return std::make_shared<collision::SceneCollisionChecker>(world, p.team, p.object);
 }
+
+/// How far robot `model` at `q` is from its nearest joint limit [rad] (continuous joints have
+/// none), and which joint that is.
+struct LimitMargin {
+  double margin = std::numeric_limits<double>::infinity();
+  std::string joint;
+};
+
+LimitMargin jointLimitMargin(const model::RobotModel& model, const JointVector& q) {
+  LimitMargin out;
+  for (int j = 0; j < model.armDof(); ++j) {
+    const auto& joint = model.armJoints()[static_cast<std::size_t>(j)];
+    if (joint.continuous) continue;
+    const double v = q[kBaseDof + j];
+    if (const double m = std::min(v - joint.lower, joint.upper - v); m < out.margin) {
+      out.margin = m;
+      out.joint = joint.name;
+    }
+  }
+  return out;
+}
+
+/// A start joint closer than this to its limit can hardly move on: `check` says so [rad].
+constexpr double kTightLimitMargin = 0.1;
 
 }  // namespace
 
@@ -63,6 +88,12 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
                 atGoal.nonEmpty ? "non-empty" : ("EMPTY (" + atGoal.reason + ")").c_str(), atStart.ok ? atStart.value : 0.0,
                 atStart.ok && atStart.value > schf->threshold() ? "" : " (not above the threshold: --strict-threshold refuses it)",
                 bestStart.nonEmpty ? bestStart.metric.value : 0.0, bestGoal.nonEmpty ? bestGoal.metric.value : 0.0);
+    // A joint at its limit at the start stays pinned there: tracking cannot move it on, and the
+    // arm cannot change to an IK branch with room while it holds the object.
+    if (const auto limit = jointLimitMargin(*member.robot, q); limit.margin < kTightLimitMargin) {
+      std::printf("         warning: joint '%s' starts %.3f rad from its limit; `m3plan solve-start --keep-bases` proposes an arm with room\n",
+                  limit.joint.c_str(), limit.margin);
+    }
   }
   if (!plannable) std::cout << "the goal cannot be planned to at this threshold\n";
   return plannable ? 0 : 3;
@@ -81,8 +112,9 @@ int renderScene(const std::string& path, const std::string& out) {
 // base keeps the default clearance it keeps the best μ · B · L: the metric's dexterity and base
 // clearance factors (F is 1 at the start by definition: the start is the formation) and L, how far
 // the arm is from its joint limits (1 beyond 0.3 rad). A start near a limit or a singularity
-// leaves no room to move, and then no goal configuration beats the threshold.
-int solveStart(const std::string& path) {
+// leaves no room to move, and then no goal configuration beats the threshold. With keepBases each
+// base stays where the problem puts it and only the arm is solved, from more random seeds.
+int solveStart(const std::string& path, bool keepBases) {
   const auto problem = world::loadProblem(path);
   const auto checker = makeChecker(problem);
   const auto& team = *problem.team;
@@ -104,56 +136,67 @@ int solveStart(const std::string& path) {
     const double muMax = redundancy::estimateMaxManipulability(robot, 5000);
     kinematics::KinematicsWorkspace ws(robot);
     std::vector<JointVector> seeds{robot.neutralConfiguration()};
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < (keepBases ? 32 : 4); ++k) {
       JointVector q = robot.neutralConfiguration();
       robot.randomizeArm(q, rng);
       seeds.push_back(q);
     }
     double bestScore = -1.0, bestMu = 0.0, bestB = 0.0, bestMargin = 0.0;
     JointVector best;
-    for (double standoff = 0.35; standoff <= 1.0 + 1e-9; standoff += 0.05) {
-      for (const double bearing : {0.0, -0.4, 0.4}) {
-        const Eigen::Vector2d direction(std::cos(behind + bearing), std::sin(behind + bearing));
-        const Eigen::Vector2d base = grasp.translation().head<2>() - direction * (standoff + mount);
-        for (const double turn : {0.0, -0.4, 0.4}) {
-          const double yaw = behind + bearing + turn;
-          const double clearance = checker->baseClearance(i, base.x(), base.y(), yaw);
-          if (clearance < minClearance) continue;
-          for (const auto& s : seeds) {
-            JointVector seed = s;
-            seed.head<3>() = Eigen::Vector3d(base.x(), base.y(), yaw);
-            const auto r = kinematics::solveIk(robot, grasp, seed, kinematics::IkMode::BaseFixed, ik, ws);
-            if (r.status != kinematics::IkStatus::Solved) continue;
-            kinematics::computeLinkPoses(robot, r.q, ws);
-            if (checker->robotEnvironmentContact(i, ws.linkPoses) || checker->selfContact(i, ws.linkPoses) ||
-                checker->robotObjectContact(i, ws.linkPoses, problem.startObjectPose)) {
-              continue;
-            }
-            double margin = 1e9;
-            for (int j = 0; j < robot.armDof(); ++j) {
-              const auto& joint = robot.armJoints()[static_cast<std::size_t>(j)];
-              if (joint.continuous) continue;
-              const double v = r.q[kBaseDof + j];
-              margin = std::min(margin, std::min(v - joint.lower, joint.upper - v));
-            }
-            const double mu = std::clamp(kinematics::manipulability(robot, r.q, ws) / muMax, 0.0, 1.0);
-            const double b = std::clamp(clearance / 0.5, 0.0, 1.0);
-            const double score = mu * b * std::clamp(margin / 0.3, 0.0, 1.0);
-            if (score > bestScore) {
-              bestScore = score;
-              best = r.q;
-              bestMu = mu;
-              bestB = b;
-              bestMargin = margin;
-            }
-          }
+    // Scores a collision-free configuration q (base clearance `clearance`); `preference` > 1
+    // lets it win against candidates that score up to that factor more.
+    const auto consider = [&](const JointVector& q, double clearance, double preference) {
+      kinematics::computeLinkPoses(robot, q, ws);
+      if (checker->robotEnvironmentContact(i, ws.linkPoses) || checker->selfContact(i, ws.linkPoses) ||
+          checker->robotObjectContact(i, ws.linkPoses, problem.startObjectPose)) {
+        return;
+      }
+      const double margin = std::min(1e9, jointLimitMargin(robot, q).margin);
+      const double mu = std::clamp(kinematics::manipulability(robot, q, ws) / muMax, 0.0, 1.0);
+      const double b = std::clamp(clearance / 0.5, 0.0, 1.0);
+      const double score = mu * b * std::clamp(margin / 0.3, 0.0, 1.0);
+      if (score * preference > bestScore) {
+        bestScore = score * preference;
+        best = q;
+        bestMu = mu;
+        bestB = b;
+        bestMargin = margin;
+      }
+    };
+    const auto tryBase = [&](const Eigen::Vector3d& base) {
+      const double clearance = checker->baseClearance(i, base.x(), base.y(), base.z());
+      if (clearance < minClearance) return;
+      for (const auto& s : seeds) {
+        JointVector seed = s;
+        seed.head<3>() = base;
+        const auto r = kinematics::solveIk(robot, grasp, seed, kinematics::IkMode::BaseFixed, ik, ws);
+        if (r.status == kinematics::IkStatus::Solved) consider(r.q, clearance, 1.0);
+      }
+    };
+    if (keepBases) {
+      // The file's own arm stays unless another scores over 5 % more: a start with room keeps
+      // the posture its author chose.
+      const JointVector& own = problem.startConfigurations[static_cast<std::size_t>(i)];
+      const double clearance = checker->baseClearance(i, own[0], own[1], own[2]);
+      if (clearance >= minClearance) {
+        kinematics::computeFrames(robot, own, ws);
+        if (poseError(grasp, ws.tip).norm() <= 1e-4) consider(own, clearance, 1.05);
+      }
+      tryBase(own.head<3>());
+    } else {
+      for (double standoff = 0.35; standoff <= 1.0 + 1e-9; standoff += 0.05) {
+        for (const double bearing : {0.0, -0.4, 0.4}) {
+          const Eigen::Vector2d direction(std::cos(behind + bearing), std::sin(behind + bearing));
+          const Eigen::Vector2d base = grasp.translation().head<2>() - direction * (standoff + mount);
+          for (const double turn : {0.0, -0.4, 0.4}) tryBase({base.x(), base.y(), behind + bearing + turn});
         }
       }
     }
     if (bestScore < 0) {
       std::cerr << "robot '" << team.members[static_cast<std::size_t>(i)].name
-                << "': no collision-free IK solution around its grasp with the base " << minClearance
-                << " m clear of obstacles\n";
+                << (keepBases ? "': no collision-free IK solution from its start base, or that base is closer than "
+                              : "': no collision-free IK solution around its grasp with the base ")
+                << minClearance << " m " << (keepBases ? "to an obstacle\n" : "clear of obstacles\n");
       return 1;
     }
     std::printf("# %s: dexterity %.2f, base clearance factor %.2f, %.2f rad from the nearest joint limit%s\n",

@@ -12,8 +12,9 @@ namespace m3plan::cli {
 int checkScene(const std::string& scene, const std::vector<std::string>& pluginDirectories);
 /// \brief Top view of a problem as a PNG.
 int renderScene(const std::string& scene, const std::string& png);
-/// \brief Prints start configurations that close the chain (YAML lines to paste).
-int solveStart(const std::string& scene);
+/// \brief Prints start configurations that close the chain (YAML lines to paste); with
+/// `keepBases` only the arms, each base where the problem's start puts it.
+int solveStart(const std::string& scene, bool keepBases);
 /// \brief The plugins that load from the built-in directory and `pluginDirectories`.
 int listPlugins(const std::vector<std::string>& pluginDirectories);
 /// \brief The OMPL planners.

@@ -57,6 +57,23 @@ grep -q "tuning.min_base_clearance_m: must be within \[0, 10\] m" "$scratch/out.
 expect 0 "solve-start proposes a valid start" "$cli" solve-start "$src/configs/scenes/c.yaml"
 grep -q "# valid start" "$scratch/out.txt" && grep -q "from the nearest joint limit" "$scratch/out.txt" ||
   { echo "FAIL: solve-start report"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# A start joint at its limit: check warns, solve-start --keep-bases gives that arm room and keeps
+# every base and every arm that had room, and check is then quiet.
+pinned_r3="[2.000000, 7.500000, -0.000000, 6.099538, 6.261305, -1.121065, -1.998647, -1.387149, -3.141593]"
+r1_start="[3.500000, 5.300000, 1.570796, -0.183647, -1.092649, 1.121065, -3.170009, -1.387149, 1.570796]"
+sed "s|\.\./robots/|$src/configs/robots/|; /name: r3/,/start:/ s|start: \[.*\]|start: $pinned_r3|" \
+  "$src/configs/scenes/d.yaml" > "$scratch/pinned.yaml"
+expect 0 "check: a start joint at its limit" "$cli" check "$scratch/pinned.yaml"
+grep -q "warning: joint 'shoulder_lift_joint' starts 0.022 rad from its limit" "$scratch/out.txt" ||
+  { echo "FAIL: check names the joint at its limit"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 0 "solve-start --keep-bases" "$cli" solve-start --keep-bases "$scratch/pinned.yaml"
+grep -q "# valid start" "$scratch/out.txt" && grep -qF "start: $r1_start   # r1" "$scratch/out.txt" &&
+  grep -qF "start: [2.000000, 7.500000, -0.000000, " "$scratch/out.txt" && ! grep -qF "start: $pinned_r3" "$scratch/out.txt" ||
+  { echo "FAIL: solve-start --keep-bases"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+solved_r3="$(sed -n 's|^ *start: \(\[.*\]\)   # r3$|\1|p' "$scratch/out.txt")"
+sed "/name: r3/,/start:/ s|start: \[.*\]|start: $solved_r3|" "$scratch/pinned.yaml" > "$scratch/unpinned.yaml"
+expect 0 "check after solve-start --keep-bases" "$cli" check "$scratch/unpinned.yaml"
+! grep -q "warning: joint" "$scratch/out.txt" || { echo "FAIL: the solved start still warns"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # Robot descriptions: the shipped mesh robot checks, uploads with its meshes and SRDF, and plans.
 expect 0 "check-robot on the mesh robot" "$cli" check-robot "$src/configs/robots/ur5_omni_mesh.yaml" --samples 200 \
   --srdf-out "$scratch/written.srdf"
