@@ -49,12 +49,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   const auto& robot = *problem.team->members[static_cast<std::size_t>(query.robot)].robot;
   const JointVector& startQ = problem.startConfigurations[static_cast<std::size_t>(query.robot)];
   const JointVector startArm = startQ.tail(robot.armDof());
-  const bool hasPreferred = query.preferred.size() == robot.dof();
-  // Every sample's IK starts from the arm the robot has: the preferred configuration's, else the
-  // start's. An arm holding the object keeps its IK branch (elbow, wrist, the turn of a joint
-  // with a range over 2π), so a witness on another branch — what a neutral seed gives — is one
-  // the decentralized layer cannot reach from the start.
-  const JointVector sampleArm = hasPreferred ? JointVector(query.preferred.tail(robot.armDof())) : startArm;
+  const JointVector neutralArm = robot.neutralArmConfiguration();
   const kinematics::IkParams ik = params.ikFor(robot.armDof());
   int noIk = 0, collision = 0, low = 0, close = 0;
   auto consider = [&](const Eigen::Vector3d& base, const JointVector& armSeed) {
@@ -84,7 +79,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   };
 
   bool more = true;
-  if (hasPreferred) {
+  if (query.preferred.size() == robot.dof()) {
     more = consider(query.preferred.head<3>(), query.preferred.tail(robot.armDof()));
   }
   if (more && params.nominalFirst && problem.team->size() > 0) {
@@ -100,7 +95,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   for (int k = 0; more && result.samples < params.maxSamples; ++k) {
     const Eigen::Vector3d u = params.lowDiscrepancy ? haltonPoint(static_cast<std::uint64_t>(k), shift)
                                                     : Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-    more = consider(region.at(u), sampleArm);
+    more = consider(region.at(u), neutralArm);
   }
   if (!result.nonEmpty) {
     const int worst = std::max({noIk, collision, low, close, result.metricFailures});
