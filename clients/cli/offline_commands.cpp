@@ -52,7 +52,7 @@ LimitMargin jointLimitMargin(const model::RobotModel& model, const JointVector& 
   return out;
 }
 
-/// A start joint closer than this to its limit can hardly move on: `check` says so [rad].
+/// A six-joint arm's start joint closer than this to its limit pins the arm: `check` says so [rad].
 constexpr double kTightLimitMargin = 0.1;
 
 }  // namespace
@@ -88,9 +88,11 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
                 atGoal.nonEmpty ? "non-empty" : ("EMPTY (" + atGoal.reason + ")").c_str(), atStart.ok ? atStart.value : 0.0,
                 atStart.ok && atStart.value > schf->threshold() ? "" : " (not above the threshold: --strict-threshold refuses it)",
                 bestStart.nonEmpty ? bestStart.metric.value : 0.0, bestGoal.nonEmpty ? bestGoal.metric.value : 0.0);
-    // A joint at its limit at the start stays pinned there: tracking cannot move it on, and the
-    // arm cannot change to an IK branch with room while it holds the object.
-    if (const auto limit = jointLimitMargin(*member.robot, q); limit.margin < kTightLimitMargin) {
+    // A joint of a six-joint arm at its limit at the start pins the arm: tracking cannot move
+    // that joint on, and the arm cannot change to an IK branch with room while it holds the
+    // object. A redundant arm moves off the limit along its self-motion (docs/problem-files.md).
+    const auto limit = jointLimitMargin(*member.robot, q);
+    if (member.robot->armDof() <= 6 && limit.margin < kTightLimitMargin) {
       std::printf("         warning: joint '%s' starts %.3f rad from its limit; `m3plan solve-start --keep-bases` proposes an arm with room\n",
                   limit.joint.c_str(), limit.margin);
     }
