@@ -33,7 +33,9 @@ team:
   - name: r3
     robot: ../robots/ur5_omni.yaml
     grasp: {xyz: [0, 0.5, 0], rpy: [1.5707963, 0, 0]}
-    start: [2.000000, 7.500000, -0.000000, 6.099538, 6.261305, -1.121065, -1.998647, -1.387149, -3.141593]
+    # The arm from `m3plan solve-start --keep-bases` (until 2026-12-24 shoulder_lift started
+    # 0.022 rad from its limit, which pinned the arm: docs/benchmarks.md, "Starts with room").
+    start: [2.000000, 7.500000, -0.000000, -0.183647, -1.092649, 1.121065, 3.113176, 4.896036, -3.141593]
 start: {xyz: [3.5, 7.5, 1.0], rpy: [0, 0, 1.5707963]}
 goal: {xyz: [21.5, 7.5, 1.0], rpy: [0, 0, 1.5707963]}
 bounds:

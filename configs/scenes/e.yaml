@@ -37,7 +37,9 @@ team:
   - name: r4
     robot: ../robots/iiwa14_omni.yaml
     grasp: {xyz: [0, -0.6, 0], rpy: [-1.5707963, 0, 0]}
-    start: [5.300000, 7.500000, 3.141593, -0.617046, 2.086629, -1.071090, 1.475366, -0.118054, 0.699664, -0.608142]
+    # Where `m3plan solve-start` places it (until 2026-12-24 at (5.3, 7.5), 0.25 m from the first
+    # wall: f_RC 0.284 at the start, below the threshold; docs/benchmarks.md, "Starts with room").
+    start: [5.159220, 7.947831, 3.141593, 0.127401, 1.770489, -1.458071, 1.323259, -0.213425, 1.433104, -0.058878]
 start: {xyz: [3.5, 7.5, 1.0], rpy: [0, 0, 1.5707963]}
 goal: {xyz: [21.5, 7.5, 1.0], rpy: [0, 0, 1.5707963]}
 bounds:

@@ -48,7 +48,10 @@ expect 0 "plan --strict-threshold --control-period 0.01" "$cli" plan --local --s
   --strict-threshold --control-period 0.01 --min-base-clearance 0.05
 grep -q "resampled every 0.010 s" "$scratch/out.txt" && grep -q "timing: .* s to execute within the velocity and acceleration limits" "$scratch/out.txt" ||
   { echo "FAIL: plan report lacks the timing or the resampling"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
-expect 3 "a start whose robot is below the strict threshold" "$cli" plan --local --scene "$src/configs/scenes/e.yaml" --time 5 \
+# Scene (e) with r4 where it first stood, 0.25 m from the first wall: f_RC 0.28 at the start.
+sed "s|\.\./robots/|$src/configs/robots/|; /name: r4/,/start:/ s|start: \[.*\]|start: [5.300000, 7.500000, 3.141593, -0.617046, 2.086629, -1.071090, 1.475366, -0.118054, 0.699664, -0.608142]|" \
+  "$src/configs/scenes/e.yaml" > "$scratch/e-low-start.yaml"
+expect 3 "a start whose robot is below the strict threshold" "$cli" plan --local --scene "$scratch/e-low-start.yaml" --time 5 \
   --strict-threshold
 grep -q "f_RC at the start is 0.28" "$scratch/out.txt" || { echo "FAIL: the strict start names the robot"; failures=$((failures + 1)); }
 expect 1 "a base clearance out of range" "$cli" plan --local --scene "$src/configs/scenes/a.yaml" --min-base-clearance 20

@@ -191,8 +191,13 @@ TEST(StrictThreshold, EveryWaypointBeatsTheThreshold) {
 }
 
 TEST(StrictThreshold, AStartBelowTheThresholdIsAnInvalidStart) {
-  // Scene (e)'s r4 starts at f_RC 0.28: fine for SCHF, impossible for the strict bound.
-  const auto& scene = test::shippedPlanningScene("e");
+  // Scene (e) with r4 where it first stood, its base 0.25 m from the first wall: f_RC 0.28 at the
+  // start, fine for SCHF, impossible for the strict bound.
+  auto problem = std::make_shared<world::Problem>(*test::shippedPlanningScene("e").problem);
+  JointVector r4(problem->startConfigurations[3].size());
+  r4 << 5.3, 7.5, 3.141593, -0.617046, 2.086629, -1.071090, 1.475366, -0.118054, 0.699664, -0.608142;
+  problem->startConfigurations[3] = r4;
+  const auto scene = plugin_host::createPlanningScene(test::builtinPlugins(), problem);  // its formation from this start
   PlanParams params;
   params.strictThreshold = true;
   const auto r = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
