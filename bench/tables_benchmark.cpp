@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +128,21 @@ nlohmann::json cellRecord(const Cell& cell, int run, std::uint64_t seed, int thr
           {"planner", cell.planner},   {"threshold", cell.threshold}, {"time_limit_s", cell.timeLimit},
           {"run", run},                {"seed", seed},        {"threads", threads},
           {"key", cell.key(run)}};
+}
+
+/// Which version of a scene file a run was planned on: 64-bit FNV-1a of its bytes, in hex; empty
+/// when the file cannot be read (render-only from a record whose scenes are elsewhere).
+std::string sceneFingerprint(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (char c; in.get(c);) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
 }
 
 /// Loads scenes and builds planners once per (scene, framework, thres).
@@ -470,6 +486,10 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
   const int runs = runsOf(options);
   std::filesystem::create_directories(options.outDir);
   const auto resultsPath = std::filesystem::path(options.outDir) / "results.jsonl";
+  std::map<std::string, std::string> sceneFiles;  // scene → its file's fingerprint
+  for (const auto& c : cells) {
+    if (!sceneFiles.count(c.scene)) sceneFiles[c.scene] = sceneFingerprint(std::filesystem::path(options.scenesDir) / (c.scene + ".yaml"));
+  }
   std::map<std::string, nlohmann::json> records;
   if (std::ifstream in(resultsPath); in) {
     std::string line;
@@ -481,6 +501,12 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
         // A run made with another --seed or --threads is not this one (it stays in the file).
         if (record.value("seed", std::uint64_t{0}) != options.seed + record.value("run", std::uint64_t{0}) ||
             record.value("threads", 0) != options.threads) {
+          continue;
+        }
+        // Nor is one planned on another version of its scene file (runs recorded before
+        // fingerprints were count as made on the file as it is).
+        if (const auto scene = sceneFiles.find(record.value("scene", std::string{})); scene != sceneFiles.end() &&
+            !scene->second.empty() && record.contains("scene_file") && record["scene_file"] != scene->second) {
           continue;
         }
         const std::string key = record["key"].get<std::string>();
@@ -520,6 +546,7 @@ nlohmann::json runTablesBenchmark(const TablesOptions& options) {
   };
   const auto keep = [&](nlohmann::json record) {
     record["profile"] = options.profile;
+    record["scene_file"] = sceneFiles.at(record["scene"].get<std::string>());
     out << record.dump() << '\n' << std::flush;  // one line per run: an interruption loses at most the ones in flight
     const std::string key = record["key"].get<std::string>();
     records[key] = std::move(record);

@@ -33,6 +33,14 @@ grep -q '"runs_before":1' "$scratch.json" || fail "the second run did not find t
   fail "the run with seed 2 exited $?"
 grep -q '"runs_now":1' "$scratch.json" || fail "seed 2 reused seed 1's run: $(cat "$scratch.json")"
 [ "$(wc -l < "$scratch/results.jsonl")" -eq 2 ] || fail "results.jsonl should hold both seeds' runs"
+# A run planned on another version of its scene file is not this one either: made again, both kept.
+grep -q '"scene_file":"[0-9a-f]\{16\}"' "$scratch/results.jsonl" || fail "the record lacks the scene file's fingerprint"
+mkdir -p "$scratch.scenes" && sed "s|\.\./robots/|$src/configs/robots/|" "$src/configs/scenes/a.yaml" > "$scratch.scenes/a.yaml"
+"$bench" --json tables --profile smoke --out "$scratch" --scenes-dir "$scratch.scenes" \
+  --paper-numbers "$src/docs/reference/paper-tables.json" --progress never > "$scratch.json" 2> "$scratch.err" ||
+  fail "the run on the edited scene exited $?: $(cat "$scratch.err")"
+grep -q '"runs_now":1' "$scratch.json" || fail "a run on another version of the scene was reused: $(cat "$scratch.json")"
+[ "$(wc -l < "$scratch/results.jsonl")" -eq 3 ] || fail "results.jsonl should keep the runs on both versions"
 # The scaling benchmark's smallest run: a generated 2-robot corridor, both frameworks' checks.
 "$bench" --json scaling --robots 2 --checks 5 --plans 0 --robots-dir "$src/configs/robots" > "$scratch.scaling.json" 2>&1 ||
   fail "scaling exited $?: $(cat "$scratch.scaling.json")"
