@@ -55,6 +55,7 @@ add_library(m3plan_core SHARED
   src/baselines/composite_layout.cpp
   src/baselines/closed_chain_constraint.cpp
   src/baselines/constrained_composite_planner.cpp
+  src/baselines/seeded_atlas.cpp
   src/plugin_host/plugin_registry.cpp
   src/plugin_host/planning_setup.cpp
 )

@@ -33,6 +33,7 @@
 #include "../planning/seed_mixing.hpp"
 #include "../planning/seeded_ompl.hpp"
 #include "../planning/start_check.hpp"
+#include "seeded_atlas.hpp"
 
 namespace m3plan::baselines {
 namespace {
@@ -156,15 +157,16 @@ class CompositeInstance {
       return std::make_shared<SeededRealVectorSampler>(s, samplerSeed);
     });
     constraint_ = std::make_shared<OmplClosedChain>(*problem.team, cparams.tolerance, cparams.projectionIterations);
+    const auto atlasSeed = static_cast<std::uint32_t>(mix(seed, 0x61746c73ULL));  // chart picks, atlas samples
     switch (cparams.method) {
       case ConstrainedMethod::Projection:
         space_ = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint_);
         break;
       case ConstrainedMethod::Atlas:
-        space_ = std::make_shared<ob::AtlasStateSpace>(ambient, constraint_);
+        space_ = std::make_shared<detail::SeededAtlasStateSpace>(ambient, constraint_, atlasSeed);
         break;
       case ConstrainedMethod::TangentBundle:
-        space_ = std::make_shared<ob::TangentBundleStateSpace>(ambient, constraint_);
+        space_ = std::make_shared<detail::SeededTangentBundleStateSpace>(ambient, constraint_, atlasSeed);
         break;
     }
     space_->setDelta(cparams.delta);

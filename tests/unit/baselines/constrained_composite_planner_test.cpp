@@ -1,6 +1,8 @@
 // PJ / AT / TB (the paper's fully centralized baselines): each solves a small open problem with a
 // path that passes the end-to-end validation; bad requests and impossible goals are statuses.
 
+#include <algorithm>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -50,6 +52,32 @@ TEST_P(EveryBaseline, SolvesTheOpenPairWithAValidatedPath) {
   EXPECT_EQ(r.metrics.size(), r.objectPath.size());
   EXPECT_GT(r.timing.validityChecks, 0);
   EXPECT_GE(r.quality.pathLength, 3.0 - 1e-3);  // the goal is 3 m from the start
+}
+
+// A run is repeated by its seed, in the same process (AT and TB sampled from OMPL's process-wide
+// sequence before their sampler was seeded), and another seed samples otherwise.
+TEST_P(EveryBaseline, TheSameSeedPlansTheSamePath) {
+  const auto& [method, plannerName] = GetParam();
+  planning::PlanParams params;
+  params.planner = plannerName;
+  params.timeLimit = 120.0;
+  params.threads = 1;
+  const auto planWith = [&](std::uint64_t seed) {
+    params.seed = seed;
+    auto r = plannerOf(method).plan(params);
+    EXPECT_EQ(r.status, PlanStatus::ExactSolution) << r.message;
+    return r;
+  };
+  const auto first = planWith(5), again = planWith(5), other = planWith(6);
+  EXPECT_EQ(first.timing.validityChecks, again.timing.validityChecks);
+  ASSERT_EQ(first.objectPath.size(), again.objectPath.size());
+  for (std::size_t k = 0; k < first.objectPath.size(); ++k) {
+    EXPECT_TRUE(first.objectPath[k].isApprox(again.objectPath[k], 0.0)) << "waypoint " << k;
+  }
+  const bool samePath = first.objectPath.size() == other.objectPath.size() &&
+                        std::equal(first.objectPath.begin(), first.objectPath.end(), other.objectPath.begin(),
+                                   [](const Pose& a, const Pose& b) { return a.isApprox(b, 0.0); });
+  EXPECT_FALSE(samePath && first.timing.validityChecks == other.timing.validityChecks);
 }
 
 // PJ with RRTConnect cannot reach its projected samples along the manifold (the paper's 0/10);
