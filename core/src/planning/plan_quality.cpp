@@ -50,7 +50,10 @@ PlanQuality measurePlanQuality(const std::vector<Pose>& objectPath, const std::v
     for (std::size_t k = 0; k < n; ++k) {
       // Fraction of the translation done; a turn in place counts by waypoints.
       const double s = q.pathLength > 1e-9 ? travelled[k] / q.pathLength : static_cast<double>(k) / static_cast<double>(n - 1);
-      q.maxYawExcursion = std::max(q.maxYawExcursion, std::abs(yaw[k] - (yaw.front() + s * needed)));
+      // Headings compared as angles: a path that winds the long way round to the goal's heading
+      // is at most π off (opposite), and not off at all where it arrives.
+      const double off = std::remainder(yaw[k] - (yaw.front() + s * needed), 2.0 * std::numbers::pi);
+      q.maxYawExcursion = std::max(q.maxYawExcursion, std::abs(off));
     }
   }
   std::vector<double> team;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "common/test_planning.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
@@ -204,6 +205,16 @@ TEST(StrictThreshold, AStartBelowTheThresholdIsAnInvalidStart) {
   EXPECT_EQ(r.status, PlanStatus::InvalidStart);
   EXPECT_THAT(r.message, HasSubstr("robot 'r4': f_RC at the start is 0.28"));
   EXPECT_THAT(r.message, HasSubstr("strict_threshold"));
+}
+
+TEST(PlanQuality, ATurnTheLongWayRoundIsAtMostHalfATurnOff) {
+  // From yaw 0 to π/2 clockwise through −3π/2: opposite the straight turn's heading halfway (at
+  // x = 2: −3π/4 against π/4), at the goal's heading where it arrives.
+  std::vector<Pose> path;
+  for (int k = 0; k <= 4; ++k) path.push_back(poseAt(k, -0.375 * std::numbers::pi * k));
+  const auto q = measurePlanQuality(path, {}, {});
+  EXPECT_NEAR(q.maxYawExcursion, std::numbers::pi, 1e-9);
+  EXPECT_NEAR(q.rotation, 1.5 * std::numbers::pi, 1e-9);
 }
 
 }  // namespace

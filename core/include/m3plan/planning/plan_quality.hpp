@@ -28,8 +28,9 @@ struct PlanQuality {
   /// rotation angles [rad].
   double rotation = 0.0;
   /// \brief Largest difference between the object's yaw and the yaw of the straight start–goal
-  /// interpolation at the same fraction of the path's translation [rad]: how far the object
-  /// wheels away from the turn it needs.
+  /// interpolation at the same fraction of the path's translation, as an angle in [0, π] [rad]:
+  /// how far the object wheels away from the turn it needs (a turn the long way round reaches π;
+  /// `rotation` counts the winding).
   double maxYawExcursion = 0.0;
   /// \brief Time from start of the last waypoint [s] (the team's time-optimal timing).
   double executionSeconds = 0.0;
