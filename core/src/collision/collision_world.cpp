@@ -80,6 +80,7 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const world::Environment> environ
   while (extent.prod() / (cell * cell * cell) > static_cast<double>(params_.maxDistanceFieldCells)) cell *= 2.0;
   const GridFrame g3 = alignedGrid(box, cell, false);
   obstacleField_ = DistanceGrid(g3.origin, g3.cell, g3.dims, rasterize(tree, g3, false, 0.0));
+  obstacleCellsAreVoxels_ = cell == environment_->resolution();  // octree voxels sit on multiples of it too
 
   // 2-D field of ground obstacles over the workspace itself: its edge counts as an obstacle.
   // Same cell budget (a small octree file can span a huge area at a fine resolution).

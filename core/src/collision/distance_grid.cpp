@@ -84,14 +84,29 @@ double DistanceGrid::boundaryDistance(const Eigen::Vector3d& p) const {
 }
 
 double DistanceGrid::nearest(const Eigen::Vector3d& p) const {
+  bool unused = false;
+  return nearest(p, unused);
+}
+
+double DistanceGrid::nearest(const Eigen::Vector3d& p, bool& insideOccupied) const {
+  insideOccupied = false;
   if (distance_.empty()) return 0.0;
   const double edge = boundaryDistance(p);
   if (!(edge > 0.0)) return 0.0;
-  const Eigen::Vector3d rel = (p - origin_) / cell_;
+  const Eigen::Vector3d rel = (p - origin_) / cell_;  // within (0, dims): edge > 0
   const int i = std::min(static_cast<int>(rel.x()), dims_.x() - 1);
   const int j = std::min(static_cast<int>(rel.y()), dims_.y() - 1);
-  const int k = dims_.z() > 1 ? std::min(static_cast<int>(rel.z()), dims_.z() - 1) : 0;
-  return std::min(at(i, j, k), edge);
+  const bool flat = dims_.z() == 1;
+  const int k = flat ? 0 : std::min(static_cast<int>(rel.z()), dims_.z() - 1);
+  const double d = at(i, j, k);
+  if (d == 0.0) {
+    const auto awayFromFaces = [](double u) {
+      const double within = u - std::floor(u);
+      return within >= 1e-6 && within <= 1.0 - 1e-6;
+    };
+    insideOccupied = awayFromFaces(rel.x()) && awayFromFaces(rel.y()) && (flat || awayFromFaces(rel.z()));
+  }
+  return std::min(d, edge);
 }
 
 double DistanceGrid::bilinear2d(double x, double y) const {

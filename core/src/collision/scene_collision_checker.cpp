@@ -17,6 +17,10 @@ struct SceneCollisionChecker::ObjectGeometry {
   /// proves the object free much closer to obstacles.
   std::vector<Eigen::Vector3d> coverCentres;
   double coverRadius = 0.0;
+  /// A finer cover, tried where the first does not prove the object free: near a wall or through
+  /// an opening, where FCL's box-in-octree test took ~9 µs a call. Its centres lie inside the box.
+  std::vector<Eigen::Vector3d> fineCentres;
+  double fineRadius = 0.0;
 };
 
 namespace {
@@ -42,6 +46,7 @@ bool provenFree(const CollisionWorld& world, const Eigen::Vector3d& centre, doub
 /// Largest cell of a sphere cover [m]: a link's, the object's.
 constexpr double kLinkCoverCell = 0.2;
 constexpr double kObjectCoverCell = 0.3;
+constexpr double kObjectFineCoverCell = 0.15;
 
 /// Base-frame shapes may overhang the footprint by this much and still count as under it; the
 /// rectangle tested is larger by kFootprintTestMargin, so that an obstacle merely touching such
@@ -200,6 +205,21 @@ bool shapesIntersect(const ShapeGeometry& a, const std::vector<Pose>& posesA, co
   return fclIntersect(*a.geometry, shapePose(a, posesA), *b.geometry, shapePose(b, posesB));
 }
 
+/// shapesIntersect with the bounding spheres' centres given (sphereCentres).
+bool shapesIntersect(const ShapeGeometry& a, const Eigen::Vector3d& centreA, const std::vector<Pose>& posesA,
+                     const ShapeGeometry& b, const Eigen::Vector3d& centreB, const std::vector<Pose>& posesB) {
+  const double reach = a.radius + b.radius;
+  if ((centreA - centreB).squaredNorm() > reach * reach) return false;
+  return fclIntersect(*a.geometry, shapePose(a, posesA), *b.geometry, shapePose(b, posesB));
+}
+
+/// The world centres of a robot's bounding spheres, one transform per shape rather than two per
+/// pair tested: a robot–robot check tests ~130 pairs, almost all of them far apart.
+void sphereCentres(const RobotCollisionGeometry& g, const std::vector<Pose>& linkPoses, std::vector<Eigen::Vector3d>& out) {
+  out.resize(g.shapes.size());
+  for (std::size_t s = 0; s < g.shapes.size(); ++s) out[s] = sphereCentre(g.shapes[s], linkPoses);
+}
+
 }  // namespace
 
 SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorld> world,
@@ -213,6 +233,7 @@ SceneCollisionChecker::SceneCollisionChecker(std::shared_ptr<const CollisionWorl
   objectGeometry_->box = std::make_shared<fcl::Box<double>>(object_->size.x(), object_->size.y(), object_->size.z());
   objectGeometry_->radius = 0.5 * object_->size.norm();
   coverBox(object_->size, kObjectCoverCell, objectGeometry_->coverCentres, objectGeometry_->coverRadius);
+  coverBox(object_->size, kObjectFineCoverCell, objectGeometry_->fineCentres, objectGeometry_->fineRadius);
 }
 
 SceneCollisionChecker::~SceneCollisionChecker() = default;
@@ -233,6 +254,22 @@ bool SceneCollisionChecker::objectCollides(const Pose& objectPose, double& freeM
   if (cover > 0.0) {
     freeMargin = cover;
     return false;
+  }
+  if (world_->params().distanceFieldPrefilter) {
+    // The finer cover's centres, inside the box: one inside an occupied voxel is a collision (FCL
+    // says so too, ~45 % of its calls on scene (c)); every sphere proven free, no collision.
+    const auto& field = world_->obstacleField();
+    const bool voxels = world_->obstacleCellsAreVoxels();
+    double slack = std::numeric_limits<double>::infinity();
+    bool inside = false;
+    for (const auto& c : objectGeometry_->fineCentres) {
+      slack = std::min(slack, field.nearest(objectPose * c, inside) - fieldMargin(field) - objectGeometry_->fineRadius);
+      if (inside && voxels) return true;
+    }
+    if (slack > 0.0) {
+      freeMargin = slack;
+      return false;
+    }
   }
   return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());
 }
@@ -265,10 +302,13 @@ std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot,
 
 std::optional<Contact> SceneCollisionChecker::selfContact(int robot, const std::vector<Pose>& linkPoses) const {
   const auto& g = *robots_[static_cast<std::size_t>(robot)];
+  thread_local std::vector<Eigen::Vector3d> centres;
+  sphereCentres(g, linkPoses, centres);
   for (const auto& [a, b] : g.selfPairs) {
-    const auto& sa = g.shapes[static_cast<std::size_t>(a)];
-    const auto& sb = g.shapes[static_cast<std::size_t>(b)];
-    if (shapesIntersect(sa, linkPoses, sb, linkPoses)) return Contact{sa.link, sb.link};
+    const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+    const auto& sa = g.shapes[ia];
+    const auto& sb = g.shapes[ib];
+    if (shapesIntersect(sa, centres[ia], linkPoses, sb, centres[ib], linkPoses)) return Contact{sa.link, sb.link};
   }
   return std::nullopt;
 }
@@ -289,9 +329,24 @@ std::vector<std::pair<int, int>> SceneCollisionChecker::intersectingLinkPairs(in
 
 std::optional<Contact> SceneCollisionChecker::robotRobotContact(int robotI, const std::vector<Pose>& posesI, int robotJ,
                                                                 const std::vector<Pose>& posesJ) const {
-  for (const auto& a : robots_[static_cast<std::size_t>(robotI)]->shapes) {
-    for (const auto& b : robots_[static_cast<std::size_t>(robotJ)]->shapes) {
-      if (shapesIntersect(a, posesI, b, posesJ)) return Contact{a.link, b.link};
+  const auto& gi = *robots_[static_cast<std::size_t>(robotI)];
+  const auto& gj = *robots_[static_cast<std::size_t>(robotJ)];
+  thread_local std::vector<Eigen::Vector3d> centresI, centresJ;
+  sphereCentres(gi, posesI, centresI);
+  sphereCentres(gj, posesJ, centresJ);
+  // The box around robot j's spheres: a sphere of robot i that misses it meets none of them, so
+  // its pairs are skipped unseen (the same pairs reach FCL, in the same order, as one by one).
+  Eigen::AlignedBox3d boxJ;
+  for (std::size_t b = 0; b < gj.shapes.size(); ++b) {
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(gj.shapes[b].radius);
+    boxJ.extend(centresJ[b] - r);
+    boxJ.extend(centresJ[b] + r);
+  }
+  for (std::size_t a = 0; a < gi.shapes.size(); ++a) {
+    const auto& sa = gi.shapes[a];
+    if (boxJ.isEmpty() || boxJ.squaredExteriorDistance(centresI[a]) > sa.radius * sa.radius) continue;
+    for (std::size_t b = 0; b < gj.shapes.size(); ++b) {
+      if (shapesIntersect(sa, centresI[a], posesI, gj.shapes[b], centresJ[b], posesJ)) return Contact{sa.link, gj.shapes[b].link};
     }
   }
   return std::nullopt;
@@ -300,11 +355,23 @@ std::optional<Contact> SceneCollisionChecker::robotRobotContact(int robotI, cons
 std::optional<Contact> SceneCollisionChecker::robotObjectContact(int robot, const std::vector<Pose>& linkPoses,
                                                                  const Pose& objectPose) const {
   const auto& g = *robots_[static_cast<std::size_t>(robot)];
-  const double objectRadius = objectGeometry_->radius;
+  // A sphere that misses the box exactly (its centre farther from the box than its radius) rules
+  // a shape out; the object's own bounding sphere (1.3 m for a 2.4 m panel) let nearly every
+  // link near it through to FCL.
+  const Pose toObject = objectPose.inverse();
+  const Eigen::Array3d half = 0.5 * object_->size.array();
+  const auto missesBox = [&](const Eigen::Vector3d& centre, double radius) {
+    const Eigen::Array3d outside = ((toObject * centre).array().abs() - half).max(0.0);
+    return outside.matrix().squaredNorm() > radius * radius;
+  };
   for (const int index : g.objectShapes) {
     const auto& s = g.shapes[static_cast<std::size_t>(index)];
-    const double reach = s.radius + objectRadius;
-    if ((sphereCentre(s, linkPoses) - objectPose.translation()).squaredNorm() > reach * reach) continue;
+    if (missesBox(sphereCentre(s, linkPoses), s.radius)) continue;
+    const Pose& link = linkPoses[static_cast<std::size_t>(s.link)];
+    if (!s.coverCentres.empty() &&
+        std::all_of(s.coverCentres.begin(), s.coverCentres.end(), [&](const Eigen::Vector3d& c) { return missesBox(link * c, s.coverRadius); })) {
+      continue;
+    }
     if (fclIntersect(*s.geometry, shapePose(s, linkPoses), *objectGeometry_->box, objectPose)) return Contact{s.link, -1};
   }
   return std::nullopt;

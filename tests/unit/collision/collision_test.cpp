@@ -7,6 +7,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -312,6 +313,117 @@ TEST(Prefilter, BasesCloseToGroundObstaclesAgreeWithThePlainFclCheck) {
   }
   EXPECT_GT(colliding, checked / 10);
   EXPECT_LT(colliding, checked * 9 / 10);
+}
+
+TEST(Prefilter, ObjectPosesNearObstaclesAgreeWithThePlainFclCheck) {
+  // Scene (c)'s panel everywhere, much of it through its walls, openings and pillars: the finer
+  // cover (proving it free) and its centres in occupied voxels (proving a collision) may only
+  // skip FCL calls, never change an answer.
+  const auto& scene = test::shippedScene("c");
+  const SceneCollisionChecker& plain = plainCheckerOfSceneC();
+  ASSERT_TRUE(scene.checker->world().obstacleCellsAreVoxels());
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> x(1.0, 24.0), y(1.0, 14.0), z(0.2, 1.8), angle(-0.6, 0.6), yaw(-3.2, 3.2);
+  int colliding = 0;
+  constexpr int kPoses = 6000;
+  for (int i = 0; i < kPoses; ++i) {
+    const Pose pose = makePose(x(rng), y(rng), z(rng), angle(rng), angle(rng), yaw(rng));
+    const bool expected = plain.objectCollides(pose);
+    colliding += expected;
+    ASSERT_EQ(scene.checker->objectCollides(pose), expected) << pose.translation().transpose();
+  }
+  EXPECT_GT(colliding, kPoses / 10);
+  EXPECT_LT(colliding, kPoses * 9 / 10);
+}
+
+/// Any non-grasp link shape of `robot` meeting the box, by FCL alone (no sphere tests).
+bool referenceRobotObjectContact(const model::RobotModel& robot, const std::vector<Pose>& links, const Pose& objectPose,
+                                 const Eigen::Vector3d& objectSize) {
+  const fcl::Box<double> box(objectSize.x(), objectSize.y(), objectSize.z());
+  const auto& grasp = robot.graspLinks();
+  for (std::size_t l = 0; l < robot.links().size(); ++l) {
+    if (std::find(grasp.begin(), grasp.end(), static_cast<int>(l)) != grasp.end()) continue;
+    for (const auto& shape : robot.links()[l].shapes) {
+      const FclShape fcl = makeFclShape(shape);
+      if (fclIntersect(*fcl.geometry, links[l] * shape.origin, box, objectPose)) return true;
+    }
+  }
+  return false;
+}
+
+/// Any pair of link shapes of two robots meeting, by FCL alone.
+bool referenceRobotRobotContact(const model::RobotModel& a, const std::vector<Pose>& linksA, const model::RobotModel& b,
+                                const std::vector<Pose>& linksB) {
+  for (std::size_t la = 0; la < a.links().size(); ++la) {
+    for (const auto& sa : a.links()[la].shapes) {
+      const FclShape fa = makeFclShape(sa);
+      for (std::size_t lb = 0; lb < b.links().size(); ++lb) {
+        for (const auto& sb : b.links()[lb].shapes) {
+          const FclShape fb = makeFclShape(sb);
+          if (fclIntersect(*fa.geometry, linksA[la] * sa.origin, *fb.geometry, linksB[lb] * sb.origin)) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+TEST(RobotVsObject, AgreesWithFclOnEveryLinkNearThePanel) {
+  // The shapes' spheres against the box itself, not the object's 1.3 m bounding sphere, skip
+  // FCL for links near the panel that miss it: scene (c)'s robot r1 with random arms and the
+  // panel moved about its grasp.
+  const auto& scene = test::shippedScene("c");
+  const auto& robot = *scene.problem.team->members[0].robot;
+  kinematics::KinematicsWorkspace ws(robot);
+  std::mt19937_64 rng(13);
+  int touching = 0;
+  constexpr int kTrials = 1500;
+  std::uniform_real_distribution<double> push(0.0, 0.5), shift(-0.3, 0.3), turn(-0.5, 0.5);
+  const auto startLinks = kinematics::computeLinkPoses(robot, scene.problem.startConfigurations[0], ws);
+  const Eigen::Vector3d approach = ws.tip.linear().col(2);
+  for (int i = 0; i < kTrials; ++i) {
+    // Pushed towards the robot along its approach axis (into the wrist and forearm), moved and
+    // turned a little; every other trial with a random arm instead of the holding one.
+    JointVector q = scene.problem.startConfigurations[0];
+    if (i % 2 == 1) robot.randomizeArm(q, rng);
+    const auto links = i % 2 == 1 ? kinematics::computeLinkPoses(robot, q, ws) : startLinks;
+    Pose objectPose = scene.problem.startObjectPose;
+    objectPose.translation() += -push(rng) * approach + Eigen::Vector3d(shift(rng), shift(rng), shift(rng));
+    const Eigen::Matrix3d turned = Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                                   Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    objectPose.linear() = turned * objectPose.linear();
+    const bool expected = referenceRobotObjectContact(robot, links, objectPose, scene.problem.object->size);
+    touching += expected;
+    ASSERT_EQ(scene.checker->robotObjectContact(0, links, objectPose).has_value(), expected) << "trial " << i;
+  }
+  EXPECT_GT(touching, kTrials / 30);  // mostly near misses: what the sphere-box test skips
+  EXPECT_LT(touching, kTrials * 9 / 10);
+}
+
+TEST(RobotVsRobot, AgreesWithFclOnEveryShapePair) {
+  // The box around one robot's spheres skips the other's shapes that miss it: two of scene (c)'s
+  // robots with random arms, their bases 0.5–2.5 m apart.
+  const auto& scene = test::shippedScene("c");
+  const auto& a = *scene.problem.team->members[0].robot;
+  const auto& b = *scene.problem.team->members[2].robot;
+  kinematics::KinematicsWorkspace wa(a), wb(b);
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> gap(0.5, 2.5), yaw(-3.2, 3.2), side(-1.0, 1.0);
+  int touching = 0;
+  constexpr int kTrials = 1500;
+  for (int i = 0; i < kTrials; ++i) {
+    const Eigen::Vector2d at(10.0, 7.5);
+    const Eigen::Vector2d offset = gap(rng) * Eigen::Vector2d(side(rng), side(rng)).normalized();
+    const JointVector qa = test::randomConfiguration(a, rng, at.x(), at.y(), yaw(rng));
+    const JointVector qb = test::randomConfiguration(b, rng, at.x() + offset.x(), at.y() + offset.y(), yaw(rng));
+    const auto la = kinematics::computeLinkPoses(a, qa, wa);
+    const auto lb = kinematics::computeLinkPoses(b, qb, wb);
+    const bool expected = referenceRobotRobotContact(a, la, b, lb);
+    touching += expected;
+    ASSERT_EQ(scene.checker->robotRobotContact(0, la, 2, lb).has_value(), expected) << "trial " << i;
+  }
+  EXPECT_GT(touching, kTrials / 20);
+  EXPECT_LT(touching, kTrials * 19 / 20);
 }
 
 TEST(Concurrency, EightThreadsAgreeWithSerial) {

@@ -31,6 +31,9 @@ class CollisionWorld {
   /// \brief Distance from a point to the nearest occupied voxel centre [m] (conservative use: see
   /// SceneCollisionChecker).
   const DistanceGrid& obstacleField() const { return obstacleField_; }
+  /// \brief True when the 3-D field's cells are the octree's voxels (its cell is the octree's
+  /// resolution, not coarser for the cell budget): then an occupied cell is an occupied voxel.
+  bool obstacleCellsAreVoxels() const { return obstacleCellsAreVoxels_; }
   /// \brief Distance in the ground plane to the nearest ground obstacle or the workspace edge [m].
   const DistanceGrid& groundField() const { return groundField_; }
   /// \brief The FCL octree (for the collision layer's own sources).
@@ -43,6 +46,7 @@ class CollisionWorld {
   CollisionParams params_;
   std::unique_ptr<FclOctree> octree_;
   DistanceGrid obstacleField_;
+  bool obstacleCellsAreVoxels_ = false;
   DistanceGrid groundField_;
 };
 

@@ -21,6 +21,10 @@ class DistanceGrid {
   /// \brief Distance at the cell containing p, capped by p's distance to the grid's boundary
   /// (obstacles outside the grid are unknown to it); 0 outside the grid.
   double nearest(const Eigen::Vector3d& p) const;
+  /// \brief nearest(p), and whether p lies inside an occupied cell, at least 1e-6 of a cell from
+  /// its faces (so that whatever contains p shares a neighbourhood of p with that cell); false
+  /// outside the grid.
+  double nearest(const Eigen::Vector3d& p, bool& insideOccupied) const;
   /// \brief Bilinear interpolation in x, y of the z = 0 layer, capped like nearest(); for 2-D grids.
   double bilinear2d(double x, double y) const;
 
