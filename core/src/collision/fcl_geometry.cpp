@@ -1,5 +1,6 @@
 #include "fcl_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace m3plan::collision {
@@ -63,6 +64,63 @@ FclShape makeFclShape(const model::CollisionShape& shape) {
     }
   }
   return out;
+}
+
+void boundingCapsule(const model::CollisionShape& shape, const Eigen::Vector3d& sphereCentre, double sphereRadius,
+                     ShapeGeometry& s) {
+  using Type = model::CollisionShape::Type;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  // half the segment, in the shape frame
+  double radius = sphereRadius;
+  if (shape.type == Type::Cylinder) {
+    half = Eigen::Vector3d(0.0, 0.0, 0.5 * shape.size.y());
+    radius = shape.size.x();
+  } else if (shape.type == Type::Box) {
+    // Along the longest side, the whole length; the radius reaches the cross-section's corners.
+    int longest = 0;
+    shape.size.maxCoeff(&longest);
+    half[longest] = 0.5 * shape.size[longest];
+    Eigen::Vector3d across = 0.5 * shape.size;
+    across[longest] = 0.0;
+    radius = across.norm();
+  }
+  if (shape.type == Type::Cylinder || shape.type == Type::Box) {
+    s.capsuleFrom = shape.origin * (-half);
+    s.capsuleTo = shape.origin * half;
+  } else {
+    s.capsuleFrom = s.capsuleTo = sphereCentre;  // sphere, mesh: the bounding sphere
+  }
+  s.capsuleRadius = radius;
+}
+
+double segmentDistanceSquared(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                              const Eigen::Vector3d& q1) {
+  // Closest points p0 + s·u, q0 + t·v: minimise over s for the best t, clamping to [0, 1] and
+  // re-solving for the other parameter when a clamp binds.
+  constexpr double kDegenerate = 1e-18;
+  const Eigen::Vector3d u = p1 - p0, v = q1 - q0, w = p0 - q0;
+  const double a = u.squaredNorm(), e = v.squaredNorm(), f = v.dot(w);
+  double s = 0.0, t = 0.0;
+  if (a <= kDegenerate && e <= kDegenerate) return w.squaredNorm();
+  if (a <= kDegenerate) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = u.dot(w);
+    if (e <= kDegenerate) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = u.dot(v), denominator = a * e - b * b;
+      s = denominator > kDegenerate ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (w + s * u - t * v).squaredNorm();
 }
 
 Eigen::AlignedBox3d shapeBounds(const model::CollisionShape& shape, const Pose& pose) {

@@ -40,7 +40,21 @@ struct ShapeGeometry {
   // On the base frame, inside the footprint and below the ground-obstacle height: free whenever
   // the ground field proves the footprint free (see groundRectangleProvenFree).
   bool underFootprint = false;
+  // A capsule containing the shape (segment ends in link frame, radius): a cylinder's own axis, a
+  // box's longest axis, a point for a sphere or mesh (its bounding sphere). Two links whose
+  // spheres overlap — neighbours on one arm, arms over one object — are mostly apart by more
+  // than their capsules' radii, which is cheaper to tell than FCL's GJK.
+  Eigen::Vector3d capsuleFrom = Eigen::Vector3d::Zero(), capsuleTo = Eigen::Vector3d::Zero();
+  double capsuleRadius = 0.0;
 };
+
+/// A capsule containing a shape, in its link's frame (see ShapeGeometry).
+void boundingCapsule(const model::CollisionShape& shape, const Eigen::Vector3d& sphereCentre, double sphereRadius,
+                     ShapeGeometry& s);
+
+/// Squared distance between the segments [p0, p1] and [q0, q1].
+double segmentDistanceSquared(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                              const Eigen::Vector3d& q1);
 
 /// Most spheres of one cover (coverBox makes its cells coarser past it).
 constexpr std::size_t kMaxCoverSpheres = 4096;

@@ -128,6 +128,7 @@ std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotMod
       s.origin = shape.origin;
       s.center = shape.origin * made.center;
       coverShape(shape, *s.geometry, s);
+      boundingCapsule(shape, s.center, s.radius, s);
       // Shapes the ground field can vouch for: fixed to the base frame (the footprint is centred
       // on the base's (x, y) only when the base offset has no planar part), within the footprint
       // and entirely below the ground-obstacle height, so that any obstacle they could touch is
@@ -205,11 +206,19 @@ bool shapesIntersect(const ShapeGeometry& a, const std::vector<Pose>& posesA, co
   return fclIntersect(*a.geometry, shapePose(a, posesA), *b.geometry, shapePose(b, posesB));
 }
 
-/// shapesIntersect with the bounding spheres' centres given (sphereCentres).
+/// shapesIntersect with the bounding spheres' centres given (sphereCentres), and the shapes'
+/// capsules tried before FCL.
 bool shapesIntersect(const ShapeGeometry& a, const Eigen::Vector3d& centreA, const std::vector<Pose>& posesA,
                      const ShapeGeometry& b, const Eigen::Vector3d& centreB, const std::vector<Pose>& posesB) {
   const double reach = a.radius + b.radius;
   if ((centreA - centreB).squaredNorm() > reach * reach) return false;
+  const Pose& linkA = posesA[static_cast<std::size_t>(a.link)];
+  const Pose& linkB = posesB[static_cast<std::size_t>(b.link)];
+  const double apart = a.capsuleRadius + b.capsuleRadius + 1e-9;
+  if (segmentDistanceSquared(linkA * a.capsuleFrom, linkA * a.capsuleTo, linkB * b.capsuleFrom, linkB * b.capsuleTo) >
+      apart * apart) {
+    return false;
+  }
   return fclIntersect(*a.geometry, shapePose(a, posesA), *b.geometry, shapePose(b, posesB));
 }
 

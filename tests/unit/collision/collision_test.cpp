@@ -8,6 +8,7 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -424,6 +425,60 @@ TEST(RobotVsRobot, AgreesWithFclOnEveryShapePair) {
   }
   EXPECT_GT(touching, kTrials / 20);
   EXPECT_LT(touching, kTrials * 19 / 20);
+}
+
+TEST(Capsule, SegmentDistanceMatchesADenseSearch) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const auto point = [&] { return Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng)); };
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d p0 = point(), q0 = point();
+    // Every tenth pair degenerate (a point) or parallel, where the closed form has its cases.
+    const Eigen::Vector3d p1 = i % 10 == 0 ? p0 : point();
+    const Eigen::Vector3d q1 = i % 10 == 1 ? q0 + (p1 - p0) : point();
+    double best = std::numeric_limits<double>::infinity();
+    constexpr int kSteps = 400;
+    for (int a = 0; a <= kSteps; ++a) {
+      for (int b = 0; b <= kSteps; ++b) {
+        const Eigen::Vector3d x = p0 + (p1 - p0) * (double(a) / kSteps), y = q0 + (q1 - q0) * (double(b) / kSteps);
+        best = std::min(best, (x - y).norm());
+      }
+    }
+    const double exact = std::sqrt(segmentDistanceSquared(p0, p1, q0, q1));
+    EXPECT_LE(exact, best + 1e-12) << "pair " << i;
+    EXPECT_GE(exact, best - 0.01) << "pair " << i;  // the grid is 1/400 of segments ≤ 3.5 m long
+  }
+}
+
+TEST(Capsule, ContainsItsShape) {
+  // Points of a box, a cylinder and a sphere (each at some origin in its link) lie within their
+  // capsule's radius of its segment.
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  using Type = model::CollisionShape::Type;
+  for (const Type type : {Type::Box, Type::Cylinder, Type::Sphere}) {
+    model::CollisionShape shape;
+    shape.type = type;
+    shape.size = type == Type::Box ? Eigen::Vector3d(0.3, 0.12, 0.5) : type == Type::Cylinder ? Eigen::Vector3d(0.06, 0.4, 0) : Eigen::Vector3d(0.1, 0, 0);
+    shape.origin = makePose(0.1, -0.2, 0.3, 0.4, -0.5, 0.6);
+    const FclShape made = makeFclShape(shape);
+    ShapeGeometry s;
+    boundingCapsule(shape, shape.origin * made.center, made.radius, s);
+    for (int i = 0; i < 2000; ++i) {
+      Eigen::Vector3d local;  // a point of the shape, in its frame
+      if (type == Type::Box) {
+        local = 0.5 * shape.size.cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
+      } else if (type == Type::Cylinder) {
+        Eigen::Vector2d disc(unit(rng), unit(rng));
+        if (disc.norm() > 1.0) disc.normalize();
+        local << shape.size.x() * disc, 0.5 * shape.size.y() * unit(rng);
+      } else {
+        local = shape.size.x() * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized() * std::abs(unit(rng));
+      }
+      const Eigen::Vector3d p = shape.origin * local;
+      EXPECT_LE(std::sqrt(segmentDistanceSquared(p, p, s.capsuleFrom, s.capsuleTo)), s.capsuleRadius + 1e-12);
+    }
+  }
 }
 
 TEST(Concurrency, EightThreadsAgreeWithSerial) {
