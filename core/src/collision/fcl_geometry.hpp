@@ -72,6 +72,9 @@ struct RobotCollisionGeometry {
   std::vector<Eigen::Vector2d> footprintBoundary;  // base-frame samples of the footprint's outline
   std::vector<Eigen::Vector2d> footprintAxis;      // samples of its medial axis (long centre line)
   double footprintHalfWidth = 0.0;
+  // How far below the 2-D field's value at the base centre baseClearance can be at most (its
+  // samples lie within this much, less the field's √2 slope, of the centre; see baseClearance).
+  double clearanceReach = 0.0;
   // A link on the base frame and the inverse of its offset: recovers the base pose (x, y, yaw)
   // from link poses; −1 when no shape is underFootprint.
   int footprintLink = -1;

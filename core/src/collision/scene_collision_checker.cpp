@@ -183,6 +183,7 @@ std::unique_ptr<RobotCollisionGeometry> buildRobotGeometry(const model::RobotMod
   const bool alongX = length >= width;
   const double halfAxis = 0.5 * std::abs(length - width);
   g->footprintHalfWidth = 0.5 * std::min(length, width);
+  g->clearanceReach = std::max(std::sqrt(2.0) * 0.5 * std::hypot(length, width), std::sqrt(2.0) * halfAxis + g->footprintHalfWidth);
   const int axisSteps = std::max(1, static_cast<int>(std::ceil(2.0 * halfAxis / kSpacing)));
   for (int k = 0; k <= axisSteps; ++k) {
     const double t = -halfAxis + 2.0 * halfAxis * k / axisSteps;
@@ -414,6 +415,17 @@ double SceneCollisionChecker::baseClearance(int robot, double x, double y, doubl
   const double halfCell = 0.5 * field.cellSize();
   if (axis - halfCell < g.footprintHalfWidth) return std::min(outline, axis - g.footprintHalfWidth) - halfCell;
   return outline - halfCell;
+}
+
+double SceneCollisionChecker::baseClearance(int robot, double x, double y, double yaw, double atLeast) const {
+  // The field's bilinear interpolant changes by at most √2 per metre (neighbouring cells' distances
+  // differ by at most a cell), and every sample of the footprint lies within clearanceReach / √2
+  // (the axis: less the half width) of the centre; 1 µm covers the field's float rounding.
+  const auto& g = *robots_[static_cast<std::size_t>(robot)];
+  const auto& field = world_->groundField();
+  const double bound = field.bilinear2d(x, y) - g.clearanceReach - 0.5 * field.cellSize() - 1e-6;
+  if (bound >= atLeast) return bound;
+  return baseClearance(robot, x, y, yaw);
 }
 
 std::size_t SceneCollisionChecker::selfPairCount(int robot) const {

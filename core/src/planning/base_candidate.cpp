@@ -38,7 +38,7 @@ BaseCandidate evaluateBaseCandidate(const PlanningScene& scene, int robot, const
     c.outcome = CandidateOutcome::NoIk;
     return c;
   }
-  if (minBaseClearance > 0.0 && scene.checker->baseClearance(robot, base.x(), base.y(), base.z()) < minBaseClearance) {
+  if (minBaseClearance > 0.0 && scene.checker->baseClearance(robot, base.x(), base.y(), base.z(), minBaseClearance) < minBaseClearance) {
     c.q = seed;
     c.outcome = CandidateOutcome::BaseTooClose;
     return c;

@@ -18,7 +18,7 @@ std::string TrackingParams::validate() const {
 }
 
 bool baseClearEnough(const planning::PlanningScene& scene, int robot, const JointVector& q, const TrackingParams& params) {
-  return params.minBaseClearance <= 0.0 || scene.checker->baseClearance(robot, q[0], q[1], q[2]) >= params.minBaseClearance;
+  return params.minBaseClearance <= 0.0 || scene.checker->baseClearance(robot, q[0], q[1], q[2], params.minBaseClearance) >= params.minBaseClearance;
 }
 
 bool withinStepLimits(const JointVector& previous, const JointVector& next, const TrackingParams& params) {

@@ -59,7 +59,7 @@ double formationFactor(const MetricContext& context, int robot, const Eigen::Vec
 }
 
 double clearanceFactor(const MetricContext& context, int robot, const Eigen::Vector3d& base, double safeClearance) {
-  return std::clamp(context.checker->baseClearance(robot, base.x(), base.y(), base.z()) / safeClearance, 0.0, 1.0);
+  return std::clamp(context.checker->baseClearance(robot, base.x(), base.y(), base.z(), safeClearance) / safeClearance, 0.0, 1.0);
 }
 
 }  // namespace m3plan::redundancy

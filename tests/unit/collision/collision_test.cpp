@@ -427,6 +427,30 @@ TEST(RobotVsRobot, AgreesWithFclOnEveryShapePair) {
   EXPECT_LT(touching, kTrials * 19 / 20);
 }
 
+TEST(BaseClearance, TheBoundedQueryAgreesWithTheExactOneAboutItsBound) {
+  // Bases all over scene (c), many near its walls, pillars and low boxes: at least `atLeast`
+  // exactly when the full query says so, and the full query's value below it.
+  const auto& scene = test::shippedScene("c");
+  const auto& checker = *scene.checker;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> x(0.0, 25.0), y(0.0, 15.0), yaw(-3.2, 3.2), bound(0.0, 1.5);
+  int shortcut = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int robot = i % scene.problem.team->size();
+    const double bx = x(rng), by = y(rng), byaw = yaw(rng), atLeast = bound(rng);
+    const double exact = checker.baseClearance(robot, bx, by, byaw);
+    const double bounded = checker.baseClearance(robot, bx, by, byaw, atLeast);
+    ASSERT_EQ(bounded >= atLeast, exact >= atLeast) << bx << ", " << by << ", " << byaw << " at least " << atLeast;
+    if (bounded < atLeast) {
+      ASSERT_EQ(bounded, exact);
+    } else {
+      ASSERT_LE(bounded, exact + 1e-12);
+      shortcut += bounded != exact;
+    }
+  }
+  EXPECT_GT(shortcut, 1000);  // the bound alone answered these
+}
+
 TEST(Capsule, SegmentDistanceMatchesADenseSearch) {
   std::mt19937_64 rng(15);
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);

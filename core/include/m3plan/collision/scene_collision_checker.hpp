@@ -68,6 +68,10 @@ class SceneCollisionChecker {
   /// obstacle or workspace edge; ≤ 0 when the footprint overlaps one. Evaluated on the 2-D
   /// field along the footprint's outline (every 10 cm) and medial axis: accurate to about a cell.
   double baseClearance(int robot, double x, double y, double yaw) const;
+  /// \brief The same where it is below `atLeast`; where it is at least `atLeast`, possibly a
+  /// smaller value that still is (a bound from the field at the base centre alone, most bases
+  /// far from obstacles): for tests against a clearance and for factors that saturate there.
+  double baseClearance(int robot, double x, double y, double yaw, double atLeast) const;
 
   /// \brief Number of self-collision pairs checked for robot i (after exclusions).
   std::size_t selfPairCount(int robot) const;
