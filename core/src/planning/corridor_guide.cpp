@@ -59,9 +59,14 @@ class RelaxedMotion : public ob::MotionValidator {
     ob::State* tmp = space.allocState();
     bool ok = si_->satisfiesBounds(s2);
     int k = 1;
+    Pose poses[2];  // the current step's and the one the field last proved free, alternating
+    const Pose* provenFree = nullptr;
+    double margin = 0.0;
     for (; ok && k <= steps; ++k) {
       space.interpolate(s1, s2, static_cast<double>(k) / steps, tmp);
-      ok = check_.valid(stateToPose(tmp));
+      Pose& pose = poses[provenFree == &poses[0] ? 1 : 0];
+      pose = stateToPose(tmp);
+      ok = check_.valid(pose, provenFree, margin);
     }
     space.freeState(tmp);
     ok ? ++valid_ : ++invalid_;
@@ -180,6 +185,20 @@ RelaxedTeamCheck::RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen
 
 bool RelaxedTeamCheck::valid(const Pose& objectPose) const {
   return !scene_.checker->objectCollides(objectPose) && room(objectPose) > baseRadius_;
+}
+
+bool RelaxedTeamCheck::valid(const Pose& objectPose, const Pose*& provenFree, double& margin) const {
+  // As PlannerInstance::objectFreeUntil: a pose the field proves free with margin m vouches for
+  // the object at poses whose points all moved less than m from it (|Δt| + r·‖ΔR‖_F).
+  const bool vouched = provenFree && (objectPose.translation() - provenFree->translation()).norm() +
+                                             scene_.checker->objectRadius() * (objectPose.linear() - provenFree->linear()).norm() <
+                                         margin;
+  if (!vouched) {
+    provenFree = nullptr;
+    if (scene_.checker->objectCollides(objectPose, margin)) return false;
+    if (margin > 0.0) provenFree = &objectPose;
+  }
+  return room(objectPose) > baseRadius_;
 }
 
 double RelaxedTeamCheck::room(const Pose& objectPose) const {

@@ -67,6 +67,10 @@ class RelaxedTeamCheck {
  public:
   RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen::Vector3d> nominalOffsets, double baseRadius);
   bool valid(const Pose& objectPose) const;
+  /// valid() for consecutive poses of an edge: `provenFree` (null at first) and `margin` carry
+  /// the last pose the distance field proved the object free at, which spares the object checks
+  /// of the poses near it (the bases' room is checked at every one).
+  bool valid(const Pose& objectPose, const Pose*& provenFree, double& margin) const;
   /// The tightest nominal base centre's distance from the ground obstacles [m].
   double room(const Pose& objectPose) const;
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -97,6 +99,34 @@ TEST(RelaxedTeamCheck, RejectsObjectCollisionsAndBasesOnObstaclesAndKeepsTheStar
   EXPECT_FALSE(check.valid(straddling));
   // The base radius matters: in the open with a huge radius nothing fits.
   EXPECT_FALSE(RelaxedTeamCheck(scene, startFormation(scene), 5.0).valid(scene.problem->startObjectPose));
+}
+
+TEST(RelaxedTeamCheck, AlongAnEdgeTheProvenFreePosesVouchForTheirNeighboursWithTheSameAnswers) {
+  // Random 2 m edges over scene (c), 5 cm steps: the edge form (which skips object checks near a
+  // pose the field proved free) answers as the plain check does at every step.
+  const auto& scene = test::shippedPlanningScene("c");
+  const RelaxedTeamCheck check(scene, startFormation(scene), 0.3);
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> x(1.0, 24.0), y(1.0, 14.0), yaw(-3.1, 3.1), unit(-1.0, 1.0);
+  int vouchedSteps = 0, refused = 0;
+  for (int edge = 0; edge < 300; ++edge) {
+    const MinimalPose from = minimal(x(rng), y(rng), 1.0, yaw(rng));
+    const MinimalPose to = from + 2.0 * MinimalPose(unit(rng), unit(rng), 0.0, 0.0, 0.0, 0.3 * unit(rng));
+    Pose poses[2];
+    const Pose* proven = nullptr;
+    double margin = 0.0;
+    for (int k = 0; k <= 40; ++k) {
+      Pose& pose = poses[proven == &poses[0] ? 1 : 0];
+      pose = fromMinimalPose(from + (to - from) * (k / 40.0));
+      const bool wasProven = proven != nullptr;
+      const bool plain = check.valid(pose);
+      ASSERT_EQ(check.valid(pose, proven, margin), plain) << "edge " << edge << " step " << k;
+      vouchedSteps += wasProven && proven != &pose && proven != nullptr;
+      refused += !plain;
+    }
+  }
+  EXPECT_GT(vouchedSteps, 1000);
+  EXPECT_GT(refused, 100);
 }
 
 TEST(CorridorGuide, PlansThroughSceneCsWallsAndEveryPosePassesTheRelaxation) {
