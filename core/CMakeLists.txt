@@ -20,6 +20,7 @@ add_library(m3plan_core SHARED
   src/world/octree_file_check.cpp
   src/world/environment.cpp
   src/world/problem.cpp
+  src/collision/box_in_grid.cpp
   src/collision/distance_grid.cpp
   src/collision/dynamic_obstacle.cpp
   src/collision/fcl_geometry.cpp

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 
+#include "box_in_grid.hpp"
 #include "fcl_geometry.hpp"
 
 namespace m3plan::collision {
@@ -279,6 +280,11 @@ bool SceneCollisionChecker::objectCollides(const Pose& objectPose, double& freeM
     if (slack > 0.0) {
       freeMargin = slack;
       return false;
+    }
+    // The box against the field's occupied cells, which are the octree's voxels: FCL's answer,
+    // from blocks around the box instead of the octree's root.
+    if (voxels) {
+      if (const auto meets = boxMeetsOccupiedCells(field, objectPose, 0.5 * object_->size)) return *meets;
     }
   }
   return fclIntersect(*objectGeometry_->box, objectPose, *world_->fclOctree().tree, Pose::Identity());

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/octree/octree.h>
 #include <fcl/narrowphase/collision.h>
 #include <octomap/OcTree.h>
 
@@ -13,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "collision/box_in_grid.hpp"
 #include "collision/fcl_geometry.hpp"
 #include "common/test_scenes.hpp"
 #include "m3plan/collision/state_check.hpp"
@@ -449,6 +451,33 @@ TEST(BaseClearance, TheBoundedQueryAgreesWithTheExactOneAboutItsBound) {
     }
   }
   EXPECT_GT(shortcut, 1000);  // the bound alone answered these
+}
+
+TEST(BoxInGrid, AgreesWithFclsBoxInOctreeForBoxesOfEverySize) {
+  // Boxes from 2 cm to 3 m, anywhere in scene (f), many across its walls and pillars: the block
+  // search over the field's cells answers as FCL's octree test, or leaves it to FCL (a box
+  // beyond the grid).
+  const auto& scene = test::shippedScene("f");
+  const auto& world = scene.checker->world();
+  ASSERT_TRUE(world.obstacleCellsAreVoxels());
+  const fcl::OcTree<double> tree(world.environment().octree());
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> x(-0.5, 25.5), y(-0.5, 15.5), z(-0.2, 2.5), angle(-3.2, 3.2), side(0.0, 1.0);
+  int meeting = 0, answered = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Eigen::Vector3d size = Eigen::Vector3d(side(rng), side(rng), side(rng)).unaryExpr([](double u) { return 0.02 * std::pow(150.0, u); });
+    const Pose pose = makePose(x(rng), y(rng), z(rng), angle(rng), angle(rng), angle(rng));
+    const fcl::Box<double> box(size.x(), size.y(), size.z());
+    const bool expected = fclIntersect(box, pose, tree, Pose::Identity());
+    const auto meets = boxMeetsOccupiedCells(world.obstacleField(), pose, 0.5 * size);
+    if (!meets) continue;
+    ++answered;
+    meeting += expected;
+    ASSERT_EQ(*meets, expected) << "box " << size.transpose() << " at " << pose.translation().transpose();
+  }
+  EXPECT_GT(answered, 2000);  // the rest reach outside the grid
+  EXPECT_GT(meeting, answered / 10);
+  EXPECT_LT(meeting, answered * 9 / 10);
 }
 
 TEST(Capsule, SegmentDistanceMatchesADenseSearch) {
