@@ -39,11 +39,12 @@ void SeededAtlasSampler::sampleUniform(ob::State* state) {
   s.setChart(atlas_->owningChart(&s));
 }
 
-void SeededAtlasSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+template <typename Draw>
+void SeededAtlasSampler::sampleInChartOf(ob::State* state, const ob::State* of, const Draw& draw) {
   auto& s = *state->as<ob::AtlasStateSpace::StateType>();
-  const auto* from = near->as<ob::AtlasStateSpace::StateType>();
+  const auto* from = of->as<ob::AtlasStateSpace::StateType>();
   ob::AtlasChart* chart = atlas_->getChart(from, true);
-  if (chart == nullptr) {  // no chart can be made at `near`
+  if (chart == nullptr) {  // no chart can be made at `of`
     sampleUniform(state);
     return;
   }
@@ -52,34 +53,27 @@ void SeededAtlasSampler::sampleUniformNear(ob::State* state, const ob::State* ne
   chart->psiInverse(*from, at);
   bool found = false;
   for (unsigned attempt = 1; attempt < kAttempts && !found; ++attempt) {
-    // OMPL 1.5's draw, kept so that AT and TB sample as OMPL's do: a direction biased towards
-    // `near`'s chart coordinates, a radius up to `distance` from the chart's centre.
-    for (unsigned i = 0; i < k; ++i) u[i] = at[i] + rng_.gaussian01();
-    u *= distance * std::pow(rng_.uniform01(), 1.0 / k) / u.norm();
+    draw(at, u);
     found = chart->psi(u, s);
   }
-  if (!found) atlas_->copyState(state, near);
+  if (!found) atlas_->copyState(state, of);
   settle(s, chart);
 }
 
+void SeededAtlasSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+  // OMPL 1.5's draw, kept so that AT and TB sample as OMPL's do: a direction biased towards
+  // `near`'s chart coordinates, a radius up to `distance` from the chart's centre.
+  const double k = atlas_->getManifoldDimension();
+  sampleInChartOf(state, near, [&](const Eigen::VectorXd& at, Eigen::VectorXd& u) {
+    for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = at[i] + rng_.gaussian01();
+    u *= distance * std::pow(rng_.uniform01(), 1.0 / k) / u.norm();
+  });
+}
+
 void SeededAtlasSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) {
-  auto& s = *state->as<ob::AtlasStateSpace::StateType>();
-  const auto* centre = mean->as<ob::AtlasStateSpace::StateType>();
-  ob::AtlasChart* chart = atlas_->getChart(centre, true);
-  if (chart == nullptr) {
-    sampleUniform(state);
-    return;
-  }
-  const auto k = atlas_->getManifoldDimension();
-  Eigen::VectorXd at(k), u(k);
-  chart->psiInverse(*centre, at);
-  bool found = false;
-  for (unsigned attempt = 1; attempt < kAttempts && !found; ++attempt) {
-    for (unsigned i = 0; i < k; ++i) u[i] = at[i] + rng_.gaussian(0.0, stdDev);
-    found = chart->psi(u, s);
-  }
-  if (!found) atlas_->copyState(state, mean);
-  settle(s, chart);
+  sampleInChartOf(state, mean, [&](const Eigen::VectorXd& at, Eigen::VectorXd& u) {
+    for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = at[i] + rng_.gaussian(0.0, stdDev);
+  });
 }
 
 void SeededAtlasSampler::settle(ob::AtlasStateSpace::StateType& state, ob::AtlasChart* chart) const {

@@ -26,6 +26,11 @@ class SeededAtlasSampler : public ompl::base::StateSampler {
   void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override;
 
  private:
+  /// A near or Gaussian sample: `draw` (chart coordinates of `of` → candidate coordinates) until
+  /// ψ projects one onto the manifold, in the chart of `of` (made if need be); `of` itself when
+  /// none does; a uniform sample when no chart can be made there.
+  template <typename Draw>
+  void sampleInChartOf(ompl::base::State* state, const ompl::base::State* of, const Draw& draw);
   /// After a near or Gaussian sample drawn in `chart`: the chart the state belongs to (a new one
   /// where it left the chart's polytope), its neighbours' polytopes extended where it is near a border.
   void settle(ompl::base::AtlasStateSpace::StateType& state, ompl::base::AtlasChart* chart) const;
