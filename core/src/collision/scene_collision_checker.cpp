@@ -351,7 +351,7 @@ std::optional<Contact> SceneCollisionChecker::robotRobotContact(int robotI, cons
   sphereCentres(gi, posesI, centresI);
   sphereCentres(gj, posesJ, centresJ);
   // The box around robot j's spheres: a sphere of robot i that misses it meets none of them, so
-  // its pairs are skipped unseen (the same pairs reach FCL, in the same order, as one by one).
+  // its pairs are skipped unseen (only pairs the sphere test would skip; the rest in order).
   Eigen::AlignedBox3d boxJ;
   for (std::size_t b = 0; b < gj.shapes.size(); ++b) {
     const Eigen::Vector3d r = Eigen::Vector3d::Constant(gj.shapes[b].radius);
