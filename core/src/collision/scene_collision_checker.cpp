@@ -201,15 +201,8 @@ Eigen::Vector3d sphereCentre(const ShapeGeometry& s, const std::vector<Pose>& li
   return linkPoses[static_cast<std::size_t>(s.link)] * s.center;
 }
 
-bool shapesIntersect(const ShapeGeometry& a, const std::vector<Pose>& posesA, const ShapeGeometry& b,
-                     const std::vector<Pose>& posesB) {
-  const double reach = a.radius + b.radius;
-  if ((sphereCentre(a, posesA) - sphereCentre(b, posesB)).squaredNorm() > reach * reach) return false;
-  return fclIntersect(*a.geometry, shapePose(a, posesA), *b.geometry, shapePose(b, posesB));
-}
-
-/// shapesIntersect with the bounding spheres' centres given (sphereCentres), and the shapes'
-/// capsules tried before FCL.
+/// Whether two shapes meet: their bounding spheres (centres given, see sphereCentres), then their
+/// capsules, then FCL.
 bool shapesIntersect(const ShapeGeometry& a, const Eigen::Vector3d& centreA, const std::vector<Pose>& posesA,
                      const ShapeGeometry& b, const Eigen::Vector3d& centreB, const std::vector<Pose>& posesB) {
   const double reach = a.radius + b.radius;
@@ -292,6 +285,12 @@ bool SceneCollisionChecker::objectCollides(const Pose& objectPose, double& freeM
 
 double SceneCollisionChecker::objectRadius() const { return objectGeometry_->radius; }
 
+bool SceneCollisionChecker::freeByMargin(const Pose& provenFree, double freeMargin, const Pose& objectPose) const {
+  return (objectPose.translation() - provenFree.translation()).norm() +
+             objectGeometry_->radius * (objectPose.linear() - provenFree.linear()).norm() <
+         freeMargin;
+}
+
 std::optional<Contact> SceneCollisionChecker::robotEnvironmentContact(int robot, const std::vector<Pose>& linkPoses) const {
   const auto& g = *robots_[static_cast<std::size_t>(robot)];
   // The base box and wheels sit low, close to ground obstacles, where neither their bounding
@@ -331,13 +330,18 @@ std::optional<Contact> SceneCollisionChecker::selfContact(int robot, const std::
 
 std::vector<std::pair<int, int>> SceneCollisionChecker::intersectingLinkPairs(int robot,
                                                                               const std::vector<Pose>& linkPoses) const {
-  const auto& shapes = robots_[static_cast<std::size_t>(robot)]->shapes;
+  const auto& g = *robots_[static_cast<std::size_t>(robot)];
+  const auto& shapes = g.shapes;
+  std::vector<Eigen::Vector3d> centres;
+  sphereCentres(g, linkPoses, centres);
   std::set<std::pair<int, int>> pairs;
   for (std::size_t a = 0; a < shapes.size(); ++a) {
     for (std::size_t b = a + 1; b < shapes.size(); ++b) {
       const int la = shapes[a].link, lb = shapes[b].link;
       if (la == lb || pairs.count({std::min(la, lb), std::max(la, lb)})) continue;
-      if (shapesIntersect(shapes[a], linkPoses, shapes[b], linkPoses)) pairs.emplace(std::min(la, lb), std::max(la, lb));
+      if (shapesIntersect(shapes[a], centres[a], linkPoses, shapes[b], centres[b], linkPoses)) {
+        pairs.emplace(std::min(la, lb), std::max(la, lb));
+      }
     }
   }
   return {pairs.begin(), pairs.end()};

@@ -189,11 +189,8 @@ bool RelaxedTeamCheck::valid(const Pose& objectPose) const {
 
 bool RelaxedTeamCheck::valid(const Pose& objectPose, const Pose*& provenFree, double& margin) const {
   // As PlannerInstance::objectFreeUntil: a pose the field proves free with margin m vouches for
-  // the object at poses whose points all moved less than m from it (|Δt| + r·‖ΔR‖_F).
-  const bool vouched = provenFree && (objectPose.translation() - provenFree->translation()).norm() +
-                                             scene_.checker->objectRadius() * (objectPose.linear() - provenFree->linear()).norm() <
-                                         margin;
-  if (!vouched) {
+  // the object at poses whose points all moved less than m from it.
+  if (!provenFree || !scene_.checker->freeByMargin(*provenFree, margin, objectPose)) {
     provenFree = nullptr;
     if (scene_.checker->objectCollides(objectPose, margin)) return false;
     if (margin > 0.0) provenFree = &objectPose;

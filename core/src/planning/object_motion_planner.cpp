@@ -392,18 +392,14 @@ class PlannerInstance {
   /// refuses it (objectPoseRefusal; the last index when none does); poses[0] is taken as checked.
   std::size_t objectFreeUntil(const std::vector<Pose>& poses) const {
     // A pose the distance field proves free with margin m vouches for the following poses whose
-    // points are all within m of it: |Δt| + r·‖ΔR‖_F bounds how far any point of the object
-    // moved (r its bounding radius), and the edge's small steps mostly stay within it.
-    const double radius = scene_.checker->objectRadius();
+    // points are all within m of it (SceneCollisionChecker::freeByMargin); the edge's small steps
+    // mostly stay within it.
     const Pose* proven = nullptr;
     double margin = 0.0;
     for (std::size_t k = 1; k < poses.size(); ++k) {
       const Pose& pose = poses[k];
       if (!sampler_.objectPoseRefusal(scene_, pose).empty()) return k - 1;
-      if (proven && (pose.translation() - proven->translation()).norm() +
-                            radius * (pose.linear() - proven->linear()).norm() < margin) {
-        continue;
-      }
+      if (proven && scene_.checker->freeByMargin(*proven, margin, pose)) continue;
       proven = nullptr;
       if (scene_.checker->objectCollides(pose, margin)) return k - 1;
       if (margin > 0.0) proven = &pose;

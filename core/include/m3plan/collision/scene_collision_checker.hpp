@@ -45,6 +45,10 @@ class SceneCollisionChecker {
   /// [m] every point of the object may move from this pose and stay free (`freeMargin` > 0;
   /// 0 when FCL decided). A caller stepping along a path may skip the poses within that margin.
   bool objectCollides(const Pose& objectPose, double& freeMargin) const;
+  /// \brief Whether that margin alone makes the object free at `objectPose`, given free with
+  /// `freeMargin` at `provenFree`: every point of it moved less than the margin
+  /// (|Δt| + objectRadius()·‖ΔR‖_F bounds the motion).
+  bool freeByMargin(const Pose& provenFree, double freeMargin, const Pose& objectPose) const;
   /// \brief Radius of the sphere about the object's origin that contains the object [m].
   double objectRadius() const;
   /// \brief First link of robot i (links at `linkPoses`) that intersects an obstacle.
