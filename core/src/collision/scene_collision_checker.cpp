@@ -269,6 +269,7 @@ bool SceneCollisionChecker::objectCollides(const Pose& objectPose, double& freeM
     for (const auto& c : objectGeometry_->fineCentres) {
       slack = std::min(slack, field.nearest(objectPose * c, inside) - fieldMargin(field) - objectGeometry_->fineRadius);
       if (inside && voxels) return true;
+      if (!voxels && !(slack > 0.0)) break;  // a coarser field proves no collision: nothing left to learn
     }
     if (slack > 0.0) {
       freeMargin = slack;

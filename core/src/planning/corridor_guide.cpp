@@ -184,7 +184,9 @@ RelaxedTeamCheck::RelaxedTeamCheck(const PlanningScene& scene, std::vector<Eigen
     : scene_(scene), nominal_(std::move(nominalOffsets)), baseRadius_(baseRadius) {}
 
 bool RelaxedTeamCheck::valid(const Pose& objectPose) const {
-  return !scene_.checker->objectCollides(objectPose) && room(objectPose) > baseRadius_;
+  const Pose* none = nullptr;
+  double margin = 0.0;
+  return valid(objectPose, none, margin);
 }
 
 bool RelaxedTeamCheck::valid(const Pose& objectPose, const Pose*& provenFree, double& margin) const {
