@@ -44,7 +44,9 @@ m3plan_unit_test(m3plan_redundancy_tests
   redundancy/resolver_test.cpp
   redundancy/dynamic_obstacle_test.cpp
   redundancy/path_postprocessing_test.cpp
+  redundancy/wavefront_test.cpp
 )
+target_include_directories(m3plan_redundancy_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)  # redundancy/wavefront.hpp
 m3plan_unit_test(m3plan_planning_tests
   planning/asr_sampler_test.cpp
   planning/object_motion_planner_test.cpp

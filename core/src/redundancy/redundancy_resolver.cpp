@@ -519,7 +519,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
     out.configurations.push_back(std::move(resolved));
     out.metrics.push_back(std::move(metrics));
   }
-  smoothJointPaths(scene, poses, out.configurations, out.metrics, params.tracking, params.smoothing, cancel);
+  smoothJointPaths(scene, poses, out.configurations, out.metrics, params.tracking, params.smoothing, params.threads, cancel);
   if (cancel && cancel->load(std::memory_order_relaxed)) {
     out.failure = "cancelled";
     return out;

@@ -14,63 +14,62 @@
 namespace m3plan::trajectory {
 namespace {
 
-/// lo ≤ a·u + b·x ≤ hi on a stage's (u = s̈, x = ṡ²).
-struct StageConstraint {
-  double a, b, lo, hi;
+/// One constraint lo ≤ a·u + b·x ≤ hi on a stage's (u = s̈, x = ṡ²) with a ≠ 0, as the two
+/// bounds on u it gives, both affine in x: low + beta·x ≤ u ≤ high + beta·x. (Divided out once:
+/// the passes evaluate each bound several times.)
+struct BoundPair {
+  double low, high, beta;
 };
 
-/// The interval of u allowed at x by the stage's constraints and by 0 ≤ x + 2Δu ≤ xNext;
-/// empty (lo > hi) when none.
-std::pair<double, double> allowedU(const std::vector<StageConstraint>& constraints, double delta, double x, double xNext) {
-  double lo = -x / (2.0 * delta), hi = (xNext - x) / (2.0 * delta);
-  for (const auto& c : constraints) {
-    const double rest = c.b * x;
-    if (std::abs(c.a) < 1e-12) {
-      // u has no say: x itself must satisfy it (within round-off).
-      const double slack = 1e-9 * std::max(1.0, std::abs(c.hi));
-      if (rest > c.hi + slack || rest < c.lo - slack) return {1.0, -1.0};
-      continue;
-    }
-    double from = (c.lo - rest) / c.a, to = (c.hi - rest) / c.a;
-    if (c.a < 0.0) std::swap(from, to);
-    lo = std::max(lo, from);
-    hi = std::min(hi, to);
+/// A stage's constraints: the bounds on u, and the largest x that those u has no say in allow
+/// (with the velocity bound).
+struct StageBounds {
+  std::vector<BoundPair> pairs;
+  double xCap = 0.0;
+};
+
+/// Adds lo ≤ a·u + b·x ≤ hi (lo < 0 < hi) to a stage's bounds.
+void addConstraint(StageBounds& stage, double a, double b, double lo, double hi) {
+  if (std::abs(a) < 1e-12) {
+    // u has no say: b·x within [lo, hi], x ≥ 0.
+    if (b > 1e-15) stage.xCap = std::min(stage.xCap, hi / b);
+    if (b < -1e-15) stage.xCap = std::min(stage.xCap, lo / b);
+    return;
   }
-  return {lo, hi};
+  const double inv = 1.0 / a;
+  stage.pairs.push_back(a > 0.0 ? BoundPair{lo * inv, hi * inv, -b * inv} : BoundPair{hi * inv, lo * inv, -b * inv});
 }
 
-/// The largest x in [0, xHigh] at which some u satisfies the stage's constraints and
+/// The largest u allowed at x ≤ xCap by the stage's bounds and by x + 2Δu ≤ xNext.
+double largestU(const StageBounds& stage, double delta, double x, double xNext) {
+  double hi = (xNext - x) / (2.0 * delta);
+  for (const auto& p : stage.pairs) hi = std::min(hi, p.high + p.beta * x);
+  return hi;
+}
+
+/// The largest x in [0, xCap] at which some u satisfies the stage's bounds and
 /// 0 ≤ x + 2Δu ≤ xNext (x = 0 always does). For each x the allowed u lie between the largest of
 /// the lower bounds and the smallest of the upper bounds, each affine in x; their gap g(x) is the
-/// minimum of affine functions, so concave. From x = xHigh, while g(x) < 0, x moves to the root
+/// minimum of affine functions, so concave. From x = xCap, while g(x) < 0, x moves to the root
 /// of the affine function active at x (it lies above g, so the root lies between x* and x): each
 /// step activates another pair of bounds, and x* comes in a few steps.
-double largestFeasibleX(const std::vector<StageConstraint>& constraints, double delta, double xNext, double xHigh) {
-  double x = xHigh;
-  for (const auto& c : constraints) {
-    if (std::abs(c.a) >= 1e-12) continue;
-    // u has no say: b·x within [lo, hi], lo < 0 < hi, x ≥ 0.
-    if (c.b > 1e-15) x = std::min(x, c.hi / c.b);
-    if (c.b < -1e-15) x = std::min(x, c.lo / c.b);
-  }
+double largestFeasibleX(const StageBounds& stage, double delta, double xNext) {
+  double x = std::max(stage.xCap, 0.0);
   const double inv = 1.0 / (2.0 * delta);
   for (int step = 0; step < 200 && x > 0.0; ++step) {
     // Lower bounds: u ≥ −x/(2Δ) and each constraint's; upper: u ≤ (xNext − x)/(2Δ) and each's.
     double lowA = 0.0, lowB = -inv, highA = xNext * inv, highB = -inv;
     double low = lowA + lowB * x, high = highA + highB * x;
-    for (const auto& c : constraints) {
-      if (std::abs(c.a) < 1e-12) continue;
-      const double beta = -c.b / c.a;
-      const double alphaLow = (c.a > 0.0 ? c.lo : c.hi) / c.a, alphaHigh = (c.a > 0.0 ? c.hi : c.lo) / c.a;
-      if (const double v = alphaLow + beta * x; v > low) {
+    for (const auto& p : stage.pairs) {
+      if (const double v = p.low + p.beta * x; v > low) {
         low = v;
-        lowA = alphaLow;
-        lowB = beta;
+        lowA = p.low;
+        lowB = p.beta;
       }
-      if (const double v = alphaHigh + beta * x; v < high) {
+      if (const double v = p.high + p.beta * x; v < high) {
         high = v;
-        highA = alphaHigh;
-        highB = beta;
+        highA = p.high;
+        highB = p.beta;
       }
     }
     if (low <= high + 1e-12 * std::max(1.0, std::abs(high))) return x;
@@ -276,11 +275,17 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
   // of the tests stay within 1 %). Each point takes q′ and q″ from the stage's own segment: q″
   // jumps at knots (the path is C¹).
   constexpr std::array<double, 5> kFractions{0.0, 0.25, 0.5, 0.75, 1.0};
+  // cos 22.5°, and the four directions 45° apart (0°, 45°, 90°, 135°).
+  const double kOctagonInradius = std::cos(std::numbers::pi / 8.0);
+  constexpr double kHalfRoot2 = 0.5 * std::numbers::sqrt2;
+  constexpr std::array<std::pair<double, double>, 4> kOctagonDirections{
+      {{1.0, 0.0}, {kHalfRoot2, kHalfRoot2}, {0.0, 1.0}, {-kHalfRoot2, kHalfRoot2}}};
   // q′ and q″ at a stage's points, computed where the stage's constraints are built (twice per
   // stage: cheaper than keeping them for every stage, which page-faulted megabytes per plan).
   Eigen::VectorXd d1f(n), d2f(n);
-  const auto constraintsOf = [&](std::size_t i, std::vector<StageConstraint>& out) {
-    out.clear();
+  const auto constraintsOf = [&](std::size_t i, StageBounds& out) {
+    out.pairs.clear();
+    out.xCap = xVelocity[i];
     const double delta = path.gridS_[i + 1] - path.gridS_[i];
     const std::size_t segment = i / static_cast<std::size_t>(perSegment);
     const auto& c = path.coefficients_[segment];
@@ -291,37 +296,35 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
       const double reach = 2.0 * kFractions[f] * delta;
       for (Eigen::Index j = 0; j < n; ++j) {
         const double a = accelerationLimit[static_cast<std::size_t>(j)];
-        out.push_back({d1f[j] + reach * d2f[j], d2f[j], -a, a});
+        addConstraint(out, d1f[j] + reach * d2f[j], d2f[j], -a, a);
       }
       // A planar acceleration's norm: its projections on four directions 45° apart, each within
       // a·cos 22.5°, keep it inside the octagon inscribed in the circle of radius a.
       for (const auto& p : planar) {
-        const double a = p.acceleration * std::cos(std::numbers::pi / 8.0);
-        for (int d = 0; d < 4; ++d) {
-          const double cx = std::cos(d * std::numbers::pi / 4.0), cy = std::sin(d * std::numbers::pi / 4.0);
+        const double a = p.acceleration * kOctagonInradius;
+        for (const auto& [cx, cy] : kOctagonDirections) {
           const auto along = [&](const auto& v) { return cx * v[p.x] + cy * v[p.y]; };
-          out.push_back({along(d1f) + reach * along(d2f), along(d2f), -a, a});
+          addConstraint(out, along(d1f) + reach * along(d2f), along(d2f), -a, a);
         }
       }
     }
   };
   std::vector<double> xMax(stages + 1, 0.0);  // the controllable set's upper ends; 0 at the end (rest)
-  std::vector<StageConstraint> constraints;
+  StageBounds stage;
   for (std::size_t i = stages; i-- > 0;) {
-    constraintsOf(i, constraints);
-    const double delta = path.gridS_[i + 1] - path.gridS_[i];
-    xMax[i] = largestFeasibleX(constraints, delta, xMax[i + 1], xVelocity[i]);
+    constraintsOf(i, stage);
+    xMax[i] = largestFeasibleX(stage, path.gridS_[i + 1] - path.gridS_[i], xMax[i + 1]);
   }
   path.gridX_.assign(stages + 1, 0.0);
   path.gridU_.assign(stages, 0.0);
   path.stageTimes_.assign(stages + 1, 0.0);
   for (std::size_t i = 0; i < stages; ++i) {
-    constraintsOf(i, constraints);
+    constraintsOf(i, stage);
     const double delta = path.gridS_[i + 1] - path.gridS_[i];
     const double x = path.gridX_[i];
     // The largest s̈ allowed (x lies in the controllable set, so the interval is not empty but
     // for round-off; never decelerate past rest).
-    const double u = std::max(allowedU(constraints, delta, x, xMax[i + 1]).second, -x / (2.0 * delta));
+    const double u = std::max(largestU(stage, delta, x, xMax[i + 1]), -x / (2.0 * delta));
     const double next = std::clamp(x + 2.0 * delta * u, 0.0, xMax[i + 1]);
     path.gridX_[i + 1] = next;
     path.gridU_[i] = (next - x) / (2.0 * delta);

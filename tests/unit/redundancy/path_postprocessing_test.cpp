@@ -86,6 +86,43 @@ TEST(PathSmoothing, StraightensTheJointPathsAndKeepsTheChainClosed) {
   }
 }
 
+TEST(PathSmoothing, ThreadsGiveTheOneThreadResult) {
+  // Robots on threads of their own, and more robots than threads: the same changes in the same
+  // order as one thread makes them.
+  for (const char* scene : {"a", "e"}) {
+    const auto& s = test::shippedPlanningScene(scene);
+    const auto r = rawPath(s);
+    ASSERT_TRUE(r.ok) << scene << ": " << r.failure;
+    SmoothingParams params;
+    params.passes = 4;
+    const TrackingParams tracking;
+    auto sequential = r;
+    const long keptSequential = smoothJointPaths(s, r.objectPath, sequential.configurations, sequential.metrics, tracking, params, 1);
+    EXPECT_GT(keptSequential, 0) << scene;
+    for (const int threads : {2, 3}) {
+      auto parallel = r;
+      const long kept = smoothJointPaths(s, r.objectPath, parallel.configurations, parallel.metrics, tracking, params, threads);
+      EXPECT_EQ(kept, keptSequential) << scene << ", " << threads << " threads";
+      EXPECT_EQ(parallel.configurations, sequential.configurations) << scene << ", " << threads << " threads";
+      for (std::size_t k = 0; k < parallel.metrics.size(); ++k) {
+        for (std::size_t i = 0; i < parallel.metrics[k].size(); ++i) {
+          ASSERT_EQ(parallel.metrics[k][i].value, sequential.metrics[k][i].value) << scene << " waypoint " << k << " robot " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(PathSmoothing, ACancelStopsEveryThread) {
+  const auto& s = test::shippedPlanningScene("e");
+  auto r = rawPath(s);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const auto before = r.configurations;
+  const std::atomic<bool> cancel{true};
+  EXPECT_EQ(smoothJointPaths(s, r.objectPath, r.configurations, r.metrics, TrackingParams{}, SmoothingParams{}, 3, &cancel), 0);
+  EXPECT_EQ(r.configurations, before);
+}
+
 TEST(PathRefinement, BoundsTheJointStepsWithExactWaypoints) {
   const auto& s = test::shippedPlanningScene("a");
   auto r = rawPath(s);

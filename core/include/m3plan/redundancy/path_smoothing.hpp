@@ -34,9 +34,11 @@ struct SmoothingParams {
 
 /// \brief Smooths configurations[k][i] (robot i at waypoint k, along objectPath) in place and
 /// updates metrics[k][i]; the first and last waypoints stay. Returns the waypoint changes kept.
-/// Stops early when `cancel` becomes true.
+/// Runs on up to `threads` threads (at most one per robot) with the result of one. Stops early
+/// when `cancel` becomes true.
 long smoothJointPaths(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
                       std::vector<std::vector<JointVector>>& configurations, std::vector<std::vector<MetricValue>>& metrics,
-                      const TrackingParams& tracking, const SmoothingParams& params, const std::atomic<bool>* cancel = nullptr);
+                      const TrackingParams& tracking, const SmoothingParams& params, int threads = 1,
+                      const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace m3plan::redundancy
