@@ -867,7 +867,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     reporter.enter(PlanPhase::Validating);
     t0 = Clock::now();
     PathValidation validation = validateCompositePath(scene, resolution.objectPath, resolution.configurations,
-                                                      params.closedChainTolerance, params.resolver.tracking);
+                                                      params.closedChainTolerance, params.resolver.tracking, resolver.threads);
     c.validation += seconds(Clock::now() - t0);
     if (!validation.valid) {
       std::lock_guard lock(outcome.mutex);

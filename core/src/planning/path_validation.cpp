@@ -4,13 +4,14 @@
 #include <cstdio>
 #include <limits>
 
+#include "../redundancy/parallel_ranges.hpp"
 #include "m3plan/collision/state_check.hpp"
 
 namespace m3plan::planning {
 
 PathValidation validateCompositePath(const PlanningScene& scene, const std::vector<Pose>& objectPath,
                                      const std::vector<std::vector<JointVector>>& configurations, double tolerance,
-                                     const redundancy::TrackingParams& stepLimits) {
+                                     const redundancy::TrackingParams& stepLimits, int threads) {
   PathValidation v;
   const auto& team = *scene.problem->team;
   v.waypoints = static_cast<int>(objectPath.size());
@@ -27,12 +28,27 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
                      std::to_string(configurations.size()) + " configurations";
     return v;
   }
-  collision::TeamWorkspace ws(team);
+  // Each waypoint is checked on its own, split over threads; the results are then read in order,
+  // so that the report (and its first failure) does not depend on the thread count.
+  const std::size_t count = objectPath.size();
+  std::vector<collision::StateReport> reports(count);
+  std::vector<std::vector<double>> clearances(count);
+  redundancy::detail::forEachRange(count, threads, [&](std::size_t begin, std::size_t end) {
+    collision::TeamWorkspace ws(team);
+    for (std::size_t k = begin; k < end; ++k) {
+      reports[k] = collision::checkCompositeState(*scene.checker, objectPath[k], configurations[k], tolerance,
+                                                  &scene.problem->objectBounds, ws);
+      for (int i = 0; i < team.size() && i < static_cast<int>(configurations[k].size()); ++i) {
+        const JointVector& q = configurations[k][static_cast<std::size_t>(i)];
+        clearances[k].push_back(q.size() >= kBaseDof ? scene.checker->baseClearance(i, q[0], q[1], q[2])
+                                                     : std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+  });
   v.minBaseClearance = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < objectPath.size(); ++k) {
+  for (std::size_t k = 0; k < count; ++k) {
     const std::string at = "waypoint " + std::to_string(k) + ": ";
-    const auto report = collision::checkCompositeState(*scene.checker, objectPath[k], configurations[k], tolerance,
-                                                       &scene.problem->objectBounds, ws);
+    const auto& report = reports[k];
     v.maxPositionResidual = std::max(v.maxPositionResidual, report.maxPositionResidual);
     v.maxOrientationResidual = std::max(v.maxOrientationResidual, report.maxOrientationResidual);
     for (const auto& issue : report.issues) {
@@ -53,7 +69,7 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
     for (int i = 0; i < team.size() && i < static_cast<int>(configurations[k].size()); ++i) {
       const JointVector& q = configurations[k][static_cast<std::size_t>(i)];
       if (q.size() >= kBaseDof) {
-        const double d = scene.checker->baseClearance(i, q[0], q[1], q[2]);
+        const double d = clearances[k][static_cast<std::size_t>(i)];
         v.minBaseClearance = std::min(v.minBaseClearance, d);
         if (d < stepLimits.minBaseClearance) {
           char buf[200];

@@ -1,6 +1,6 @@
 #pragma once
-// Splitting independent per-interval work of the path post-processing over a few threads.
-// Internal to core/redundancy.
+// Splitting independent per-interval work of the path post-processing (and the path validation's
+// per-waypoint checks) over a few threads. Internal to core.
 
 #include <algorithm>
 #include <cstddef>

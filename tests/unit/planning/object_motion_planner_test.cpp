@@ -265,6 +265,27 @@ TEST(PathValidation, CatchesACorruptedPath) {
   outOfLimits[k][1][kBaseDof + 2] = 10.0;  // past the UR5 elbow limit
   const auto w = validateCompositePath(scene, r.objectPath, outOfLimits, 0.005, params.resolver.tracking);
   EXPECT_GE(w.limitViolations, 1);
+
+  // On threads: the same report, the same first failure (the earliest waypoint's, not the first
+  // thread's), whatever the split.
+  auto twice = outOfLimits;
+  twice[3 * k / 2][0][kBaseDof + 1] += 0.5;  // a later failure, on the second thread's half
+  const auto one = validateCompositePath(scene, r.objectPath, twice, 0.005, params.resolver.tracking, 1);
+  for (const int threads : {2, 3}) {
+    const auto split = validateCompositePath(scene, r.objectPath, twice, 0.005, params.resolver.tracking, threads);
+    EXPECT_EQ(split.firstFailure, one.firstFailure) << threads << " threads";
+    EXPECT_EQ(split.limitViolations, one.limitViolations);
+    EXPECT_EQ(split.collisions, one.collisions);
+    EXPECT_EQ(split.maxPositionResidual, one.maxPositionResidual);
+    EXPECT_EQ(split.minBaseClearance, one.minBaseClearance);
+    EXPECT_EQ(split.maxJointStep, one.maxJointStep);
+    ASSERT_EQ(split.checks.size(), one.checks.size());
+    for (std::size_t c = 0; c < one.checks.size(); ++c) {
+      EXPECT_EQ(split.checks[c].passed, one.checks[c].passed) << one.checks[c].name;
+      EXPECT_EQ(split.checks[c].detail, one.checks[c].detail) << one.checks[c].name;
+    }
+  }
+  EXPECT_THAT(one.firstFailure, HasSubstr("waypoint " + std::to_string(k)));
 }
 
 }  // namespace

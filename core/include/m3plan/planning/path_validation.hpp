@@ -39,9 +39,10 @@ struct PathValidation {
 /// \brief Checks every waypoint (closed chain within `tolerance`, joint limits, object bounds,
 /// every collision pair, every base at least stepLimits.minBaseClearance from ground obstacles
 /// and the workspace edge) and every consecutive pair (joint and base steps within the tracking
-/// limits). configurations[k][i] is robot i at waypoint k.
+/// limits). configurations[k][i] is robot i at waypoint k. The waypoints are checked on up to
+/// `threads` threads; the result does not depend on how many.
 PathValidation validateCompositePath(const PlanningScene& scene, const std::vector<Pose>& objectPath,
                                      const std::vector<std::vector<JointVector>>& configurations, double tolerance,
-                                     const redundancy::TrackingParams& stepLimits);
+                                     const redundancy::TrackingParams& stepLimits, int threads = 1);
 
 }  // namespace m3plan::planning
