@@ -105,7 +105,8 @@ double callObjective(unsigned n, const double* x, double* grad, void* data) {
 ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                                         const Pose& previousObjectPose, const Pose& objectPose,
                                         const ResolverParams& params, collision::TeamWorkspace& ws,
-                                        std::span<const collision::DynamicObstacle> dynamic, const Eigen::Vector3d* formation) {
+                                        std::span<const collision::DynamicObstacle> dynamic, const Eigen::Vector3d* formation,
+                                        const MetricValue* previousMetric) {
   ResolvedConfiguration out;
   const auto& team = *scene.problem->team;
   const Pose grasp = team.graspInWorld(robot, objectPose);
@@ -129,8 +130,13 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
   if (params.optimizeBelow >= 0.0) {
     degraded = !objective.bestMetric.ok || objective.bestValue <= params.optimizeBelow;
   } else if (params.optimizeOnlyWhenDegraded && objective.bestMetric.ok) {
-    kinematics::computeFrames(model, previous, kws);
-    const MetricValue before = scoreWithDynamic(scene, robot, previous, previousObjectPose, kws, params, dynamic);
+    MetricValue before;
+    if (previousMetric) {
+      before = *previousMetric;
+    } else {
+      kinematics::computeFrames(model, previous, kws);
+      before = scoreWithDynamic(scene, robot, previous, previousObjectPose, kws, params, dynamic);
+    }
     degraded = !before.ok || objective.bestValue < before.value;
   }
   // Eq. (13) by Nelder–Mead over the base from `from`, the best point seen kept in `objective`.
@@ -402,10 +408,11 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
       for (int i = worker; i < n; i += workers) {
         auto& chain = chains[static_cast<std::size_t>(i)];
         JointVector previous = start[static_cast<std::size_t>(i)];
+        MetricValue previousMetric = startMetrics[static_cast<std::size_t>(i)];  // f_RC,i of `previous`
         for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
           if (cancel && cancel->load(std::memory_order_relaxed)) break;  // assembly reports it
           auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], params, workspace, {},
-                                     guided ? &hints->formation[k][static_cast<std::size_t>(i)] : nullptr);
+                                     guided ? &hints->formation[k][static_cast<std::size_t>(i)] : nullptr, &previousMetric);
           if (r.ok && anchored && !hints->witnesses[k].empty()) {
             takeWitness(scene, i, objectPath, k, hints->witnesses[k][static_cast<std::size_t>(i)], hints->threshold, start,
                         params.tracking, workspace, chain, r);
@@ -437,6 +444,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
           chain.q.push_back(r.q);
           chain.metrics.push_back(r.metric);
           previous = r.q;
+          previousMetric = r.metric;
         }
       }
     } catch (...) {

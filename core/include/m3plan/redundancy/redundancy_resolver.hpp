@@ -84,12 +84,14 @@ struct ResolvedConfiguration {
 /// `dynamic` obstacles (e.g. a pedestrian) must not touch any link, and multiply B (and f_RC)
 /// by clamp(d / dynamicSafeDistance, 0, 1), d the base footprint's distance to the nearest one.
 /// `formation`: the base offset from the grasp (NominalFormation::relativeBase) the tracking
-/// eases toward; null = the robot's place in the start formation.
+/// eases toward; null = the robot's place in the start formation. `previousMetric`: f_RC,i of
+/// `previous` at previousObjectPose with the same `dynamic` obstacles, when the caller has it
+/// (e.g. the previous waypoint's result); null = computed here where needed.
 ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, int robot, const JointVector& previous,
                                         const Pose& previousObjectPose, const Pose& objectPose,
                                         const ResolverParams& params, collision::TeamWorkspace& ws,
                                         std::span<const collision::DynamicObstacle> dynamic = {},
-                                        const Eigen::Vector3d* formation = nullptr);
+                                        const Eigen::Vector3d* formation = nullptr, const MetricValue* previousMetric = nullptr);
 
 /// \brief Every robot's joint trajectory along an object path.
 struct PathResolution {
