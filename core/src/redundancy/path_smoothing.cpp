@@ -83,7 +83,7 @@ long smoothJointPaths(const planning::PlanningScene& scene, const std::vector<Po
   std::atomic<long> kept{0};
   detail::forEachStepInLoopOrder(params.passes, team.size(), static_cast<long>(waypoints) - 2, workers, [&](int, int i, long step) {
     if (cancel && cancel->load(std::memory_order_relaxed)) return false;
-    auto& ws = workspaces[static_cast<std::size_t>(i % workers)];
+    auto& ws = workspaces[static_cast<std::size_t>(i % workers)];  // robot i's steps all run on thread i mod workers
     if (smoothWaypoint(scene, objectPath, configurations, metrics, tracking, params, i, static_cast<std::size_t>(step) + 1, ws)) {
       kept.fetch_add(1, std::memory_order_relaxed);
     }
