@@ -302,7 +302,8 @@ TimedPath parameterizeTimeOptimal(const std::vector<Eigen::VectorXd>& waypoints,
       // a·cos 22.5°, keep it inside the octagon inscribed in the circle of radius a.
       for (const auto& p : planar) {
         const double a = p.acceleration * kOctagonInradius;
-        for (const auto& [cx, cy] : kOctagonDirections) {
+        for (const auto& direction : kOctagonDirections) {
+          const double cx = direction.first, cy = direction.second;  // (not a structured binding: clang 14 cannot capture one)
           const auto along = [&](const auto& v) { return cx * v[p.x] + cy * v[p.y]; };
           addConstraint(out, along(d1f) + reach * along(d2f), along(d2f), -a, a);
         }
