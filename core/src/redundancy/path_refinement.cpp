@@ -265,15 +265,28 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
     std::vector<JointVector> configurations;
     std::vector<MetricValue> metrics;
   };
+  // The interpolation's worst closed-chain error per interval, and where. An interval's spline
+  // depends on its two ends and their neighbours (Catmull–Rom tangents), so after the first round
+  // only the intervals within kSplineReach waypoints of one a round inserted or moved are checked
+  // again; the others keep their error.
+  constexpr std::size_t kSplineReach = 3;  // one more than the tangents reach, for repeated waypoints
+  std::vector<IntervalError> errors;
+  std::vector<bool> changedWaypoint(configurations.size(), true);
   for (int round = 0; round < params.interpolationRounds; ++round) {
     const auto along = trajectory::teamPointsWithinIntervals(team, configurations, kInterpolationChecks);
     const std::size_t intervals = configurations.size() - 1;
-    // The interpolation's worst closed-chain error per interval, and where: each interval is
-    // checked from its own two ends, split over threads.
-    std::vector<IntervalError> errors(intervals);
+    errors.resize(intervals);
+    std::vector<bool> stale(intervals, false);
+    for (std::size_t j = 0; j < changedWaypoint.size(); ++j) {
+      if (!changedWaypoint[j]) continue;
+      for (std::size_t k = j >= kSplineReach + 1 ? j - kSplineReach - 1 : 0; k <= std::min(j + kSplineReach, intervals - 1); ++k) stale[k] = true;
+    }
+    // Each interval is checked from its own two ends, split over threads.
     detail::forEachRange(intervals, threads, [&](std::size_t begin, std::size_t end) {
       collision::TeamWorkspace ws(team);
-      for (std::size_t k = begin; k < end; ++k) errors[k] = intervalError(team, objectPath[k], objectPath[k + 1], along, k, ws);
+      for (std::size_t k = begin; k < end; ++k) {
+        if (stale[k]) errors[k] = intervalError(team, objectPath[k], objectPath[k + 1], along, k, ws);
+      }
     });
     const auto off = [&](std::size_t k) { return errors[k].worst > params.interpolationTolerance; };
     // A waypoint out of line with its neighbours — a redundant arm or the base resolved a little
@@ -328,11 +341,13 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
     });
     std::vector<bool> realignedNextTo(intervals, false);  // intervals whose spline a realigned waypoint changed
     long moved = 0;
+    std::vector<bool> realignedWaypoint(configurations.size(), false);
     for (std::size_t m = 0; m < outliers.size(); ++m) {
       if (!realigned[m].made) continue;
       const std::size_t j = outliers[m];
       configurations[j] = std::move(realigned[m].configurations);
       metrics[j] = std::move(realigned[m].metrics);
+      realignedWaypoint[j] = true;
       for (std::size_t k = j >= 2 ? j - 2 : 0; k <= std::min(j + 1, intervals - 1); ++k) realignedNextTo[k] = true;
       ++moved;
     }
@@ -351,15 +366,24 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
     });
     RebuiltPath rebuilt;
     rebuilt.add(objectPath.front(), std::move(configurations.front()), std::move(metrics.front()));
+    // The errors carried to the rebuilt path's intervals, and which of its waypoints are new.
+    std::vector<IntervalError> carried;
+    std::vector<bool> changed{realignedWaypoint.front()};
     long added = 0;
     for (std::size_t k = 0; k < intervals; ++k) {
       if (Insertion& insertion = insertions[k]; insertion.made) {
         rebuilt.add(insertion.object, std::move(insertion.configurations), std::move(insertion.metrics));
+        carried.push_back({});
+        changed.push_back(true);
         ++added;
       }
       rebuilt.add(objectPath[k + 1], std::move(configurations[k + 1]), std::move(metrics[k + 1]));
+      carried.push_back(errors[k]);
+      changed.push_back(realignedWaypoint[k + 1]);
     }
     rebuilt.replace(objectPath, configurations, metrics);
+    errors = std::move(carried);
+    changedWaypoint = std::move(changed);
     inserted += added;
     if (added == 0 && moved == 0) break;
   }
