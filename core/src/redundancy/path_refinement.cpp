@@ -269,7 +269,9 @@ long refineInterpolation(const planning::PlanningScene& scene, std::vector<Pose>
   // depends on its two ends and their neighbours (Catmull–Rom tangents), so after the first round
   // only the intervals within kSplineReach waypoints of one a round inserted or moved are checked
   // again; the others keep their error.
-  constexpr std::size_t kSplineReach = 3;  // one more than the tangents reach, for repeated waypoints
+  // The tangents reach one waypoint beyond an interval's ends; two more for repeated waypoints,
+  // which share one spline point.
+  constexpr std::size_t kSplineReach = 3;
   std::vector<IntervalError> errors;
   std::vector<bool> changedWaypoint(configurations.size(), true);
   for (int round = 0; round < params.interpolationRounds; ++round) {
