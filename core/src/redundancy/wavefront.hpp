@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <limits>
+#include <utility>
 #include <thread>
 #include <vector>
 
@@ -37,35 +39,57 @@ void forEachStepInLoopOrder(int passes, int robots, long steps, int threads, con
   for (auto& d : done) d.store(0);
   std::atomic<bool> stop{false};
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(workers));
-  // Whether robot r may take step k of pass p: robot j has finished that many steps.
-  const auto ready = [&](int pass, int r, long k) {
+  // The first robot that has not finished the steps robot r's step k of pass p needs, and how many
+  // it has finished; -1 when none (the step may run).
+  const auto blocker = [&](int pass, int r, long k) -> std::pair<int, long> {
     for (int j = 0; j < robots; ++j) {
       if (j == r) continue;
       const long needed = (j < r ? pass : pass - 1) * steps + k + 1;
-      if (needed > 0 && done[static_cast<std::size_t>(j)].load(std::memory_order_acquire) < needed) return false;
+      if (needed <= 0) continue;
+      if (const long finished = done[static_cast<std::size_t>(j)].load(std::memory_order_acquire); finished < needed) return {j, finished};
     }
-    return true;
+    return {-1, 0};
+  };
+  // Stopping wakes every waiting thread: the counts jump past any step.
+  const auto stopAll = [&] {
+    stop = true;
+    for (auto& d : done) {
+      d.store(std::numeric_limits<long>::max(), std::memory_order_release);
+      d.notify_all();
+    }
   };
   const auto work = [&](int worker) {
     try {
       for (int pass = 0; pass < passes; ++pass) {
         for (int r = worker; r < robots; r += workers) {
           for (long k = 0; k < steps; ++k) {
-            for (int spins = 0; !ready(pass, r, k); ++spins) {
-              if (stop.load(std::memory_order_relaxed)) return;
-              if (spins > 64) std::this_thread::yield();
+            // Spin a little (the robot ahead is usually a step away), then sleep until its count
+            // changes, so that a wait costs no core when plans share the machine.
+            for (int spins = 0;; ++spins) {
+              if (stop.load(std::memory_order_acquire)) return;
+              const auto [j, finished] = blocker(pass, r, k);
+              if (j < 0) break;
+              if (spins > 64) done[static_cast<std::size_t>(j)].wait(finished, std::memory_order_acquire);
             }
-            if (stop.load(std::memory_order_relaxed) || !step(pass, r, k)) {
-              stop = true;
+            // A count seen past any step is a stop's (set after `stop`): not a step to take.
+            if (stop.load(std::memory_order_acquire)) return;
+            if (!step(pass, r, k)) {
+              stopAll();
               return;
             }
-            done[static_cast<std::size_t>(r)].store(pass * steps + k + 1, std::memory_order_release);
+            // Only this thread counts robot r's steps, but a stop may have set the count past any
+            // step meanwhile: that must stay (a waiting thread would else wait for ever).
+            auto& mine = done[static_cast<std::size_t>(r)];
+            long before = pass * steps + k;
+            if (mine.compare_exchange_strong(before, before + 1, std::memory_order_release, std::memory_order_relaxed)) {
+              mine.notify_all();
+            }
           }
         }
       }
     } catch (...) {
       errors[static_cast<std::size_t>(worker)] = std::current_exception();
-      stop = true;
+      stopAll();
     }
   };
   std::vector<std::thread> helpers;
