@@ -7,8 +7,8 @@
 #include <atomic>
 #include <exception>
 #include <limits>
-#include <utility>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace m3plan::redundancy::detail {
