@@ -32,7 +32,9 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
   // so that the report (and its first failure) does not depend on the thread count.
   const std::size_t count = objectPath.size();
   std::vector<collision::StateReport> reports(count);
-  std::vector<std::vector<double>> clearances(count);
+  // Each robot's base clearance at each waypoint (NaN for a configuration without a base).
+  const auto robots = static_cast<std::size_t>(team.size());
+  std::vector<double> clearances(count * robots, std::numeric_limits<double>::quiet_NaN());
   redundancy::detail::forEachRange(count, threads, [&](std::size_t begin, std::size_t end) {
     collision::TeamWorkspace ws(team);
     for (std::size_t k = begin; k < end; ++k) {
@@ -40,8 +42,7 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
                                                   &scene.problem->objectBounds, ws);
       for (int i = 0; i < team.size() && i < static_cast<int>(configurations[k].size()); ++i) {
         const JointVector& q = configurations[k][static_cast<std::size_t>(i)];
-        clearances[k].push_back(q.size() >= kBaseDof ? scene.checker->baseClearance(i, q[0], q[1], q[2])
-                                                     : std::numeric_limits<double>::quiet_NaN());
+        if (q.size() >= kBaseDof) clearances[k * robots + static_cast<std::size_t>(i)] = scene.checker->baseClearance(i, q[0], q[1], q[2]);
       }
     }
   });
@@ -69,7 +70,7 @@ PathValidation validateCompositePath(const PlanningScene& scene, const std::vect
     for (int i = 0; i < team.size() && i < static_cast<int>(configurations[k].size()); ++i) {
       const JointVector& q = configurations[k][static_cast<std::size_t>(i)];
       if (q.size() >= kBaseDof) {
-        const double d = clearances[k][static_cast<std::size_t>(i)];
+        const double d = clearances[k * robots + static_cast<std::size_t>(i)];
         v.minBaseClearance = std::min(v.minBaseClearance, d);
         if (d < stepLimits.minBaseClearance) {
           char buf[200];
