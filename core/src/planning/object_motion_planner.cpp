@@ -806,6 +806,11 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
         return changed;
       };
       straighten();
+      // Random vertex reduction can leave a detour (scene (f): the object ran 0.7 m past the low
+      // block and back) that one direct edge replaces; vertices in line stay as checked states.
+      // Only detours of more than 0.25 (state-space distance) are tried: smaller ones are most of
+      // the candidates and cost an edge check each for little (docs/benchmarks.md).
+      detail::removeDetourVertices(path, *si, 0.25);
       if (params.optimizeTime > 0.0 && !anytime) {
         const auto until = Clock::now() + std::chrono::duration<double>(params.optimizeTime);
         // Shortcuts, partial shortcuts and vertex reduction, not OMPL's simplify(): it also smooths

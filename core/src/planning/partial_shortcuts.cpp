@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -128,6 +129,24 @@ bool shortcutPartially(og::PathGeometric& path, const ob::SpaceInformation& si, 
     futile = 0;
   }
   return changed;
+}
+
+std::size_t removeDetourVertices(og::PathGeometric& path, const ob::SpaceInformation& si, double minGain) {
+  auto& states = path.getStates();
+  std::size_t removed = 0;
+  for (std::size_t i = 1; i + 1 < states.size();) {
+    const double direct = si.distance(states[i - 1], states[i + 1]);
+    const double via = si.distance(states[i - 1], states[i]) + si.distance(states[i], states[i + 1]);
+    if (via - direct > minGain && si.checkMotion(states[i - 1], states[i + 1])) {
+      si.freeState(states[i]);
+      states.erase(states.begin() + static_cast<std::ptrdiff_t>(i));
+      ++removed;
+      if (i > 1) --i;  // the previous vertex has a new successor: it may be a detour now
+    } else {
+      ++i;
+    }
+  }
+  return removed;
 }
 
 }  // namespace m3plan::planning::detail

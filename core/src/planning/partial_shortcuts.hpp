@@ -5,7 +5,8 @@
 // straight translation meets an obstacle; straightening the rotation alone along the same ground
 // track mostly does not, and it is what removes the swings of a sampled path (the object turning
 // back and forth, or a whole turn round). A changed stretch is checked as one motion: the robots
-// must follow it. Internal to core/planning.
+// must follow it. Also a sweep that removes the detours random vertex reduction left. Internal to
+// core/planning.
 
 #include <cstdint>
 #include <functional>
@@ -37,5 +38,13 @@ using StretchCheck = std::function<bool(const std::vector<const ompl::base::Stat
 /// the new stretch. Returns whether the path changed. Deterministic for a seed.
 bool shortcutPartially(ompl::geometric::PathGeometric& path, const ompl::base::SpaceInformation& si, const StretchCheck& check,
                        std::uint32_t seed, const PartialShortcutParams& params = {});
+
+/// \brief Removes, in order from the start, every vertex that is a detour — its two edges longer
+/// than the direct one by more than `minGain` (state-space distance) — and whose neighbours
+/// `si.checkMotion` joins directly. OMPL's reduceVertices tries random pairs and may leave one
+/// (the object running past a spot and back); this visits each vertex once, or again after its
+/// successor was removed. Vertices in line stay (they are checked states). Returns how many were
+/// removed. Deterministic.
+std::size_t removeDetourVertices(ompl::geometric::PathGeometric& path, const ompl::base::SpaceInformation& si, double minGain);
 
 }  // namespace m3plan::planning::detail

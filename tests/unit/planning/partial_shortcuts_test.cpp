@@ -1,5 +1,6 @@
 // Partial shortcuts of an object path: the yaw (or tilt, or translation) of a stretch replaced by
-// its straight interpolation when the stretch check accepts it, nothing changed when it refuses.
+// its straight interpolation when the stretch check accepts it, nothing changed when it refuses;
+// detour vertices removed where the direct edge is valid.
 
 #include <gtest/gtest.h>
 
@@ -98,6 +99,50 @@ TEST_F(PartialShortcutsTest, IsReproducibleForASeed) {
   const og::PathGeometric a = run(9), b = run(9);
   ASSERT_EQ(a.getStateCount(), b.getStateCount());
   for (std::size_t k = 0; k < a.getStateCount(); ++k) EXPECT_EQ(si->distance(a.getState(k), b.getState(k)), 0.0);
+}
+
+/// Along y = 5: in line to x = 8, then on to x = 11 and back to (8.5, 5.5) — an overshoot — and on
+/// to x = 14.
+og::PathGeometric overshootingPath(const ompl::base::SpaceInformationPtr& si) {
+  og::PathGeometric path(si);
+  const double points[][2] = {{2.0, 5.0}, {5.0, 5.0}, {8.0, 5.0}, {11.0, 5.0}, {8.5, 5.5}, {14.0, 5.0}};
+  for (const auto& p : points) {
+    MinimalPose m;
+    m << p[0], p[1], 1.0, 0.0, 0.0, 0.0;
+    ompl::base::State* s = si->allocState();
+    poseToState(fromMinimalPose(m), s);
+    path.append(s);
+    si->freeState(s);
+  }
+  return path;
+}
+
+double xAt(const og::PathGeometric& path, std::size_t k) { return stateToMinimal(path.getState(k))[0]; }
+
+TEST_F(PartialShortcutsTest, RemovesADetourVertexAndKeepsVerticesInLine) {
+  og::PathGeometric path = overshootingPath(si);
+  const double length = path.length();
+  EXPECT_EQ(removeDetourVertices(path, *si, 0.5), 1u);
+  ASSERT_EQ(path.getStateCount(), 5u);
+  EXPECT_NEAR(xAt(path, 1), 5.0, 1e-12);  // in line: a checked state that stays
+  EXPECT_NEAR(xAt(path, 3), 8.5, 1e-12);  // x = 11 is gone; (8.5, 5.5) is only 0.23 out of the way
+  EXPECT_LT(path.length(), length - 4.0);
+}
+
+TEST_F(PartialShortcutsTest, KeepsADetourVertexWhoseDirectEdgeIsInvalid) {
+  // A small obstacle on the direct edge from (8, 5) to (8.5, 5.5), away from the path itself.
+  si->setStateValidityChecker([](const ompl::base::State* s) {
+    const MinimalPose m = stateToMinimal(s);
+    return !(m[0] > 8.2 && m[0] < 8.3 && m[1] > 5.2 && m[1] < 5.3);
+  });
+  si->setup();
+  og::PathGeometric path = overshootingPath(si);
+  // x = 11 stays; (8.5, 5.5) goes instead, since x = 11 leads straight on to x = 14.
+  EXPECT_EQ(removeDetourVertices(path, *si, 0.5), 1u);
+  ASSERT_EQ(path.getStateCount(), 5u);
+  EXPECT_NEAR(xAt(path, 3), 11.0, 1e-12);
+  EXPECT_NEAR(xAt(path, 4), 14.0, 1e-12);
+  for (std::size_t k = 1; k < path.getStateCount(); ++k) EXPECT_TRUE(si->checkMotion(path.getState(k - 1), path.getState(k)));
 }
 
 }  // namespace
