@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <ompl/geometric/PathGeometric.h>
 
@@ -24,20 +25,24 @@ world::PoseBounds bounds() {
   return b;
 }
 
-/// Along x at constant height, the yaw swinging 0 → 1.2 → −0.8 → 1.2 → 0 and the roll wobbling.
-og::PathGeometric swingingPath(const ompl::base::SpaceInformationPtr& si) {
+og::PathGeometric pathThrough(const ompl::base::SpaceInformationPtr& si, const std::vector<MinimalPose>& poses) {
   og::PathGeometric path(si);
-  const double yaws[] = {0.0, 1.2, -0.8, 1.2, 0.0};
-  const double rolls[] = {0.0, 0.2, -0.2, 0.2, 0.0};
-  for (int k = 0; k < 5; ++k) {
-    MinimalPose m;
-    m << 2.0 + 3.0 * k, 5.0, 1.0, rolls[k], 0.0, yaws[k];
+  for (const auto& m : poses) {
     ompl::base::State* s = si->allocState();
     poseToState(fromMinimalPose(m), s);
     path.append(s);
     si->freeState(s);
   }
   return path;
+}
+
+/// Along x at constant height, the yaw swinging 0 → 1.2 → −0.8 → 1.2 → 0 and the roll wobbling.
+og::PathGeometric swingingPath(const ompl::base::SpaceInformationPtr& si) {
+  const double yaws[] = {0.0, 1.2, -0.8, 1.2, 0.0};
+  const double rolls[] = {0.0, 0.2, -0.2, 0.2, 0.0};
+  std::vector<MinimalPose> poses(5);
+  for (int k = 0; k < 5; ++k) poses[static_cast<std::size_t>(k)] << 2.0 + 3.0 * k, 5.0, 1.0, rolls[k], 0.0, yaws[k];
+  return pathThrough(si, poses);
 }
 
 double turning(const og::PathGeometric& path) {
@@ -104,17 +109,14 @@ TEST_F(PartialShortcutsTest, IsReproducibleForASeed) {
 /// Along y = 5: in line to x = 8, then on to x = 11 and back to (8.5, 5.5) — an overshoot — and on
 /// to x = 14.
 og::PathGeometric overshootingPath(const ompl::base::SpaceInformationPtr& si) {
-  og::PathGeometric path(si);
   const double points[][2] = {{2.0, 5.0}, {5.0, 5.0}, {8.0, 5.0}, {11.0, 5.0}, {8.5, 5.5}, {14.0, 5.0}};
+  std::vector<MinimalPose> poses;
   for (const auto& p : points) {
     MinimalPose m;
     m << p[0], p[1], 1.0, 0.0, 0.0, 0.0;
-    ompl::base::State* s = si->allocState();
-    poseToState(fromMinimalPose(m), s);
-    path.append(s);
-    si->freeState(s);
+    poses.push_back(m);
   }
-  return path;
+  return pathThrough(si, poses);
 }
 
 double xAt(const og::PathGeometric& path, std::size_t k) { return stateToMinimal(path.getState(k))[0]; }
