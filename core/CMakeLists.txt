@@ -51,6 +51,8 @@ add_library(m3plan_core SHARED
   src/planning/planner_registry.cpp
   src/planning/start_check.cpp
   src/planning/partial_shortcuts.cpp
+  src/planning/helper_crew.cpp
+  src/planning/team_following.cpp
   src/planning/corridor_guide.cpp
   src/planning/object_motion_planner.cpp
   src/baselines/composite_layout.cpp

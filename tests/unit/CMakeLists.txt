@@ -53,6 +53,7 @@ m3plan_unit_test(m3plan_planning_tests
   planning/object_state_sampler_test.cpp
   planning/corridor_guide_test.cpp
   planning/finishing_gate_test.cpp
+  planning/team_following_test.cpp
   planning/plan_quality_test.cpp
   planning/partial_shortcuts_test.cpp
   planning/virtual_structure_test.cpp

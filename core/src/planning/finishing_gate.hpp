@@ -10,21 +10,33 @@
 
 namespace m3plan::planning::detail {
 
-/// While any racer is finishing (between begin() and end(): simplification, the decentralized
-/// layer, validation), the others block in waitWhileFinishing(). The finishing racer's
-/// decentralized layer spreads the robots over all of the plan's threads, and a racer that kept
-/// searching would take one of their cores. The waiters go on when it ends (its path failed and
-/// the race continues) or as soon as `stopRequested` (it succeeded, the deadline passed, or the
-/// caller cancelled).
+/// One racer at a time finishes (between beginAlone() and end(): simplification, the
+/// decentralized layer, validation) while the others block — in waitWhileFinishing() as they
+/// search, or in beginAlone() when they found a path at the same moment. The finishing racer
+/// spreads its edge checks' robots and its decentralized layer over all of the plan's threads,
+/// and a racer that kept searching or finishing beside it would take one of their cores. The
+/// waiters go on when it ends (its path failed and the race continues) or as soon as
+/// `stopRequested` (it succeeded, the deadline passed, or the caller cancelled).
 class FinishingGate {
  public:
-  void begin() { finishing_.fetch_add(1, std::memory_order_acq_rel); }
   void end() {
     {
       std::lock_guard lock(mutex_);  // a waiter between its test and its wait must not miss this
       finishing_.fetch_sub(1, std::memory_order_acq_rel);
     }
     finished_.notify_all();
+  }
+  /// Waits until no racer finishes, then begins finishing (end() when done); false, without
+  /// beginning, once `stopRequested`.
+  bool beginAlone(const std::function<bool()>& stopRequested) {
+    std::unique_lock lock(mutex_);
+    while (finishing_.load(std::memory_order_acquire) > 0) {
+      if (stopRequested()) return false;
+      finished_.wait_for(lock, std::chrono::milliseconds(2));
+    }
+    if (stopRequested()) return false;
+    finishing_.fetch_add(1, std::memory_order_acq_rel);
+    return true;
   }
   /// Returns the seconds it blocked (0 when no racer is finishing).
   double waitWhileFinishing(const std::function<bool()>& stopRequested) {
@@ -44,10 +56,10 @@ class FinishingGate {
   std::condition_variable finished_;
 };
 
-/// begin() on construction, end() on destruction.
+/// end() on destruction, for a racer that beginAlone() let in.
 class FinishingScope {
  public:
-  explicit FinishingScope(FinishingGate& gate) : gate_(gate) { gate_.begin(); }
+  explicit FinishingScope(FinishingGate& gate) : gate_(gate) {}
   ~FinishingScope() { gate_.end(); }
   FinishingScope(const FinishingScope&) = delete;
   FinishingScope& operator=(const FinishingScope&) = delete;

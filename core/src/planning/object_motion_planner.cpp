@@ -19,7 +19,6 @@
 #include <map>
 #include <sstream>
 #include <mutex>
-#include <numbers>
 #include <optional>
 #include <thread>
 #include <unordered_map>
@@ -30,12 +29,14 @@
 #include "corridor_guide.hpp"
 #include "edge_steps.hpp"
 #include "finishing_gate.hpp"
+#include "helper_crew.hpp"
 #include "ompl_object_space.hpp"
 #include "partial_shortcuts.hpp"
 #include "planner_registry.hpp"
 #include "seed_mixing.hpp"
 #include "seeded_ompl.hpp"
 #include "start_check.hpp"
+#include "team_following.hpp"
 
 namespace m3plan::planning {
 namespace {
@@ -96,12 +97,15 @@ struct Counters {
   double guide = 0, centralized = 0, simplification = 0, decentralized = 0, validation = 0;
 };
 
+/// The cores this machine reports (at least 1).
+int hardwareThreads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
 /// Everything one planner instance (one thread) mutates.
 class PlannerInstance {
  public:
   PlannerInstance(const PlanningScene& scene, const AsrSampler& sampler, const PlanParams& params, std::uint64_t seed)
       : scene_(scene), sampler_(sampler), params_(params), strictResolver_(strictResolverParams(params, sampler)),
-        seed_(seed), ws_(*scene.problem->team),
+        seed_(seed), ws_(*scene.problem->team), followWs_(*scene.problem->team),
         radius_(teamRadius(*scene.problem)),
         nominal_(redundancy::NominalFormation::fromConfiguration(*scene.problem->team, scene.problem->startObjectPose,
                                                                  scene.problem->startConfigurations)
@@ -356,6 +360,9 @@ class PlannerInstance {
   }
 
   void attach(const ob::SpaceInformationPtr& si) { si_ = si; }
+  /// Threads the robots' following may be split over (null: the caller's alone); set only while
+  /// the other racers wait, so that their cores are free.
+  void setCrew(detail::HelperCrew* crew) { crew_ = crew; }
 
  private:
   /// Whether every robot's configuration in q scores f_RC,i > thres with the object at `pose`.
@@ -407,75 +414,25 @@ class PlannerInstance {
     return poses.size() - 1;
   }
 
-  /// Every robot follows the object from poses[0] (configurations q) through the poses: plain
-  /// tracking, the base easing toward `toward` (the ASR witness's offsets at the end followed
-  /// to; the start formation when null), or with strict_threshold the decentralized layer's
-  /// strict step, which must beat thres (see strictResolverParams); no two robots may touch.
-  /// Returns the index of the last pose reached (q is the configuration there when all were;
-  /// after a failure it may hold some robots a step further); with `keep`
-  /// (sorted pose indices), the configurations at those poses go to `kept`. `scheduled`: the
-  /// bases are moved evenly to their places in `toward` instead of easing toward them.
+  /// Every robot follows the object from poses[0] (configurations q) through the poses
+  /// (team_following.hpp): plain tracking, the base easing toward `toward` (the ASR witness's
+  /// offsets at the end followed to; the start formation when null), or with strict_threshold
+  /// the decentralized layer's strict step, which must beat thres (see strictResolverParams).
+  /// Returns the index of the last pose reached; `keep`, `kept` and `scheduled` as there.
   std::size_t follow(const std::vector<Pose>& poses, std::vector<JointVector>& q, const std::vector<Eigen::Vector3d>* toward,
                      const std::vector<std::size_t>* keep = nullptr, std::vector<std::vector<JointVector>>* kept = nullptr,
                      bool scheduled = false) {
-    const std::vector<Eigen::Vector3d>& target = toward ? *toward : nominal_;
-    const auto& team = *scene_.problem->team;
-    const int n = team.size();
-    // Scheduled: each base moved evenly along the motion from where it is relative to its grasp
-    // to its place in `target`, reaching it at the last pose (tracking recentred fully each step).
-    std::vector<Eigen::Vector3d> from, formation = target;
-    redundancy::TrackingParams tracking = params_.resolver.tracking;
-    if (scheduled) {
-      tracking.recentering = 1.0;
-      for (int i = 0; i < n; ++i) {
-        const JointVector& qi = q[static_cast<std::size_t>(i)];
-        from.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, poses.front()), qi[0], qi[1], qi[2]));
-      }
-    }
-    const double threshold = sampler_.threshold();
-    std::size_t nextKept = 0;
-    const auto record = [&](std::size_t k) {
-      if (keep && nextKept < keep->size() && (*keep)[nextKept] == k) {
-        kept->push_back(q);
-        ++nextKept;
-      }
-    };
-    record(0);
-    for (std::size_t k = 1; k < poses.size(); ++k) {
-      const Pose& prevPose = poses[k - 1];
-      const Pose& pose = poses[k];
-      if (scheduled) {
-        const double t = static_cast<double>(k) / static_cast<double>(poses.size() - 1);
-        for (int i = 0; i < n; ++i) {
-          const auto& a = from[static_cast<std::size_t>(i)];
-          const auto& b = target[static_cast<std::size_t>(i)];
-          auto& f = formation[static_cast<std::size_t>(i)];
-          f = a + t * (b - a);
-          f.z() = a.z() + t * std::remainder(b.z() - a.z(), 2.0 * std::numbers::pi);
-        }
-      }
-      for (int i = 0; i < n; ++i) {
-        auto& qi = q[static_cast<std::size_t>(i)];
-        bool ok = false;
-        if (params_.strictThreshold) {
-          const auto r = redundancy::resolveRedundancy(scene_, i, qi, prevPose, pose, strictResolver_, ws_, {},
-                                                       &formation[static_cast<std::size_t>(i)]);
-          counters_.resolverEvaluations += r.evaluations;
-          ok = r.ok && r.metric.value > threshold;
-          if (ok) qi = r.q;
-        } else {
-          const auto r = redundancy::trackGrasp(scene_, i, qi, team.graspInWorld(i, prevPose), team.graspInWorld(i, pose), pose,
-                                                formation[static_cast<std::size_t>(i)], tracking, ws_);
-          ok = r.ok;
-          if (ok) qi = r.q;
-        }
-        ++counters_.ikCalls;
-        if (!ok) return k - 1;
-      }
-      if (collision::firstRobotPairContact(*scene_.checker, q, ws_)) return k - 1;
-      record(k);
-    }
-    return poses.size() - 1;
+    detail::FollowSettings settings;
+    settings.tracking = params_.resolver.tracking;
+    settings.strict = params_.strictThreshold ? &strictResolver_ : nullptr;
+    settings.threshold = sampler_.threshold();
+    settings.scheduled = scheduled;
+    detail::FollowCounts counts;
+    const std::size_t reached = detail::followObject(scene_, poses, q, toward ? *toward : nominal_, settings, ws_, followWs_,
+                                                     counts, keep, kept, crew_);
+    counters_.ikCalls += counts.ikCalls;
+    counters_.resolverEvaluations += counts.resolverEvaluations;
+    return reached;
   }
 
   const PlanningScene& scene_;
@@ -484,6 +441,8 @@ class PlannerInstance {
   redundancy::ResolverParams strictResolver_;
   std::uint64_t seed_;
   collision::TeamWorkspace ws_;
+  detail::FollowWorkspace followWs_;
+  detail::HelperCrew* crew_ = nullptr;
   double radius_;
   std::vector<Eigen::Vector3d> nominal_;
   std::unordered_map<StateKey, std::vector<JointVector>, StateKeyHash> cache_;
@@ -674,8 +633,12 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   auto planGuide = [&] {
     reporter.enter(PlanPhase::Guide);
     const auto t0 = Clock::now();
-    const auto deadline = t0 + std::chrono::duration<double>(params.guideTime);
-    const ob::PlannerTerminationCondition guideStop([&] { return stopRequested() || Clock::now() > deadline; });
+    // Paused while another racer finishes its path, as the search is: that racer has the cores.
+    double guideWaited = 0.0;
+    const ob::PlannerTerminationCondition guideStop([&] {
+      guideWaited += outcome.finishing.waitWhileFinishing(stopRequested);
+      return stopRequested() || seconds(Clock::now() - t0) - guideWaited > params.guideTime;
+    });
     const auto seed32 = static_cast<std::uint32_t>(mix(seed, 0x67756964ULL + static_cast<std::uint64_t>(guidesPlanned++)));
     detail::GuideParams guideParams;
     guideParams.candidates = params.guideCandidates;
@@ -685,7 +648,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       guide->path = std::move(path);
       ++c.guidesFound;
     }
-    c.guide += seconds(Clock::now() - t0);
+    c.guide += seconds(Clock::now() - t0) - guideWaited;
   };
   if (guided) planGuide();
   std::uint32_t samplerCount = 0;
@@ -727,7 +690,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   if (params.strictThreshold) resolver.rescueEvaluations = 4 * resolver.maxEvaluations;
   resolver.smoothing.metricFloor = sampler.threshold();  // smoothing may not take f_RC,i below thres
   resolver.refinement.realignFloor = sampler.threshold();  // nor may realigning a waypoint
-  resolver.threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  resolver.threads = params.threads > 0 ? params.threads : hardwareThreads();
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
   const bool refreshing = guided && params.guideRefreshChecks > 0;
   long refreshAt = c.validityChecks + params.guideRefreshChecks;
@@ -750,6 +713,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     return refreshing && c.validityChecks >= refreshAt && !(anytime && hasFoundSolution(*planner));
   });
 
+  std::optional<detail::HelperCrew> crew;  // started for the first simplification, kept for the next
   while (!stopRequested() && !pathLimitReached()) {
     auto t0 = Clock::now();
     solveStart = t0;
@@ -771,7 +735,10 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     // Two racers may find paths at once: one beyond the limit is dropped.
     if (params.maxObjectPaths > 0 && outcome.handed.fetch_add(1) >= params.maxObjectPaths) break;
     ++c.objectPathsFound;
-    const detail::FinishingScope finishing(outcome.finishing);  // the others wait until this iteration ends
+    // One racer finishes at a time, the others waiting until it ends (another found its path at
+    // the same moment): the finishing racer's layers take every core.
+    if (!outcome.finishing.beginAlone(stopRequested)) continue;
+    const detail::FinishingScope finishing(outcome.finishing);
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     // An anytime search keeps its graph: if the robots cannot follow this path, the search goes on
     // for a tenth of optimize_time and offers its best path then (rewiring leaves witnesses that
@@ -788,6 +755,22 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       // Shortcuts are validated by checkEdge (the robots must follow them); step counts, not a
       // clock, bound the work so that results stay reproducible.
       t0 = Clock::now();
+      // The other racers wait meanwhile: their cores follow some of the robots in the edge checks.
+      if (const int helpers = std::min({resolver.threads, problem.team->size(), hardwareThreads()}) - 1; helpers > 0 && !crew) {
+        crew.emplace(helpers);
+      }
+      const struct CrewShift {
+        PlannerInstance& instance;
+        detail::HelperCrew* crew;
+        CrewShift(PlannerInstance& in, detail::HelperCrew* c) : instance(in), crew(c) {
+          instance.setCrew(crew);
+          if (crew) crew->beginShift();
+        }
+        ~CrewShift() {
+          if (crew) crew->endShift();
+          instance.setCrew(nullptr);
+        }
+      } crewShift(instance, crew ? &*crew : nullptr);
       SeededSimplifier simplifier(si, static_cast<std::uint32_t>(mix(seed, static_cast<std::uint64_t>(c.objectPathsFound))));
       simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
       simplifier.reduceVertices(path, 0, 0, 0.33);
@@ -941,7 +924,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   result.planner = params.planner;
   result.framework = sampler_->name();
   result.seed = params.seed;
-  const int threads = params.threads > 0 ? params.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = params.threads > 0 ? params.threads : hardwareThreads();
   result.threads = threads;
   if (progress) progress->phase = PlanPhase::Checking;
   auto finish = [&](PlanStatus status, std::string message) {

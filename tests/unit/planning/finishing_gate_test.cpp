@@ -1,5 +1,5 @@
-// The racers' finishing gate: waiters block while a racer finishes and go on when it ends or when
-// a stop is requested.
+// The racers' finishing gate: one racer finishes at a time; waiters block while it finishes and
+// go on when it ends or when a stop is requested.
 
 #include <gtest/gtest.h>
 
@@ -17,14 +17,17 @@ const auto kNever = [] { return false; };
 TEST(FinishingGate, DoesNotBlockWhileNoRacerFinishes) {
   FinishingGate gate;
   EXPECT_EQ(gate.waitWhileFinishing(kNever), 0.0);
-  { const FinishingScope scope(gate); }
+  {
+    ASSERT_TRUE(gate.beginAlone(kNever));
+    const FinishingScope scope(gate);
+  }
   EXPECT_EQ(gate.waitWhileFinishing(kNever), 0.0);  // the scope ended
 }
 
 TEST(FinishingGate, AWaiterGoesOnOnlyWhenTheFinishingRacerEnds) {
   FinishingGate gate;
   std::atomic<bool> ended{false}, returnedBeforeEnd{false};
-  gate.begin();
+  ASSERT_TRUE(gate.beginAlone(kNever));
   std::thread waiter([&] {
     gate.waitWhileFinishing(kNever);
     returnedBeforeEnd = !ended.load();
@@ -39,6 +42,7 @@ TEST(FinishingGate, AWaiterGoesOnOnlyWhenTheFinishingRacerEnds) {
 TEST(FinishingGate, AStopReleasesTheWaitersWhileTheRacerStillFinishes) {
   FinishingGate gate;
   std::atomic<bool> stop{false}, returnedBeforeStop{false};
+  ASSERT_TRUE(gate.beginAlone(kNever));
   const FinishingScope scope(gate);  // never ends during the test
   std::thread waiter([&] {
     gate.waitWhileFinishing([&] { return stop.load(); });
@@ -50,24 +54,39 @@ TEST(FinishingGate, AStopReleasesTheWaitersWhileTheRacerStillFinishes) {
   EXPECT_FALSE(returnedBeforeStop);
 }
 
-TEST(FinishingGate, TwoFinishingRacersHoldTheGateUntilBothEnd) {
+TEST(FinishingGate, ASecondRacerBeginsOnlyOnceTheFirstEnds) {
   FinishingGate gate;
-  std::atomic<int> ends{0};
-  std::atomic<int> endsSeen{-1};
-  gate.begin();
-  gate.begin();
-  std::thread waiter([&] {
-    gate.waitWhileFinishing(kNever);
-    endsSeen = ends.load();
+  std::atomic<bool> ended{false}, begunBeforeEnd{false}, begun{false};
+  ASSERT_TRUE(gate.beginAlone(kNever));
+  std::thread second([&] {
+    begun = gate.beginAlone(kNever);
+    begunBeforeEnd = !ended.load();
+    gate.end();
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ++ends;
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  ended = true;
   gate.end();
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ++ends;
+  second.join();
+  EXPECT_TRUE(begun.load());
+  EXPECT_FALSE(begunBeforeEnd.load());
+  EXPECT_EQ(gate.waitWhileFinishing(kNever), 0.0);  // both ended
+}
+
+TEST(FinishingGate, AStopEndsTheWaitToBeginWithoutBeginning) {
+  FinishingGate gate;
+  std::atomic<bool> stop{false}, begun{true}, returnedBeforeStop{false};
+  ASSERT_TRUE(gate.beginAlone(kNever));
+  std::thread second([&] {
+    begun = gate.beginAlone([&] { return stop.load(); });
+    returnedBeforeStop = !stop.load();
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  stop = true;
+  second.join();
+  EXPECT_FALSE(begun.load());
+  EXPECT_FALSE(returnedBeforeStop.load());
   gate.end();
-  waiter.join();
-  EXPECT_EQ(endsSeen.load(), 2);
+  EXPECT_EQ(gate.waitWhileFinishing(kNever), 0.0);  // the second never began
 }
 
 }  // namespace
