@@ -691,6 +691,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   resolver.smoothing.metricFloor = sampler.threshold();  // smoothing may not take f_RC,i below thres
   resolver.refinement.realignFloor = sampler.threshold();  // nor may realigning a waypoint
   resolver.threads = params.threads > 0 ? params.threads : hardwareThreads();
+  resolver.timePath = false;  // timed beside the validation (below)
   // A guided search that is stuck pauses after guideRefreshChecks validity checks for a new guide.
   const bool refreshing = guided && params.guideRefreshChecks > 0;
   long refreshAt = c.validityChecks + params.guideRefreshChecks;
@@ -713,7 +714,15 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     return refreshing && c.validityChecks >= refreshAt && !(anytime && hasFoundSolution(*planner));
   });
 
-  std::optional<detail::HelperCrew> crew;  // started for the first simplification, kept for the next
+  // Helper threads for the finishing racer (the others wait meanwhile, their cores idle): started
+  // when first needed, asleep between uses.
+  std::optional<detail::HelperCrew> crewThreads;
+  const int crewHelpers = std::min({resolver.threads, problem.team->size(), hardwareThreads()}) - 1;
+  const auto crew = [&]() -> detail::HelperCrew* {
+    if (crewHelpers <= 0) return nullptr;
+    if (!crewThreads) crewThreads.emplace(crewHelpers);
+    return &*crewThreads;
+  };
   while (!stopRequested() && !pathLimitReached()) {
     auto t0 = Clock::now();
     solveStart = t0;
@@ -755,10 +764,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       // Shortcuts are validated by checkEdge (the robots must follow them); step counts, not a
       // clock, bound the work so that results stay reproducible.
       t0 = Clock::now();
-      // The other racers wait meanwhile: their cores follow some of the robots in the edge checks.
-      if (const int helpers = std::min({resolver.threads, problem.team->size(), hardwareThreads()}) - 1; helpers > 0 && !crew) {
-        crew.emplace(helpers);
-      }
+      // The crew follows some of the robots in the edge checks.
       const struct CrewShift {
         PlannerInstance& instance;
         detail::HelperCrew* crew;
@@ -770,7 +776,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
           if (crew) crew->endShift();
           instance.setCrew(nullptr);
         }
-      } crewShift(instance, crew ? &*crew : nullptr);
+      } crewShift(instance, crew());
       SeededSimplifier simplifier(si, static_cast<std::uint32_t>(mix(seed, static_cast<std::uint64_t>(c.objectPathsFound))));
       simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
       simplifier.reduceVertices(path, 0, 0, 0.33);
@@ -854,8 +860,27 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     }
     reporter.enter(PlanPhase::Validating);
     t0 = Clock::now();
-    PathValidation validation = validateCompositePath(scene, resolution.objectPath, resolution.configurations,
-                                                      params.closedChainTolerance, params.resolver.tracking, resolver.threads);
+    // The timing needs only the configurations and the validation only the path: with a crew
+    // (threads to spare) they run side by side, the timing being one thread's work.
+    PathValidation validation;
+    trajectory::TeamTimingParams timingParams;
+    timingParams.velocityScale = resolver.velocityScale;
+    timingParams.accelerationScale = resolver.accelerationScale;
+    const auto validate = [&](int threads) {
+      validation = validateCompositePath(scene, resolution.objectPath, resolution.configurations, params.closedChainTolerance,
+                                         params.resolver.tracking, threads);
+    };
+    const auto timeTeam = [&] { resolution.timing = trajectory::timeTeamPath(*problem.team, resolution.configurations, timingParams); };
+    if (detail::HelperCrew* helpers = crew()) {
+      helpers->run([&](int w) {
+        if (w == 0) validate(std::max(1, resolver.threads - 1));
+        if (w == 1) timeTeam();
+      });
+    } else {
+      validate(resolver.threads);
+      timeTeam();
+    }
+    resolution.times = resolution.timing.times;
     c.validation += seconds(Clock::now() - t0);
     if (!validation.valid) {
       std::lock_guard lock(outcome.mutex);

@@ -535,11 +535,13 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   out.objectPath = std::move(poses);
   refineCompositePath(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
   refineInterpolation(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
-  trajectory::TeamTimingParams timingParams;
-  timingParams.velocityScale = params.velocityScale;
-  timingParams.accelerationScale = params.accelerationScale;
-  out.timing = trajectory::timeTeamPath(team, out.configurations, timingParams);
-  out.times = out.timing.times;
+  if (params.timePath) {
+    trajectory::TeamTimingParams timingParams;
+    timingParams.velocityScale = params.velocityScale;
+    timingParams.accelerationScale = params.accelerationScale;
+    out.timing = trajectory::timeTeamPath(team, out.configurations, timingParams);
+    out.times = out.timing.times;
+  }
   out.ok = true;
   return out;
 }

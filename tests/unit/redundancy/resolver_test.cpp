@@ -204,6 +204,17 @@ TEST(RedundancyResolution, PathIsResolvedAndTimeParameterised) {
   }
   // 0.8 m at the 1 m/s base limit takes at least 0.8 s.
   EXPECT_GE(r.times.back(), 0.8 - 1e-9);
+
+  // Untimed (the planner times the path beside its validation): the same configurations, and
+  // timeTeamPath gives the timing resolvePath would have.
+  ResolverParams untimed;
+  untimed.timePath = false;
+  const auto u = resolvePath(s, path, s.problem->startConfigurations, untimed);
+  ASSERT_TRUE(u.ok) << u.failure;
+  EXPECT_TRUE(u.times.empty());
+  EXPECT_TRUE(u.timing.times.empty());
+  ASSERT_EQ(u.configurations, r.configurations);
+  EXPECT_EQ(trajectory::timeTeamPath(*s.problem->team, u.configurations).times, r.times);
 }
 
 /// One configuration per waypoint: smoothing and both refinements off.

@@ -55,8 +55,8 @@ struct PlanTiming {
   double guideSeconds = 0.0;          ///< planning the relaxed guide paths (corridor guidance)
   double centralizedSeconds = 0.0;    ///< OMPL solve (including the validity checks)
   double simplificationSeconds = 0.0;
-  double decentralizedSeconds = 0.0;  ///< Eq. (13) along the path
-  double validationSeconds = 0.0;
+  double decentralizedSeconds = 0.0;  ///< Eq. (13) along the path, smoothing and refinement
+  double validationSeconds = 0.0;     ///< the end-to-end validation, and the team's timing beside it
   long validityChecks = 0;            ///< object states checked (Alg. 1 validChecking)
   long motionChecks = 0;              ///< edges checked
   long asrSamples = 0;                ///< base samples of Alg. 2

@@ -58,6 +58,10 @@ struct ResolverParams {
   /// \brief Dynamic obstacles: the clearance from the base footprint to the nearest one at which
   /// their factor of B saturates at 1 [m]. Default 1.0.
   double dynamicSafeDistance = 1.0;
+  /// \brief resolvePath times the team's path (PathResolution::timing and times). False leaves
+  /// both empty, for a caller that times it beside other work (trajectory::timeTeamPath with
+  /// velocityScale and accelerationScale; the planner does while it validates). Default true.
+  bool timePath = true;
   /// \brief resolvePath smooths the joint paths before timing them (path_smoothing.hpp).
   SmoothingParams smoothing;
   /// \brief ... and refines intervals with large joint steps (path_refinement.hpp).
