@@ -8,7 +8,9 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include "m3plan/kinematics/forward_kinematics.hpp"
@@ -215,6 +217,7 @@ struct RobotChain {
   std::vector<int> evaluations;       // same indexing
   std::map<std::size_t, Reposition> repositions;  // by waypoint
   std::size_t failedAt = 0;           // waypoint that failed, 0 = none
+  long discardedEvaluations = 0;      // of an optimised attempt replaced by plain tracking
   std::size_t lastAnchor = 0;         // the last checked state (PathHints::witnesses) passed
   std::string reason;
 };
@@ -403,48 +406,72 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   // An exception (e.g. out of memory) in a worker stops the others and is rethrown after them.
   std::exception_ptr error;
   std::mutex errorMutex;
+  // Robot i's chain under `p`; false when a waypoint failed (chain.failedAt) or it was cut short.
+  const auto runChain = [&](int i, const ResolverParams& p, collision::TeamWorkspace& workspace, RobotChain& chain) {
+    JointVector previous = start[static_cast<std::size_t>(i)];
+    MetricValue previousMetric = startMetrics[static_cast<std::size_t>(i)];  // f_RC,i of `previous`
+    for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
+      if (cancel && cancel->load(std::memory_order_relaxed)) return false;  // assembly reports it
+      auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], p, workspace, {},
+                                 guided ? &hints->formation[k][static_cast<std::size_t>(i)] : nullptr, &previousMetric);
+      if (r.ok && anchored && !hints->witnesses[k].empty()) {
+        takeWitness(scene, i, objectPath, k, hints->witnesses[k][static_cast<std::size_t>(i)], hints->threshold, start,
+                    params.tracking, workspace, chain, r);
+        // The ASR witness may be out of reach of where the robot is; the configuration the
+        // edge checks followed into this state is usually near.
+        if (!(r.metric.value > hints->threshold) && followedKnown && !hints->followed[k].empty()) {
+          takeWitness(scene, i, objectPath, k, hints->followed[k][static_cast<std::size_t>(i)], hints->threshold, start,
+                      params.tracking, workspace, chain, r);
+        }
+        if (!(r.metric.value > hints->threshold) && p.repositionReach > 0.0) {
+          const std::vector<const JointVector*> places{
+              &hints->witnesses[k][static_cast<std::size_t>(i)],
+              followedKnown && !hints->followed[k].empty() ? &hints->followed[k][static_cast<std::size_t>(i)] : nullptr};
+          if (auto moved = repositionInPlace(scene, i, objectPath[k], hints->threshold, places, p, workspace, r); !moved.q.empty()) {
+            chain.repositions.emplace(k, std::move(moved));
+          }
+        }
+        chain.lastAnchor = k;
+      }
+      chain.evaluations.push_back(r.evaluations);
+      if (!r.ok) {
+        chain.failedAt = k;
+        chain.reason = r.reason;
+        return false;
+      }
+      chain.q.push_back(r.q);
+      chain.metrics.push_back(r.metric);
+      previous = r.q;
+      previousMetric = r.metric;
+    }
+    return chain.q.size() + 1 == waypoints;
+  };
+  // Nelder–Mead can leave a robot where a later waypoint is out of its reach (its base pressed to
+  // an obstacle) where plain tracking, which the edge checks verified, goes on: a robot whose
+  // optimised chain fails follows the path again by tracking (trackWhereOptimisationFails).
+  ResolverParams trackingOnly = params;
+  trackingOnly.maxEvaluations = 0;
+  const bool retryTracking = params.trackWhereOptimisationFails && params.maxEvaluations > 0;
+  std::vector<std::optional<RobotChain>> trackedChains(static_cast<std::size_t>(n));
+  // Where robot i's path ends: the optimised chain's failure, or with a tracked chain that failed
+  // too, the further of the two; none (past the last waypoint) when either went through or was
+  // cut short by a failure before it.
+  const auto robotEnd = [&](int i) {
+    const RobotChain& chain = chains[static_cast<std::size_t>(i)];
+    if (chain.failedAt == 0) return waypoints;
+    const auto& tracked = trackedChains[static_cast<std::size_t>(i)];
+    if (!tracked) return chain.failedAt;
+    return tracked->failedAt == 0 ? waypoints : std::max(chain.failedAt, tracked->failedAt);
+  };
   auto resolveChains = [&](int worker, int workers, collision::TeamWorkspace& workspace) {
     try {
       for (int i = worker; i < n; i += workers) {
         auto& chain = chains[static_cast<std::size_t>(i)];
-        JointVector previous = start[static_cast<std::size_t>(i)];
-        MetricValue previousMetric = startMetrics[static_cast<std::size_t>(i)];  // f_RC,i of `previous`
-        for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
-          if (cancel && cancel->load(std::memory_order_relaxed)) break;  // assembly reports it
-          auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], params, workspace, {},
-                                     guided ? &hints->formation[k][static_cast<std::size_t>(i)] : nullptr, &previousMetric);
-          if (r.ok && anchored && !hints->witnesses[k].empty()) {
-            takeWitness(scene, i, objectPath, k, hints->witnesses[k][static_cast<std::size_t>(i)], hints->threshold, start,
-                        params.tracking, workspace, chain, r);
-            // The ASR witness may be out of reach of where the robot is; the configuration the
-            // edge checks followed into this state is usually near.
-            if (!(r.metric.value > hints->threshold) && followedKnown && !hints->followed[k].empty()) {
-              takeWitness(scene, i, objectPath, k, hints->followed[k][static_cast<std::size_t>(i)], hints->threshold, start,
-                          params.tracking, workspace, chain, r);
-            }
-            if (!(r.metric.value > hints->threshold) && params.repositionReach > 0.0) {
-              const std::vector<const JointVector*> places{
-                  &hints->witnesses[k][static_cast<std::size_t>(i)],
-                  followedKnown && !hints->followed[k].empty() ? &hints->followed[k][static_cast<std::size_t>(i)] : nullptr};
-              if (auto moved = repositionInPlace(scene, i, objectPath[k], hints->threshold, places, params, workspace, r); !moved.q.empty()) {
-                chain.repositions.emplace(k, std::move(moved));
-              }
-            }
-            chain.lastAnchor = k;
-          }
-          chain.evaluations.push_back(r.evaluations);
-          if (!r.ok) {
-            chain.failedAt = k;
-            chain.reason = r.reason;
-            std::size_t seen = firstFailure.load();
-            while (k < seen && !firstFailure.compare_exchange_weak(seen, k)) {
-            }
-            break;
-          }
-          chain.q.push_back(r.q);
-          chain.metrics.push_back(r.metric);
-          previous = r.q;
-          previousMetric = r.metric;
+        if (runChain(i, params, workspace, chain) || chain.failedAt == 0) continue;
+        if (retryTracking) runChain(i, trackingOnly, workspace, trackedChains[static_cast<std::size_t>(i)].emplace());
+        const std::size_t end = robotEnd(i);
+        std::size_t seen = firstFailure.load();
+        while (end < seen && !firstFailure.compare_exchange_weak(seen, end)) {
         }
       }
     } catch (...) {
@@ -466,6 +493,18 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
     for (auto& h : helpers) h.join();
   }
   if (error) std::rethrow_exception(error);
+  // Which chain each robot keeps depends only on the waypoints before the resolution's end (a
+  // chain may have been cut short past it on more threads): the tracked one where the optimised
+  // chain failed before that end and tracking got at least as far.
+  std::size_t end = waypoints;
+  for (int i = 0; i < n; ++i) end = std::min(end, robotEnd(i));
+  for (int i = 0; i < n; ++i) {
+    auto& chain = chains[static_cast<std::size_t>(i)];
+    auto& tracked = trackedChains[static_cast<std::size_t>(i)];
+    if (!tracked || chain.failedAt > end || (tracked->failedAt != 0 && tracked->failedAt < chain.failedAt)) continue;
+    tracked->discardedEvaluations = std::accumulate(chain.evaluations.begin(), chain.evaluations.end(), 0L);
+    chain = std::move(*tracked);
+  }
 
   // Assemble waypoint by waypoint, as if the robots had been resolved in turn at each one: the
   // first failing robot, or else a robot–robot contact, ends the resolution there. Robots that
@@ -480,6 +519,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
     }
     return true;
   };
+  for (const auto& chain : chains) out.evaluations += chain.discardedEvaluations;
   for (std::size_t k = 1; k < waypoints; ++k) {
     std::vector<JointVector> resolved(static_cast<std::size_t>(n));
     std::vector<MetricValue> metrics(static_cast<std::size_t>(n));
@@ -489,6 +529,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
       if (chain.failedAt == k) {
         out.failure = "robot '" + team.members[static_cast<std::size_t>(i)].name + "' cannot follow the object at waypoint " +
                       std::to_string(k) + " of " + std::to_string(waypoints - 1) + ": " + chain.reason;
+        out.failedRobot = i;
         return out;
       }
       if (k - 1 >= chain.q.size()) {

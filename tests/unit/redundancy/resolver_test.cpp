@@ -533,6 +533,66 @@ TEST(RedundancyResolution, OnlyEvaluationsUpToTheFirstFailureCount) {
   EXPECT_EQ(many.evaluations, one.evaluations);
 }
 
+/// Scene (a)'s panel carried south while turning (2 cm and 0.02 rad a waypoint): r1's optimised
+/// chain fails at waypoint 284 (collision), its plainly tracked one only at 290.
+std::vector<Pose> southAndTurning(const planning::PlanningScene& s, int last) {
+  std::vector<Pose> path;
+  for (int k = 0; k <= last; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().y() -= 0.02 * k;
+    p.linear() = Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d::UnitZ()) * p.linear();
+    path.push_back(p);
+  }
+  return path;
+}
+
+TEST(RedundancyResolution, ARobotWhoseOptimisedChainFailsFollowsByTrackingAndTheOthersKeepTheirs) {
+  const auto& s = test::shippedPlanningScene("a");
+  const auto path = southAndTurning(s, 288);
+  ResolverParams strictlyOptimised;
+  strictlyOptimised.trackWhereOptimisationFails = false;
+  const auto failed = resolvePath(s, path, s.problem->startConfigurations, strictlyOptimised);
+  ASSERT_FALSE(failed.ok);
+  EXPECT_EQ(failed.failedRobot, 0);
+  EXPECT_NE(failed.failure.find("robot 'r1' cannot follow the object at waypoint 284"), std::string::npos) << failed.failure;
+
+  const ResolverParams retrying;  // the default
+  const auto one = resolvePath(s, path, s.problem->startConfigurations, retrying);
+  ASSERT_TRUE(one.ok) << one.failure;
+  EXPECT_EQ(one.failedRobot, -1);
+  ResolverParams trackingOnly;
+  trackingOnly.maxEvaluations = 0;
+  const auto tracked = resolvePath(s, path, s.problem->startConfigurations, trackingOnly);
+  ASSERT_TRUE(tracked.ok) << tracked.failure;
+  // r2 kept its optimised chain: the resolution differs from plain tracking, and r1's discarded
+  // optimisation counts too.
+  EXPECT_NE(one.configurations, tracked.configurations);
+  EXPECT_GT(one.evaluations, failed.evaluations);
+  for (int threads : {2, 3}) {
+    ResolverParams more = retrying;
+    more.threads = threads;
+    const auto many = resolvePath(s, path, s.problem->startConfigurations, more);
+    ASSERT_TRUE(many.ok) << many.failure;
+    EXPECT_EQ(many.configurations, one.configurations) << threads << " threads";
+    EXPECT_EQ(many.evaluations, one.evaluations);
+  }
+}
+
+TEST(RedundancyResolution, WhereTrackingFailsTooTheFurtherFailureIsReportedOnAnyThreadCount) {
+  const auto& s = test::shippedPlanningScene("a");
+  const auto path = southAndTurning(s, 300);
+  const auto one = resolvePath(s, path, s.problem->startConfigurations, ResolverParams{});
+  ASSERT_FALSE(one.ok);
+  EXPECT_EQ(one.failedRobot, 0);
+  EXPECT_NE(one.failure.find("robot 'r1' cannot follow the object at waypoint 290"), std::string::npos) << one.failure;
+  ResolverParams more;
+  more.threads = 2;
+  const auto many = resolvePath(s, path, s.problem->startConfigurations, more);
+  EXPECT_EQ(many.failure, one.failure);
+  EXPECT_EQ(many.evaluations, one.evaluations);
+  EXPECT_EQ(many.configurations, one.configurations);
+}
+
 TEST(ResolverParams, ValidationNamesTheField) {
   ResolverParams p;
   p.velocityScale = 0.0;

@@ -47,6 +47,11 @@ struct ResolverParams {
   double repositionReach = 0.5;
   /// \brief Objective evaluations of that search. Default 60.
   int repositionEvaluations = 60;
+  /// \brief resolvePath: a robot whose optimised chain fails (Nelder–Mead can leave its base
+  /// where a later waypoint is out of reach) follows the whole path again by plain tracking,
+  /// which the centralized layer's edge checks verified, the other robots keeping their
+  /// optimised chains. Default true; false fails the path there.
+  bool trackWhereOptimisationFails = true;
   /// \brief Tracking (and step limits) used for every evaluation.
   TrackingParams tracking;
   /// \brief Fraction of the velocity limits (URDF, description) the timing uses, in (0, 1].
@@ -117,6 +122,10 @@ struct PathResolution {
   std::vector<double> times;
   /// \brief Why it failed, naming the robot and the waypoint.
   std::string failure;
+  /// \brief The robot that could not follow the object where that ended the resolution (with
+  /// trackWhereOptimisationFails, by plain tracking either); −1 otherwise (ok, robots in
+  /// contact, cancelled).
+  int failedRobot = -1;
   long evaluations = 0;
 };
 
