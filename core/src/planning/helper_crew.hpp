@@ -29,7 +29,9 @@ class HelperCrew {
 
   /// While a shift lasts the helpers wait for work spinning, not asleep: waking a sleeping thread
   /// took ~70 µs here, as long as a whole edge's following. Begin one only while the crew's cores
-  /// are otherwise idle, and end it when they are wanted again (the helpers then sleep).
+  /// are otherwise idle — the planner's while the other racers sleep at the finishing gate, so
+  /// that a plan keeps within its threads when plans share the machine — and end it when they
+  /// are wanted again (the helpers then sleep).
   void beginShift();
   void endShift();
 
