@@ -8,7 +8,6 @@
 #include "m3plan/redundancy/grasp_tracking.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
 #include "helper_crew.hpp"
-#include "finishing_gate.hpp"
 
 namespace m3plan::planning::detail {
 namespace {
