@@ -2,7 +2,7 @@
 # ThreadSanitizer on the core's concurrency tests (8-thread kinematics and collision tests, the
 # plugin conformance suites' concurrent metric and sampler calls: shared models, per-call
 # workspaces; the smoothing's wavefront over threads; the racers' finishing gate, the crew that
-# splits the edge checks' robots and one racing two-thread plan), in their own build directory with only
+# splits the edge checks' robots and racing two-thread plans of two and four robots), in their own build directory with only
 # those test programs built; CI runs it after the test suite (scripts/run-tests.sh). The server's tests are left out:
 # Debian's gRPC, protobuf and abseil are not built with TSan, and TSan then reports their internal
 # synchronisation (absl's deadlock graph, gRPC's pollers) and even crashes in protobuf's map

@@ -39,6 +39,20 @@ INSTANTIATE_TEST_SUITE_P(ScenesAB, EveryListedPlanner,
                                             ::testing::Values("RRT", "RRTConnect", "BKPIECE1", "EST", "STRIDE", "PRM")),
                          [](const auto& p) { return std::string(std::get<0>(p.param)) + "_" + std::get<1>(p.param); });
 
+TEST(Planner, FourRobotsRacingOnTwoThreadsPlanAValidPath) {
+  // Two racers, one finishing at a time; its crew follows two of the four robots in the edge
+  // checks and times the path beside the validation (also run under ThreadSanitizer).
+  const auto& scene = test::shippedPlanningScene("e");
+  PlanParams params;
+  params.threads = 2;
+  params.timeLimit = 120.0;  // generous for a sanitizer build
+  const auto r = planOn(scene, "schf", params);
+  ASSERT_EQ(r.status, PlanStatus::ExactSolution) << r.message;
+  EXPECT_TRUE(r.validation.valid) << r.validation.firstFailure;
+  ASSERT_EQ(r.times.size(), r.objectPath.size());
+  EXPECT_GT(r.times.back(), 0.0);
+}
+
 TEST(Planner, ResultCarriesTrajectoriesMetricsValidationAndTiming) {
   const auto& scene = test::shippedPlanningScene("a");
   PlanParams params;
