@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
   planCommand->add_option("--min-base-clearance", plan.minBaseClearance, "base clearance from obstacles [m]");
   planCommand->add_option("--reposition-reach", plan.repositionReach,
                           "how far a robot below thres at a checked state may reposition there [m], 0 = never");
+  planCommand->add_option("--motion-penalty", plan.motionPenalty,
+                          "Eq. (13) less this times the base's squared departure from tracking, in steps; 0 = the paper's")
+      ->check(CLI::Range(0.0, 100.0));
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
   m3plan::bench::ScalingOptions scaling;

@@ -42,6 +42,7 @@ struct PlanBenchmarkOptions {
   double controlPeriod = 0.0;       ///< PlanParams::controlPeriod [s]; > 0 reports the resampled residual
   double minBaseClearance = -1.0;   ///< [m]; < 0 = the default
   double repositionReach = -1.0;    ///< ResolverParams::repositionReach [m]; < 0 = the default
+  double motionPenalty = -1.0;      ///< ResolverParams::motionPenalty; < 0 = the default (0 in paper mode)
   /// SCHF as the paper ran it against the centralized baselines: iterative IK only
   /// (`ik_closed_form: false` for samplers that check robots) and no corridor guide (guide bias 0).
   bool paperMode = false;

@@ -158,7 +158,10 @@ class CellRunner {
     params.timeLimit = cell.timeLimit;
     params.seed = options_.seed + static_cast<std::uint64_t>(run);
     params.threads = options_.threads;
-    if (cell.framework == "schf_paper") params.guideBias = 0.0;  // the paper's SCHF had no corridor guide
+    if (cell.framework == "schf_paper") {
+      params.guideBias = 0.0;                 // the paper's SCHF had no corridor guide
+      params.resolver.motionPenalty = 0.0;    // and Eq. (13) as it stands
+    }
     if (cell.framework == "decoupled") params.maxObjectPaths = 1;  // Table IV: one object path, followed or not
     const auto result = planner.plan(params);
     planning::waitForReleases();  // the last run's cleanup off the machine before the next

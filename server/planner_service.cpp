@@ -334,6 +334,11 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
   if (tuning.has_simplify()) params.simplify = tuning.simplify();
   if (tuning.closed_chain_tolerance() != 0.0) params.closedChainTolerance = tuning.closed_chain_tolerance();
   if (tuning.resolver_max_evaluations() != 0) params.resolver.maxEvaluations = tuning.resolver_max_evaluations();
+  check(!tuning.has_resolver_motion_penalty() ||
+            (std::isfinite(tuning.resolver_motion_penalty()) && tuning.resolver_motion_penalty() >= 0.0 &&
+             tuning.resolver_motion_penalty() <= 100.0),
+        "resolver_motion_penalty", "within [0, 100]");
+  if (tuning.has_resolver_motion_penalty()) params.resolver.motionPenalty = tuning.resolver_motion_penalty();
   check(!tuning.has_min_base_clearance_m() ||
             (std::isfinite(tuning.min_base_clearance_m()) && tuning.min_base_clearance_m() >= 0.0 && tuning.min_base_clearance_m() <= 10.0),
         "min_base_clearance_m", "within [0, 10] m");

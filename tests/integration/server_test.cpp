@@ -668,6 +668,9 @@ TEST_F(ServerTest, MalformedValuesAreInvalidArgumentsNamingTheField) {
   request = planRequest("b");
   request.mutable_bounds()->add_lower(0.0);
   expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "bounds: needs 6 lower and 6 upper values");
+  request = planRequest("b");
+  request.mutable_tuning()->set_resolver_motion_penalty(-0.1);
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "resolver_motion_penalty");
 }
 
 TEST_F(ServerTest, BrokenModelsAreRefusedWithTheParsersMessage) {

@@ -29,6 +29,7 @@ std::string ResolverParams::validate() const {
   if (rescueEvaluations < 0) return "resolver.rescue_evaluations must be ≥ 0";
   if (!(repositionReach >= 0.0 && repositionReach <= 5.0)) return "resolver.reposition_reach must be in [0, 5] m";
   if (repositionEvaluations < 1) return "resolver.reposition_evaluations must be ≥ 1";
+  if (!(motionPenalty >= 0.0 && motionPenalty <= 100.0)) return "resolver.motion_penalty must be in [0, 100]";
   if (const auto e = smoothing.validate(); !e.empty()) return "resolver." + e;
   if (const auto e = refinement.validate(); !e.empty()) return "resolver." + e;
   if (!(dynamicSafeDistance > 0.0) || !std::isfinite(dynamicSafeDistance)) return "resolver.dynamic_safe_distance must be > 0";
@@ -70,8 +71,20 @@ struct Objective {
   JointVector best;
   MetricValue bestMetric;
   int evaluations = 0;
+  /// With a motion penalty: the tracked configuration the base's departure is measured from.
+  const JointVector* tracked = nullptr;
+  double bestScore = bestValue;
 
-  /// f_RC,i of the base (x, y, yaw) with the arm from warm-started IK; −1 when infeasible.
+  /// What Nelder–Mead maximises: f_RC,i, less ResolverParams::motionPenalty times the base's
+  /// squared departure from the tracked one in steps (maxBaseStep, maxJointStep for the yaw).
+  double score(const JointVector& q, double value) const {
+    if (!tracked || !(params.motionPenalty > 0.0)) return value;
+    const double dxy = (q.head<2>() - tracked->head<2>()).norm() / params.tracking.maxBaseStep;
+    const double dyaw = std::remainder(q[2] - (*tracked)[2], 2.0 * std::numbers::pi) / params.tracking.maxJointStep;
+    return value - params.motionPenalty * (dxy * dxy + dyaw * dyaw);
+  }
+
+  /// The score of the base (x, y, yaw) with the arm from warm-started IK; −1 when infeasible.
   double operator()(const double* base) {
     ++evaluations;
     const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
@@ -84,15 +97,17 @@ struct Objective {
     kinematics::computeFrames(model, ik.q, kws);
     const MetricValue m = scoreWithDynamic(scene, robot, ik.q, objectPose, kws, params, dynamic);
     if (!m.ok) return -1.0;
-    if (m.value > bestValue) {
+    const double value = score(ik.q, m.value);
+    if (value > bestScore) {
       if (!baseClearEnough(scene, robot, ik.q, params.tracking) || !robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) {
         return -1.0;
       }
+      bestScore = value;
       bestValue = m.value;
       best = ik.q;
       bestMetric = m;
     }
-    return m.value;
+    return value;
   }
 };
 
@@ -124,6 +139,8 @@ ResolvedConfiguration resolveRedundancy(const planning::PlanningScene& scene, in
   Objective objective{scene, robot, previous, grasp, objectPose, params, ws, dynamic, -1.0, tracked.q, {}, 0};
   objective.bestMetric = scoreWithDynamic(scene, robot, tracked.q, objectPose, kws, params, dynamic);
   objective.bestValue = objective.bestMetric.ok ? objective.bestMetric.value : -1.0;
+  objective.bestScore = objective.bestValue;  // the tracked configuration departs by nothing
+  objective.tracked = &tracked.q;
 
   // Optimise only when tracking lost ground: if the tracked configuration scores at least what
   // the robot had at the previous waypoint, the optimum has not moved away (paper, Sec. III-C:

@@ -476,6 +476,43 @@ TEST(RedundancyResolution, RobotsOnSeveralThreadsGiveTheSameResolution) {
   }
 }
 
+TEST(RedundancyResolution, AMotionPenaltyKeepsTheBasesNearerTheirTrackedPlaces) {
+  const auto& s = test::shippedPlanningScene("c");
+  const auto path = turningPath(s);
+  ResolverParams params = unrefined();
+  params.optimizeOnlyWhenDegraded = false;  // Nelder–Mead at every waypoint
+  const auto free = resolvePath(s, path, s.problem->startConfigurations, params);
+  params.motionPenalty = 0.5;
+  const auto penalised = resolvePath(s, path, s.problem->startConfigurations, params);
+  ASSERT_TRUE(free.ok) << free.failure;
+  ASSERT_TRUE(penalised.ok) << penalised.failure;
+  // Each waypoint's base against where plain tracking would carry it from the previous one.
+  const auto departure = [&](const PathResolution& r) {
+    const auto& team = *s.problem->team;
+    ResolverParams tracking = params;
+    tracking.maxEvaluations = 0;
+    collision::TeamWorkspace ws(team);
+    double sum = 0.0;
+    for (std::size_t k = 1; k < r.configurations.size(); ++k) {
+      for (int i = 0; i < team.size(); ++i) {
+        const auto& previous = r.configurations[k - 1][static_cast<std::size_t>(i)];
+        const auto tracked = resolveRedundancy(s, i, previous, path[k - 1], path[k], tracking, ws);
+        EXPECT_TRUE(tracked.ok);
+        const auto& q = r.configurations[k][static_cast<std::size_t>(i)];
+        sum += (q.head<2>() - tracked.q.head<2>()).norm() + std::abs(std::remainder(q[2] - tracked.q[2], 2.0 * std::numbers::pi));
+        // Never below what tracking scores there.
+        EXPECT_GE(r.metrics[k][static_cast<std::size_t>(i)].value, tracked.metric.value - 1e-12) << "waypoint " << k;
+      }
+    }
+    return sum;
+  };
+  const double freeDeparture = departure(free), penalisedDeparture = departure(penalised);
+  EXPECT_GT(freeDeparture, 0.0);
+  EXPECT_LT(penalisedDeparture, 0.5 * freeDeparture);
+  params.motionPenalty = -1.0;
+  EXPECT_EQ(params.validate(), "resolver.motion_penalty must be in [0, 100]");
+}
+
 TEST(RedundancyResolution, AFailureOnSeveralThreadsIsReportedAsOnOne) {
   const auto& s = test::shippedPlanningScene("c");
   const auto path = turningPath(s, 12);  // the object jumps 2 m at waypoint 12

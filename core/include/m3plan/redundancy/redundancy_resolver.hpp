@@ -26,6 +26,14 @@ struct ResolverParams {
   double timeBudget = 0.0;
   /// \brief Initial simplex step of the base (x, y [m], yaw [rad]). Default 0.03.
   double initialStep = 0.03;
+  /// \brief Eq. (13) maximises f_RC,i less this times the base's squared departure from plain
+  /// tracking's, in steps ((Δxy / maxBaseStep)² + (Δyaw / maxJointStep)²): Nelder–Mead then moves
+  /// a base from its tracked place only for a gain worth it. The paper's Eq. (13) (0) lets the
+  /// bases chase f_RC from waypoint to waypoint, and their reversals make the executed,
+  /// acceleration-bound motion slower: 0.1 executes the shipped scenes' plans 17–28 % faster at
+  /// about the same f_RC, but more object paths fail to be followed on scene (c)
+  /// (docs/benchmarks.md). The result never scores below plain tracking. Default 0.
+  double motionPenalty = 0.0;
   /// \brief Run Nelder–Mead only when plain tracking scores below the previous waypoint's
   /// f_RC,i (the metric is degrading). Default true; false optimises at every waypoint.
   bool optimizeOnlyWhenDegraded = true;
