@@ -28,7 +28,7 @@ struct PlanOptions {
   std::string scene, problem, planner, framework, sampler, samplerConfig, metric, metricConfig, requestId;
   std::string out, png, plot;
   std::vector<std::string> pluginDirs;
-  std::optional<double> threshold, minBaseClearance;
+  std::optional<double> threshold, minBaseClearance, motionPenalty;
   bool strictThreshold = false;
   double controlPeriod = 0.0, optimizeTime = 0.0;
   double time = 30.0;
@@ -64,6 +64,7 @@ int plan(PlannerClient& client, const PlanOptions& o) {
   if (o.threshold) request.set_threshold(*o.threshold);
   if (o.minBaseClearance) request.mutable_tuning()->set_min_base_clearance_m(*o.minBaseClearance);
   if (o.strictThreshold) request.mutable_tuning()->set_strict_threshold(true);
+  if (o.motionPenalty) request.mutable_tuning()->set_resolver_motion_penalty(*o.motionPenalty);
   request.mutable_tuning()->set_control_period_s(o.controlPeriod);
   request.mutable_tuning()->set_optimize_time_s(o.optimizeTime);
   request.set_time_limit_s(o.time);
@@ -177,6 +178,8 @@ int main(int argc, char** argv) {
   planCmd->add_flag("--strict-threshold", o.strictThreshold, "every waypoint beats the threshold, not only the checked states");
   planCmd->add_option("--min-base-clearance", o.minBaseClearance, "clearance of every base from obstacles [m] (default 0.05)");
   planCmd->add_option("--control-period", o.controlPeriod, "also sample the trajectory every this many seconds (0.01 = 100 Hz)");
+  planCmd->add_option("--motion-penalty", o.motionPenalty,
+                      "Eq. (13) less this times each base's squared departure from tracking: faster execution (0.1: 17-28 %); default 0");
   planCmd->add_option("--optimize-time", o.optimizeTime, "anytime path improvement [s]: an optimal planner's search (RRTstar, BITstar, …), else more shortcuts");
   planCmd->add_option("--time", o.time, "time limit [s]");
   planCmd->add_option("--seed", o.seed, "seed");
