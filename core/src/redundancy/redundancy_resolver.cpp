@@ -84,7 +84,13 @@ struct Objective {
     return value - params.motionPenalty * (dxy * dxy + dyaw * dyaw);
   }
 
-  /// The score of the base (x, y, yaw) with the arm from warm-started IK; −1 when infeasible.
+  /// Below every feasible score (so that Nelder–Mead never prefers an infeasible point): f_RC ≥ 0
+  /// less the penalty of a feasible base, which like the tracked one is within a step of the
+  /// previous base, so at most two steps from the tracked one in the plane and in yaw (2² + 2²
+  /// steps²; 12 leaves room).
+  double infeasible() const { return -1.0 - 12.0 * std::max(params.motionPenalty, 0.0); }
+
+  /// The score of the base (x, y, yaw) with the arm from warm-started IK; infeasible() when infeasible.
   double operator()(const double* base) {
     ++evaluations;
     const auto& model = *scene.problem->team->members[static_cast<std::size_t>(robot)].robot;
@@ -92,15 +98,15 @@ struct Objective {
     JointVector seed = best;
     seed.head<3>() = Eigen::Vector3d(base[0], base[1], base[2]);
     const auto ik = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, params.tracking.ik, kws);
-    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(previous, ik.q, params.tracking)) return -1.0;
+    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(previous, ik.q, params.tracking)) return infeasible();
     // The metric first (cheap): collision matters only for a configuration that would win.
     kinematics::computeFrames(model, ik.q, kws);
     const MetricValue m = scoreWithDynamic(scene, robot, ik.q, objectPose, kws, params, dynamic);
-    if (!m.ok) return -1.0;
+    if (!m.ok) return infeasible();
     const double value = score(ik.q, m.value);
     if (value > bestScore) {
       if (!baseClearEnough(scene, robot, ik.q, params.tracking) || !robotFree(scene, robot, ik.q, objectPose, ws, dynamic)) {
-        return -1.0;
+        return infeasible();
       }
       bestScore = value;
       bestValue = m.value;
