@@ -866,14 +866,11 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     // The timing needs only the configurations and the validation only the path: with a crew
     // (threads to spare) they run side by side, the timing being one thread's work.
     PathValidation validation;
-    trajectory::TeamTimingParams timingParams;
-    timingParams.velocityScale = resolver.velocityScale;
-    timingParams.accelerationScale = resolver.accelerationScale;
     const auto validate = [&](int threads) {
       validation = validateCompositePath(scene, resolution.objectPath, resolution.configurations, params.closedChainTolerance,
                                          params.resolver.tracking, threads);
     };
-    const auto timeTeam = [&] { resolution.timing = trajectory::timeTeamPath(*problem.team, resolution.configurations, timingParams); };
+    const auto timeTeam = [&] { redundancy::timeResolution(*problem.team, resolver, resolution); };
     if (detail::HelperCrew* helpers = crew()) {
       helpers->run([&](int w) {
         if (w == 0) validate(std::max(1, resolver.threads - 1));
@@ -883,7 +880,6 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       validate(resolver.threads);
       timeTeam();
     }
-    resolution.times = resolution.timing.times;
     c.validation += seconds(Clock::now() - t0);
     if (!validation.valid) {
       std::lock_guard lock(outcome.mutex);

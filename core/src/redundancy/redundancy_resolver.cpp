@@ -599,15 +599,17 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   out.objectPath = std::move(poses);
   refineCompositePath(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
   refineInterpolation(scene, out.objectPath, out.configurations, out.metrics, params.tracking, params.refinement, params.threads);
-  if (params.timePath) {
-    trajectory::TeamTimingParams timingParams;
-    timingParams.velocityScale = params.velocityScale;
-    timingParams.accelerationScale = params.accelerationScale;
-    out.timing = trajectory::timeTeamPath(team, out.configurations, timingParams);
-    out.times = out.timing.times;
-  }
+  if (params.timePath) timeResolution(team, params, out);
   out.ok = true;
   return out;
+}
+
+void timeResolution(const model::Team& team, const ResolverParams& params, PathResolution& resolution) {
+  trajectory::TeamTimingParams timingParams;
+  timingParams.velocityScale = params.velocityScale;
+  timingParams.accelerationScale = params.accelerationScale;
+  resolution.timing = trajectory::timeTeamPath(team, resolution.configurations, timingParams);
+  resolution.times = resolution.timing.times;
 }
 
 }  // namespace m3plan::redundancy

@@ -159,6 +159,11 @@ struct PathHints {
   double threshold = 0.0;
 };
 
+/// \brief Times a resolution's configurations for the team with params' velocity and
+/// acceleration scales (resolution.timing and times): what resolvePath does unless
+/// params.timePath is false.
+void timeResolution(const model::Team& team, const ResolverParams& params, PathResolution& resolution);
+
 /// \brief Resolves every waypoint of `objectPath` in order, each robot warm-started from the
 /// previous waypoint, smooths the joint paths (params.smoothing), refines intervals with large
 /// joint steps (params.refinement: the result's objectPath) and times the result for the
