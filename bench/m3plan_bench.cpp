@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
   planCommand->add_option("--reposition-reach", plan.repositionReach,
                           "how far a robot below thres at a checked state may reposition there [m], 0 = never");
   planCommand->add_option("--motion-penalty", plan.motionPenalty,
-                          "Eq. (13) less this times the base's squared departure from tracking, in steps; 0 = the paper's")
+                          "Eq. (13) times exp(-this x the base's squared departure from tracking, in steps); default 0.3, 0 = the paper's")
       ->check(CLI::Range(0.0, 100.0));
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 

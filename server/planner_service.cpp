@@ -544,6 +544,12 @@ v1::ResolveRedundancyResponse PlannerService::resolveRedundancy(const v1::Resolv
     fail(ErrorCode::InvalidArgument, "time_budget_s: must be within [0, 10] s");
   }
   params.timeBudget = request.time_budget_s();
+  if (request.has_motion_penalty()) {
+    if (!(std::isfinite(request.motion_penalty()) && request.motion_penalty() >= 0.0 && request.motion_penalty() <= 100.0)) {
+      fail(ErrorCode::InvalidArgument, "motion_penalty: must be within [0, 100]");
+    }
+    params.motionPenalty = request.motion_penalty();
+  }
   if (request.dynamic_safe_distance_m() != 0.0) params.dynamicSafeDistance = request.dynamic_safe_distance_m();
   if (!(params.dynamicSafeDistance > 0.0) || !std::isfinite(params.dynamicSafeDistance)) {
     fail(ErrorCode::InvalidArgument, "dynamic_safe_distance_m: must be > 0");

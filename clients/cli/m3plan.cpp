@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   planCmd->add_option("--min-base-clearance", o.minBaseClearance, "clearance of every base from obstacles [m] (default 0.05)");
   planCmd->add_option("--control-period", o.controlPeriod, "also sample the trajectory every this many seconds (0.01 = 100 Hz)");
   planCmd->add_option("--motion-penalty", o.motionPenalty,
-                      "Eq. (13) less this times each base's squared departure from tracking: faster execution (0.1: 17-28 %); default 0");
+                      "Eq. (13) times exp(-this x each base's squared departure from tracking): faster execution; default 0.3, 0 = the paper's");
   planCmd->add_option("--optimize-time", o.optimizeTime, "anytime path improvement [s]: an optimal planner's search (RRTstar, BITstar, …), else more shortcuts");
   planCmd->add_option("--time", o.time, "time limit [s]");
   planCmd->add_option("--seed", o.seed, "seed");

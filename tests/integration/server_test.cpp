@@ -671,6 +671,18 @@ TEST_F(ServerTest, MalformedValuesAreInvalidArgumentsNamingTheField) {
   request = planRequest("b");
   request.mutable_tuning()->set_resolver_motion_penalty(-0.1);
   expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "resolver_motion_penalty");
+  // ResolveRedundancy's own.
+  v1::ResolveRedundancyRequest resolve;
+  resolve.set_problem_id("b");
+  auto* query = resolve.add_queries();
+  query->set_robot("r1");
+  *query->mutable_object_pose() = b->start();
+  *query->mutable_current() = b->team(0).start();
+  resolve.set_motion_penalty(std::nan(""));
+  grpc::ClientContext context;
+  v1::ResolveRedundancyResponse resolved;
+  expectError(client().planner().ResolveRedundancy(&context, resolve, &resolved), grpc::StatusCode::INVALID_ARGUMENT,
+              "motion_penalty: must be within [0, 100]");
 }
 
 TEST_F(ServerTest, BrokenModelsAreRefusedWithTheParsersMessage) {

@@ -297,7 +297,7 @@ class PlannerClient:
         """Eq. (13) for one or more robots of a loaded problem: the configuration holding each
         query's grasp with the best f_RC, clear of `obstacles` (moving obstacles, now). Every query
         needs `current`. `options` are ResolveRedundancyRequest fields: metric, time_budget_s,
-        max_evaluations, request_id, dynamic_safe_distance_m."""
+        max_evaluations, request_id, dynamic_safe_distance_m, motion_penalty."""
         request = resolve_request(problem_id, queries, obstacles, options)
         return self._planner.ResolveRedundancy(request, timeout=self.timeout)
 

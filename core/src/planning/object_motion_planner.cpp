@@ -821,8 +821,8 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       const std::vector<Pose> dense = densify(objectPath, instance.radius(), params.edgeResolution, edgeEnds);
       const redundancy::PathHints hints = instance.hintsFor(objectPath, edgeEnds);
       auto resolution = redundancy::resolvePath(scene, dense, problem.startConfigurations, resolver, &stop, &hints);
-      // A robot that could not follow by either way fails the same way tracked (its chain does
-      // not depend on the others'); robots in contact might not.
+      // A robot that could not follow by any of its attempts (plain tracking the last) fails the
+      // same way tracked (its chain does not depend on the others'); robots in contact might not.
       const bool trackedAlready = resolution.failedRobot >= 0 && resolver.trackWhereOptimisationFails;
       if (!resolution.ok && params.resolver.maxEvaluations > 0 && !trackedAlready && !stopRequested()) {
         // The optimised configurations can drift where the next waypoint is out of reach; plain

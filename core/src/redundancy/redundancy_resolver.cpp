@@ -75,20 +75,20 @@ struct Objective {
   const JointVector* tracked = nullptr;
   double bestScore = bestValue;
 
-  /// What Nelder–Mead maximises: f_RC,i, less ResolverParams::motionPenalty times the base's
-  /// squared departure from the tracked one in steps (maxBaseStep, maxJointStep for the yaw).
+  /// What Nelder–Mead maximises: f_RC,i times exp(−motionPenalty · d²), d the base's departure
+  /// from the tracked one in steps (maxBaseStep, maxJointStep for the yaw). A factor rather than a
+  /// difference, so that a base whose f_RC is near 0 (e.g. far from its formation place) still
+  /// moves toward a better place: a subtracted penalty outweighed every gain there.
   double score(const JointVector& q, double value) const {
     if (!tracked || !(params.motionPenalty > 0.0)) return value;
     const double dxy = (q.head<2>() - tracked->head<2>()).norm() / params.tracking.maxBaseStep;
     const double dyaw = std::remainder(q[2] - (*tracked)[2], 2.0 * std::numbers::pi) / params.tracking.maxJointStep;
-    return value - params.motionPenalty * (dxy * dxy + dyaw * dyaw);
+    return value * std::exp(-params.motionPenalty * (dxy * dxy + dyaw * dyaw));
   }
 
-  /// Below every feasible score (so that Nelder–Mead never prefers an infeasible point): f_RC ≥ 0
-  /// less the penalty of a feasible base, which like the tracked one is within a step of the
-  /// previous base, so at most two steps from the tracked one in the plane and in yaw (2² + 2²
-  /// steps²; 12 leaves room).
-  double infeasible() const { return -1.0 - 12.0 * std::max(params.motionPenalty, 0.0); }
+  /// Below every feasible score (f_RC ≥ 0, the factor positive), so that Nelder–Mead never
+  /// prefers an infeasible point.
+  static double infeasible() { return -1.0; }
 
   /// The score of the base (x, y, yaw) with the arm from warm-started IK; infeasible() when infeasible.
   double operator()(const double* base) {
@@ -240,7 +240,7 @@ struct RobotChain {
   std::vector<int> evaluations;       // same indexing
   std::map<std::size_t, Reposition> repositions;  // by waypoint
   std::size_t failedAt = 0;           // waypoint that failed, 0 = none
-  long discardedEvaluations = 0;      // of an optimised attempt replaced by plain tracking
+  long discardedEvaluations = 0;      // of the attempts a fallback replaced
   std::size_t lastAnchor = 0;         // the last checked state (PathHints::witnesses) passed
   std::string reason;
 };
@@ -470,28 +470,40 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
     return chain.q.size() + 1 == waypoints;
   };
   // Nelder–Mead can leave a robot where a later waypoint is out of its reach (its base pressed to
-  // an obstacle) where plain tracking, which the edge checks verified, goes on: a robot whose
-  // optimised chain fails follows the path again by tracking (trackWhereOptimisationFails).
-  ResolverParams trackingOnly = params;
-  trackingOnly.maxEvaluations = 0;
-  const bool retryTracking = params.trackWhereOptimisationFails && params.maxEvaluations > 0;
-  std::vector<std::optional<RobotChain>> trackedChains(static_cast<std::size_t>(n));
-  // Where robot i's path ends: the optimised chain's failure, or with a tracked chain that failed
-  // too, the further of the two; none (past the last waypoint) when either went through or was
-  // cut short by a failure before it.
+  // an obstacle) where plain tracking, which the edge checks verified, goes on; a motion penalty
+  // can keep a base near its tracked place where the free optimum steps aside. A robot whose
+  // chain fails follows the path again with the next of these attempts
+  // (trackWhereOptimisationFails): the optimum without the penalty, then plain tracking.
+  std::vector<ResolverParams> fallbacks;
+  if (params.trackWhereOptimisationFails && params.maxEvaluations > 0) {
+    if (params.motionPenalty > 0.0) {
+      fallbacks.push_back(params);
+      fallbacks.back().motionPenalty = 0.0;
+    }
+    fallbacks.push_back(params);
+    fallbacks.back().maxEvaluations = 0;
+  }
+  // retries[i][j]: robot i's chain under fallbacks[j], run only where the attempts before failed.
+  std::vector<std::vector<RobotChain>> retries(static_cast<std::size_t>(n));
+  // Where robot i's path ends: none (past the last waypoint) when its last attempt went through
+  // or was cut short by a failure before it; else the furthest failure of its attempts.
   const auto robotEnd = [&](int i) {
     const RobotChain& chain = chains[static_cast<std::size_t>(i)];
-    if (chain.failedAt == 0) return waypoints;
-    const auto& tracked = trackedChains[static_cast<std::size_t>(i)];
-    if (!tracked) return chain.failedAt;
-    return tracked->failedAt == 0 ? waypoints : std::max(chain.failedAt, tracked->failedAt);
+    const auto& tried = retries[static_cast<std::size_t>(i)];
+    if ((tried.empty() ? chain : tried.back()).failedAt == 0) return waypoints;
+    std::size_t end = chain.failedAt;
+    for (const auto& retry : tried) end = std::max(end, retry.failedAt);
+    return end;
   };
   auto resolveChains = [&](int worker, int workers, collision::TeamWorkspace& workspace) {
     try {
       for (int i = worker; i < n; i += workers) {
         auto& chain = chains[static_cast<std::size_t>(i)];
+        auto& tried = retries[static_cast<std::size_t>(i)];
         if (runChain(i, params, workspace, chain) || chain.failedAt == 0) continue;
-        if (retryTracking) runChain(i, trackingOnly, workspace, trackedChains[static_cast<std::size_t>(i)].emplace());
+        for (const auto& fallback : fallbacks) {
+          if (runChain(i, fallback, workspace, tried.emplace_back()) || tried.back().failedAt == 0) break;
+        }
         const std::size_t end = robotEnd(i);
         std::size_t seen = firstFailure.load();
         while (end < seen && !firstFailure.compare_exchange_weak(seen, end)) {
@@ -517,16 +529,34 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   }
   if (error) std::rethrow_exception(error);
   // Which chain each robot keeps depends only on the waypoints before the resolution's end (a
-  // chain may have been cut short past it on more threads): the tracked one where the optimised
-  // chain failed before that end and tracking got at least as far.
+  // chain may have been cut short past it on more threads): the first attempt that fails past
+  // that end or not at all; where every attempt failed by then, the one that got furthest (the
+  // later on a tie).
   std::size_t end = waypoints;
   for (int i = 0; i < n; ++i) end = std::min(end, robotEnd(i));
   for (int i = 0; i < n; ++i) {
     auto& chain = chains[static_cast<std::size_t>(i)];
-    auto& tracked = trackedChains[static_cast<std::size_t>(i)];
-    if (!tracked || chain.failedAt > end || (tracked->failedAt != 0 && tracked->failedAt < chain.failedAt)) continue;
-    tracked->discardedEvaluations = std::accumulate(chain.evaluations.begin(), chain.evaluations.end(), 0L);
-    chain = std::move(*tracked);
+    auto& tried = retries[static_cast<std::size_t>(i)];
+    if (tried.empty() || chain.failedAt == 0 || chain.failedAt > end) continue;
+    std::size_t keep = tried.size();  // index into tried; none = the first chain
+    std::size_t furthest = chain.failedAt;
+    for (std::size_t j = 0; j < tried.size(); ++j) {
+      if (tried[j].failedAt == 0 || tried[j].failedAt > end) {
+        keep = j;
+        break;
+      }
+      if (tried[j].failedAt >= furthest) {
+        furthest = tried[j].failedAt;
+        keep = j;
+      }
+    }
+    if (keep == tried.size()) continue;
+    long discarded = std::accumulate(chain.evaluations.begin(), chain.evaluations.end(), 0L);
+    for (std::size_t j = 0; j < tried.size(); ++j) {
+      if (j != keep) discarded += std::accumulate(tried[j].evaluations.begin(), tried[j].evaluations.end(), 0L);
+    }
+    chain = std::move(tried[keep]);
+    chain.discardedEvaluations = discarded;
   }
 
   // Assemble waypoint by waypoint, as if the robots had been resolved in turn at each one: the

@@ -33,6 +33,7 @@ PathResolution rawPath(const planning::PlanningScene& s) {
   params.refinement.maxAngleStep = 0.0;
   params.refinement.interpolationTolerance = 0.0;
   params.optimizeOnlyWhenDegraded = false;  // Eq. (13) at every waypoint: the zigzag smoothing removes
+  params.motionPenalty = 0.0;               // (the paper's, unpenalised: the motion penalty zigzags less)
   auto r = resolvePath(s, path, s.problem->startConfigurations, params);
   r.objectPath = path;
   return r;

@@ -481,6 +481,7 @@ TEST(RedundancyResolution, AMotionPenaltyKeepsTheBasesNearerTheirTrackedPlaces) 
   const auto path = turningPath(s);
   ResolverParams params = unrefined();
   params.optimizeOnlyWhenDegraded = false;  // Nelder–Mead at every waypoint
+  params.motionPenalty = 0.0;
   const auto free = resolvePath(s, path, s.problem->startConfigurations, params);
   params.motionPenalty = 0.5;
   const auto penalised = resolvePath(s, path, s.problem->startConfigurations, params);
@@ -513,6 +514,59 @@ TEST(RedundancyResolution, AMotionPenaltyKeepsTheBasesNearerTheirTrackedPlaces) 
   EXPECT_EQ(params.validate(), "resolver.motion_penalty must be in [0, 100]");
 }
 
+TEST(RedundancyResolution, AMotionPenaltyStillLiftsARobotWhoseMetricIsLow) {
+  // Formation hints (the planner's come from the ASR witnesses) ease scene (a)'s bases toward
+  // places turned by `turn` from their formation places, where F, and f_RC, are low; Nelder–Mead
+  // works against the easing. The penalty is a factor of f_RC, so where f_RC is low it holds a
+  // base back hardly more than where f_RC is high (a subtracted penalty outweighed every gain).
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  std::vector<Pose> path;
+  for (int k = 0; k <= 60; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += 0.02 * k;
+    path.push_back(p);
+  }
+  int low = 0;
+  for (const double turn : {1.0, 1.1}) {
+    PathHints hints;
+    std::vector<Eigen::Vector3d> target;
+    for (int i = 0; i < team.size(); ++i) {
+      const JointVector& q = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+      target.push_back(NominalFormation::relativeBase(team.graspInWorld(i, path.front()), q[0], q[1], q[2]) +
+                       Eigen::Vector3d(0.0, 0.0, turn));
+    }
+    hints.formation.assign(path.size(), target);
+    const auto resolved = [&](int evaluations, double penalty) {
+      ResolverParams params = unrefined();
+      params.maxEvaluations = evaluations;
+      params.motionPenalty = penalty;
+      auto r = resolvePath(s, path, s.problem->startConfigurations, params, nullptr, &hints);
+      EXPECT_TRUE(r.ok) << r.failure;
+      return r;
+    };
+    const auto tracked = resolved(0, 0.0), free = resolved(24, 0.0), penalised = resolved(24, 0.3);
+    ASSERT_TRUE(tracked.ok && free.ok && penalised.ok);
+    for (int i = 0; i < team.size(); ++i) {
+      if (!(tracked.metrics.back()[static_cast<std::size_t>(i)].formation < 0.5)) continue;  // the easing could not turn it
+      // f_RC over the last 20 waypoints.
+      const auto late = [&](const PathResolution& r) {
+        double sum = 0.0;
+        for (std::size_t k = r.metrics.size() - 20; k < r.metrics.size(); ++k) sum += r.metrics[k][static_cast<std::size_t>(i)].value;
+        return sum / 20.0;
+      };
+      ASSERT_LT(late(tracked), 0.2);
+      ASSERT_GT(late(free), late(tracked) + 0.3);
+      // A subtracted penalty of 0.3 kept 31–34 % of the free optimum's gain here, this one 61–63 %.
+      EXPECT_GT(late(penalised) - late(tracked), 0.5 * (late(free) - late(tracked)))
+          << "turn " << turn << ", robot " << i << ": f_RC " << late(tracked) << " tracked, " << late(free) << " free, "
+          << late(penalised) << " penalised";
+      ++low;
+    }
+  }
+  EXPECT_EQ(low, 2);  // robot 1 turned each time (robot 0's arm could not follow the easing)
+}
+
 TEST(RedundancyResolution, AFailureOnSeveralThreadsIsReportedAsOnOne) {
   const auto& s = test::shippedPlanningScene("c");
   const auto path = turningPath(s, 12);  // the object jumps 2 m at waypoint 12
@@ -540,6 +594,9 @@ TEST(RedundancyResolution, OnlyEvaluationsUpToTheFirstFailureCount) {
   }
   ResolverParams params;
   params.optimizeOnlyWhenDegraded = false;  // every robot evaluates at every waypoint
+  // Unpenalised, so that the failing robot's retry is plain tracking, without evaluations (a
+  // retried penalised chain's count too: ARobotWhosePenalisedChainFails… below).
+  params.motionPenalty = 0.0;
   const auto one = resolvePath(s, path, s.problem->startConfigurations, params);
   ASSERT_FALSE(one.ok);
   int failing = -1;
@@ -570,14 +627,14 @@ TEST(RedundancyResolution, OnlyEvaluationsUpToTheFirstFailureCount) {
   EXPECT_EQ(many.evaluations, one.evaluations);
 }
 
-/// Scene (a)'s panel carried south while turning (2 cm and 0.02 rad a waypoint): r1's optimised
-/// chain fails at waypoint 284 (collision), its plainly tracked one only at 290.
-std::vector<Pose> southAndTurning(const planning::PlanningScene& s, int last) {
+/// The object carried south while turning (2 cm and `turn` rad a waypoint). Scene (a), 0.02 rad:
+/// r1's optimised chain fails at waypoint 284 (collision), its plainly tracked one only at 290.
+std::vector<Pose> southAndTurning(const planning::PlanningScene& s, int last, double turn = 0.02) {
   std::vector<Pose> path;
   for (int k = 0; k <= last; ++k) {
     Pose p = s.problem->startObjectPose;
     p.translation().y() -= 0.02 * k;
-    p.linear() = Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d::UnitZ()) * p.linear();
+    p.linear() = Eigen::AngleAxisd(turn * k, Eigen::Vector3d::UnitZ()) * p.linear();
     path.push_back(p);
   }
   return path;
@@ -586,14 +643,15 @@ std::vector<Pose> southAndTurning(const planning::PlanningScene& s, int last) {
 TEST(RedundancyResolution, ARobotWhoseOptimisedChainFailsFollowsByTrackingAndTheOthersKeepTheirs) {
   const auto& s = test::shippedPlanningScene("a");
   const auto path = southAndTurning(s, 288);
-  ResolverParams strictlyOptimised;
+  ResolverParams retrying;
+  retrying.motionPenalty = 0.0;  // the paper's Eq. (13), whose chain fails here
+  ResolverParams strictlyOptimised = retrying;
   strictlyOptimised.trackWhereOptimisationFails = false;
   const auto failed = resolvePath(s, path, s.problem->startConfigurations, strictlyOptimised);
   ASSERT_FALSE(failed.ok);
   EXPECT_EQ(failed.failedRobot, 0);
   EXPECT_NE(failed.failure.find("robot 'r1' cannot follow the object at waypoint 284"), std::string::npos) << failed.failure;
 
-  const ResolverParams retrying;  // the default
   const auto one = resolvePath(s, path, s.problem->startConfigurations, retrying);
   ASSERT_TRUE(one.ok) << one.failure;
   EXPECT_EQ(one.failedRobot, -1);
@@ -618,16 +676,57 @@ TEST(RedundancyResolution, ARobotWhoseOptimisedChainFailsFollowsByTrackingAndThe
 TEST(RedundancyResolution, WhereTrackingFailsTooTheFurtherFailureIsReportedOnAnyThreadCount) {
   const auto& s = test::shippedPlanningScene("a");
   const auto path = southAndTurning(s, 300);
-  const auto one = resolvePath(s, path, s.problem->startConfigurations, ResolverParams{});
+  ResolverParams params;
+  params.motionPenalty = 0.0;
+  const auto one = resolvePath(s, path, s.problem->startConfigurations, params);
   ASSERT_FALSE(one.ok);
   EXPECT_EQ(one.failedRobot, 0);
   EXPECT_NE(one.failure.find("robot 'r1' cannot follow the object at waypoint 290"), std::string::npos) << one.failure;
-  ResolverParams more;
+  ResolverParams more = params;
   more.threads = 2;
   const auto many = resolvePath(s, path, s.problem->startConfigurations, more);
   EXPECT_EQ(many.failure, one.failure);
   EXPECT_EQ(many.evaluations, one.evaluations);
   EXPECT_EQ(many.configurations, one.configurations);
+}
+
+TEST(RedundancyResolution, ARobotWhosePenalisedChainFailsTakesTheFreeOptimumBeforePlainTracking) {
+  // Scene (b), south while turning the other way: with the motion penalty r1's chain fails at
+  // waypoint 296, without it r1 goes through, plain tracking fails at 277.
+  const auto& s = test::shippedPlanningScene("b");
+  const auto path = southAndTurning(s, 300, -0.02);
+  ResolverParams penalised = unrefined();
+  penalised.motionPenalty = 0.3;
+  ResolverParams strictly = penalised;
+  strictly.trackWhereOptimisationFails = false;
+  const auto failed = resolvePath(s, path, s.problem->startConfigurations, strictly);
+  ASSERT_FALSE(failed.ok);
+  EXPECT_EQ(failed.failedRobot, 0);
+  EXPECT_NE(failed.failure.find("robot 'r1' cannot follow the object at waypoint 296"), std::string::npos) << failed.failure;
+  ResolverParams free = strictly;
+  free.motionPenalty = 0.0;
+  const auto unpenalised = resolvePath(s, path, s.problem->startConfigurations, free);
+  ASSERT_TRUE(unpenalised.ok) << unpenalised.failure;
+  ResolverParams tracking = strictly;
+  tracking.maxEvaluations = 0;
+  EXPECT_FALSE(resolvePath(s, path, s.problem->startConfigurations, tracking).ok);
+
+  const auto one = resolvePath(s, path, s.problem->startConfigurations, penalised);
+  ASSERT_TRUE(one.ok) << one.failure;
+  ASSERT_EQ(one.configurations.size(), unpenalised.configurations.size());
+  bool othersDiffer = false;
+  for (std::size_t k = 0; k < one.configurations.size(); ++k) {
+    EXPECT_EQ(one.configurations[k][0], unpenalised.configurations[k][0]) << "r1 at waypoint " << k;  // the free optimum's chain
+    othersDiffer = othersDiffer || one.configurations[k][1] != unpenalised.configurations[k][1];
+  }
+  EXPECT_TRUE(othersDiffer);  // r2 kept its penalised chain
+  EXPECT_GT(one.evaluations, unpenalised.evaluations);  // r1's discarded chain counts
+  ResolverParams more = penalised;
+  more.threads = 2;
+  const auto many = resolvePath(s, path, s.problem->startConfigurations, more);
+  ASSERT_TRUE(many.ok) << many.failure;
+  EXPECT_EQ(many.configurations, one.configurations);
+  EXPECT_EQ(many.evaluations, one.evaluations);
 }
 
 TEST(ResolverParams, ValidationNamesTheField) {

@@ -26,14 +26,16 @@ struct ResolverParams {
   double timeBudget = 0.0;
   /// \brief Initial simplex step of the base (x, y [m], yaw [rad]). Default 0.03.
   double initialStep = 0.03;
-  /// \brief Eq. (13) maximises f_RC,i less this times the base's squared departure from plain
-  /// tracking's, in steps ((Δxy / maxBaseStep)² + (Δyaw / maxJointStep)²): Nelder–Mead then moves
-  /// a base from its tracked place only for a gain worth it. The paper's Eq. (13) (0) lets the
-  /// bases chase f_RC from waypoint to waypoint, and their reversals make the executed,
-  /// acceleration-bound motion slower: 0.1 executes the shipped scenes' plans 17–28 % faster at
-  /// about the same f_RC, but more object paths fail to be followed on scene (c)
-  /// (docs/benchmarks.md). The result never scores below plain tracking. Default 0.
-  double motionPenalty = 0.0;
+  /// \brief Eq. (13) maximises f_RC,i times exp(−motionPenalty · d²), d the base's departure from
+  /// plain tracking's in steps (d² = (Δxy / maxBaseStep)² + (Δyaw / maxJointStep)²): Nelder–Mead
+  /// then moves a base from its tracked place only for a gain worth it, in proportion to f_RC,i.
+  /// The paper's Eq. (13) (0) lets the bases chase f_RC from waypoint to waypoint, and their
+  /// reversals make the executed, acceleration-bound motion slower: 0.3 executes the shipped
+  /// scenes' plans 16–22 % faster at about the same f_RC and planning time (docs/benchmarks.md).
+  /// The result never scores below plain tracking; where a penalised chain fails, resolvePath
+  /// retries that robot without the penalty (trackWhereOptimisationFails). Default 0.3; the
+  /// paper's setting is 0.
+  double motionPenalty = 0.3;
   /// \brief Run Nelder–Mead only when plain tracking scores below the previous waypoint's
   /// f_RC,i (the metric is degrading). Default true; false optimises at every waypoint.
   bool optimizeOnlyWhenDegraded = true;
@@ -56,9 +58,10 @@ struct ResolverParams {
   /// \brief Objective evaluations of that search. Default 60.
   int repositionEvaluations = 60;
   /// \brief resolvePath: a robot whose optimised chain fails (Nelder–Mead can leave its base
-  /// where a later waypoint is out of reach) follows the whole path again by plain tracking,
-  /// which the centralized layer's edge checks verified, the other robots keeping their
-  /// optimised chains. Default true; false fails the path there.
+  /// where a later waypoint is out of reach; a motion penalty can keep it where the free optimum
+  /// steps aside) follows the whole path again — without the penalty where there was one, then by
+  /// plain tracking, which the centralized layer's edge checks verified — the other robots keeping
+  /// their chains. Default true; false fails the path there.
   bool trackWhereOptimisationFails = true;
   /// \brief Tracking (and step limits) used for every evaluation.
   TrackingParams tracking;
@@ -131,7 +134,7 @@ struct PathResolution {
   /// \brief Why it failed, naming the robot and the waypoint.
   std::string failure;
   /// \brief The robot that could not follow the object where that ended the resolution (with
-  /// trackWhereOptimisationFails, by plain tracking either); −1 otherwise (ok, robots in
+  /// trackWhereOptimisationFails, by none of its attempts either); −1 otherwise (ok, robots in
   /// contact, cancelled).
   int failedRobot = -1;
   long evaluations = 0;
