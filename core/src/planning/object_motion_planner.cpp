@@ -81,10 +81,13 @@ double teamRadius(const world::Problem& problem);
 
 /// With strict_threshold, edges and the decentralized layer take the same step: plain tracking
 /// while it beats thres, Nelder–Mead (Eq. (13)) only where it does not — the floor costs
-/// optimisation where it is needed, and resolving a path in order repeats its edge checks.
+/// optimisation where it is needed, and resolving a path in order repeats its edge checks. No
+/// motion penalty: it holds bases back from where they beat thres (scene (f), 20 strict plans:
+/// mean 6.5 → 9.7 s and one time-out with it, even discounting only the part above thres).
 redundancy::ResolverParams strictResolverParams(const PlanParams& params, const AsrSampler& sampler) {
   redundancy::ResolverParams p = params.resolver;
   p.optimizeBelow = sampler.threshold();
+  p.motionPenalty = 0.0;
   p.refinement.metricFloor = sampler.threshold();  // inserted waypoints too must beat thres
   return p;
 }

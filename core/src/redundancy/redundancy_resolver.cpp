@@ -78,12 +78,16 @@ struct Objective {
   /// What Nelder–Mead maximises: f_RC,i times exp(−motionPenalty · d²), d the base's departure
   /// from the tracked one in steps (maxBaseStep, maxJointStep for the yaw). A factor rather than a
   /// difference, so that a base whose f_RC is near 0 (e.g. far from its formation place) still
-  /// moves toward a better place: a subtracted penalty outweighed every gain there.
+  /// moves toward a better place: a subtracted penalty outweighed every gain there. With a floor
+  /// (optimizeBelow, strict_threshold's thres) only the part above it is discounted: any
+  /// configuration above the floor beats every one below it, however far it moved.
   double score(const JointVector& q, double value) const {
     if (!tracked || !(params.motionPenalty > 0.0)) return value;
     const double dxy = (q.head<2>() - tracked->head<2>()).norm() / params.tracking.maxBaseStep;
     const double dyaw = std::remainder(q[2] - (*tracked)[2], 2.0 * std::numbers::pi) / params.tracking.maxJointStep;
-    return value * std::exp(-params.motionPenalty * (dxy * dxy + dyaw * dyaw));
+    const double factor = std::exp(-params.motionPenalty * (dxy * dxy + dyaw * dyaw));
+    const double floor = std::max(params.optimizeBelow, 0.0);
+    return value > floor ? floor + (value - floor) * factor : value;
   }
 
   /// Below every feasible score (f_RC ≥ 0, the factor positive), so that Nelder–Mead never

@@ -189,6 +189,13 @@ TEST(StrictThreshold, EveryWaypointBeatsTheThreshold) {
   EXPECT_GT(r.quality.teamMetric.min, 0.4);
   EXPECT_EQ(r.quality.checkedStatesNotAboveThreshold, 0);
   EXPECT_TRUE(r.validation.valid);
+  // The motion penalty is not used: the same plan without it.
+  ASSERT_GT(params.resolver.motionPenalty, 0.0);
+  params.resolver.motionPenalty = 0.0;
+  const auto unpenalised = ObjectMotionPlanner(scene, test::makeSampler("schf")).plan(params);
+  ASSERT_TRUE(unpenalised.solved()) << unpenalised.message;
+  ASSERT_EQ(unpenalised.trajectories.size(), r.trajectories.size());
+  for (std::size_t i = 0; i < r.trajectories.size(); ++i) EXPECT_EQ(unpenalised.trajectories[i].positions, r.trajectories[i].positions);
 }
 
 TEST(StrictThreshold, AStartBelowTheThresholdIsAnInvalidStart) {

@@ -567,6 +567,34 @@ TEST(RedundancyResolution, AMotionPenaltyStillLiftsARobotWhoseMetricIsLow) {
   EXPECT_EQ(low, 2);  // robot 1 turned each time (robot 0's arm could not follow the easing)
 }
 
+TEST(RedundancyResolution, WithAFloorThePenaltyNeverKeepsARobotBelowIt) {
+  // A floor just above what tracking scores: Nelder–Mead without a penalty clears it; with a
+  // heavy one it must still, since only the part above the floor is discounted.
+  const auto& s = test::shippedPlanningScene("c");
+  collision::TeamWorkspace ws(*s.problem->team);
+  const Pose from = s.problem->startObjectPose;
+  const Pose to = fiveCentimetresAlongX(from);
+  int cleared = 0;
+  for (int i = 0; i < s.problem->team->size(); ++i) {
+    const JointVector& q0 = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+    ResolverParams params;
+    params.maxEvaluations = 0;
+    const double tracked = resolveRedundancy(s, i, q0, from, to, params, ws).metric.value;
+    params.maxEvaluations = 24;
+    params.optimizeBelow = tracked + 0.005;
+    params.motionPenalty = 0.0;
+    const auto free = resolveRedundancy(s, i, q0, from, to, params, ws);
+    ASSERT_TRUE(free.ok);
+    if (!(free.metric.value > params.optimizeBelow)) continue;  // no better place within a step
+    params.motionPenalty = 5.0;
+    const auto penalised = resolveRedundancy(s, i, q0, from, to, params, ws);
+    ASSERT_TRUE(penalised.ok);
+    EXPECT_GT(penalised.metric.value, params.optimizeBelow) << "robot " << i;
+    ++cleared;
+  }
+  EXPECT_GT(cleared, 0);
+}
+
 TEST(RedundancyResolution, AFailureOnSeveralThreadsIsReportedAsOnOne) {
   const auto& s = test::shippedPlanningScene("c");
   const auto path = turningPath(s, 12);  // the object jumps 2 m at waypoint 12

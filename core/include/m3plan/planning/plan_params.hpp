@@ -74,7 +74,8 @@ struct PlanParams {
   /// \brief The threshold as a guarantee of the returned trajectory: every waypoint has
   /// f_RC,i > thres for every robot (Eq. (15) at the edge resolution, not only at the checked
   /// states). Edges are followed above the threshold, and a resolved path that dips below it is
-  /// refused (another object path is planned). Default false: the checked states and their
+  /// refused (another object path is planned); resolver.motionPenalty is not used (the floor comes
+  /// first). Default false: the checked states and their
   /// witnesses beat thres, the trajectory between them is the decentralized layer's best.
   bool strictThreshold = false;
   /// \brief Object paths the centralized layer hands to the decentralized layer before the plan
