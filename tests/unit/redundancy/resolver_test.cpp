@@ -217,6 +217,17 @@ TEST(RedundancyResolution, PathIsResolvedAndTimeParameterised) {
   EXPECT_EQ(trajectory::timeTeamPath(*s.problem->team, u.configurations).times, r.times);
 }
 
+/// The object from its start `last` waypoints along x, `step` [m] apart.
+std::vector<Pose> alongX(const planning::PlanningScene& s, int last, double step) {
+  std::vector<Pose> path;
+  for (int k = 0; k <= last; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() += step * k;
+    path.push_back(p);
+  }
+  return path;
+}
+
 /// One configuration per waypoint: smoothing and both refinements off.
 ResolverParams unrefined() {
   ResolverParams p;
@@ -229,12 +240,7 @@ ResolverParams unrefined() {
 TEST(RedundancyResolution, FormationHintsPullTheBases) {
   const auto& s = test::shippedPlanningScene("a");
   const auto& team = *s.problem->team;
-  std::vector<Pose> path;
-  for (int k = 0; k <= 30; ++k) {
-    Pose p = s.problem->startObjectPose;
-    p.translation().x() += 0.04 * k;
-    path.push_back(p);
-  }
+  const auto path = alongX(s, 30, 0.04);
   ResolverParams tracking = unrefined();  // the easing is tracking's; Eq. (13) would move the bases too
   tracking.maxEvaluations = 0;
   const auto plain = resolvePath(s, path, s.problem->startConfigurations, tracking);
@@ -521,12 +527,7 @@ TEST(RedundancyResolution, AMotionPenaltyStillLiftsARobotWhoseMetricIsLow) {
   // base back hardly more than where f_RC is high (a subtracted penalty outweighed every gain).
   const auto& s = test::shippedPlanningScene("a");
   const auto& team = *s.problem->team;
-  std::vector<Pose> path;
-  for (int k = 0; k <= 60; ++k) {
-    Pose p = s.problem->startObjectPose;
-    p.translation().x() += 0.02 * k;
-    path.push_back(p);
-  }
+  const auto path = alongX(s, 60, 0.02);
   int low = 0;
   for (const double turn : {1.0, 1.1}) {
     PathHints hints;
@@ -655,6 +656,13 @@ TEST(RedundancyResolution, OnlyEvaluationsUpToTheFirstFailureCount) {
   EXPECT_EQ(many.evaluations, one.evaluations);
 }
 
+/// `r` failed because robot `robot` could not follow, its message containing `text`.
+void expectFailure(const PathResolution& r, int robot, const std::string& text) {
+  ASSERT_FALSE(r.ok);
+  EXPECT_EQ(r.failedRobot, robot);
+  EXPECT_NE(r.failure.find(text), std::string::npos) << r.failure;
+}
+
 /// The object carried south while turning (2 cm and `turn` rad a waypoint). Scene (a), 0.02 rad:
 /// r1's optimised chain fails at waypoint 284 (collision), its plainly tracked one only at 290.
 std::vector<Pose> southAndTurning(const planning::PlanningScene& s, int last, double turn = 0.02) {
@@ -676,9 +684,7 @@ TEST(RedundancyResolution, ARobotWhoseOptimisedChainFailsFollowsByTrackingAndThe
   ResolverParams strictlyOptimised = retrying;
   strictlyOptimised.trackWhereOptimisationFails = false;
   const auto failed = resolvePath(s, path, s.problem->startConfigurations, strictlyOptimised);
-  ASSERT_FALSE(failed.ok);
-  EXPECT_EQ(failed.failedRobot, 0);
-  EXPECT_NE(failed.failure.find("robot 'r1' cannot follow the object at waypoint 284"), std::string::npos) << failed.failure;
+  expectFailure(failed, 0, "robot 'r1' cannot follow the object at waypoint 284");
 
   const auto one = resolvePath(s, path, s.problem->startConfigurations, retrying);
   ASSERT_TRUE(one.ok) << one.failure;
@@ -707,9 +713,7 @@ TEST(RedundancyResolution, WhereTrackingFailsTooTheFurtherFailureIsReportedOnAny
   ResolverParams params;
   params.motionPenalty = 0.0;
   const auto one = resolvePath(s, path, s.problem->startConfigurations, params);
-  ASSERT_FALSE(one.ok);
-  EXPECT_EQ(one.failedRobot, 0);
-  EXPECT_NE(one.failure.find("robot 'r1' cannot follow the object at waypoint 290"), std::string::npos) << one.failure;
+  expectFailure(one, 0, "robot 'r1' cannot follow the object at waypoint 290");
   ResolverParams more = params;
   more.threads = 2;
   const auto many = resolvePath(s, path, s.problem->startConfigurations, more);
@@ -728,9 +732,7 @@ TEST(RedundancyResolution, ARobotWhosePenalisedChainFailsTakesTheFreeOptimumBefo
   ResolverParams strictly = penalised;
   strictly.trackWhereOptimisationFails = false;
   const auto failed = resolvePath(s, path, s.problem->startConfigurations, strictly);
-  ASSERT_FALSE(failed.ok);
-  EXPECT_EQ(failed.failedRobot, 0);
-  EXPECT_NE(failed.failure.find("robot 'r1' cannot follow the object at waypoint 296"), std::string::npos) << failed.failure;
+  expectFailure(failed, 0, "robot 'r1' cannot follow the object at waypoint 296");
   ResolverParams free = strictly;
   free.motionPenalty = 0.0;
   const auto unpenalised = resolvePath(s, path, s.problem->startConfigurations, free);
