@@ -329,11 +329,12 @@ std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const
   // through a gap or wheels round — and straightening keeps it; the shortest of a few
   // independent ones is far likelier to take the route the optimum takes (scene (a): the team
   // turned by π/2 and back above a pillar where a shallow turn below it suffices). Rotations
-  // count at the team's radius, by how far they move the bases.
+  // count at twice the team's radius (candidateRotationCost): by how far they move the bases,
+  // and again for the turning the plan inherits.
   const auto cost = [&](const og::PathGeometric& p) {
     double c = 0.0;
     for (std::size_t k = 1; k < p.getStateCount(); ++k) {
-      c += distance(stateToMinimal(p.getState(k - 1)), stateToMinimal(p.getState(k)), teamRadius);
+      c += distance(stateToMinimal(p.getState(k - 1)), stateToMinimal(p.getState(k)), params.candidateRotationCost * teamRadius);
     }
     return c;
   };

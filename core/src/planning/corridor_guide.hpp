@@ -113,8 +113,13 @@ struct GuideParams {
   double straighteningSegment = 0.5;
   double straighteningAttempts = 4.0;
   /// Relaxed paths planned (independent seeds, each straightened); the guide is the shortest,
-  /// rotations counted at the team's radius. Default 3.
+  /// rotations counted at candidateRotationCost times the team's radius. Default 3.
   int candidates = 3;
+  /// A relaxed path that turns the team costs the real plan more than the bases' travel: its
+  /// turns become the plan's, and the real check's narrow spots add to them. Default 2 (scenes
+  /// (b), (e), (f), 30 seeds: median rotation 1.94 → 1.86, 4.48 → 4.44, 2.08 → 2.02 rad; 1 =
+  /// the bases' travel; 4 gained nothing more).
+  double candidateRotationCost = 2.0;
 };
 
 /// Moves every pose but the first and last, by steps in x, y and yaw, towards `centringRoom` for

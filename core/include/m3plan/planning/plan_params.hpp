@@ -41,7 +41,7 @@ struct PlanParams {
   /// path's and the guide's are calm. Default 0.1.
   double guideRotationSpread = 0.1;
   /// \brief Relaxed paths planned per guide (independent seeds, each straightened); the shortest,
-  /// rotations counted at the team's radius, is kept — the first one sets the route, e.g. a turn
+  /// rotations counted at twice the team's radius, is kept — the first one sets the route, e.g. a turn
   /// by π/2 and back round a pillar. Default 3.
   int guideCandidates = 3;
   /// \brief The guide's centring moves are averaged over this many poses (~0.1 m apart) on either
