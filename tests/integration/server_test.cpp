@@ -402,6 +402,39 @@ TEST_F(ServerTest, ResolvesOneRobotABatchAndAStream) {
   EXPECT_TRUE(stream->Finish().ok());
 }
 
+TEST_F(ServerTest, TheMotionPenaltyReachesTheResolver) {
+  v1::PlanObjectPathResponse plan;
+  ASSERT_TRUE(client().plan(planRequest("a"), plan).ok());
+  ASSERT_EQ(plan.status(), v1::PLAN_STATUS_SOLVED);
+  // Each robot from each of the plan's first waypoints to 10 waypoints further on: Nelder–Mead
+  // runs where tracking loses f_RC, and there a heavy penalty keeps other bases than none.
+  const auto resolve = [&](double penalty) {
+    v1::ResolveRedundancyRequest request;
+    request.set_problem_id("a");
+    request.set_max_evaluations(60);
+    request.set_motion_penalty(penalty);
+    for (int w = 0; w + 10 < std::min(plan.object_path_size(), 200); w += 10) {
+      for (int i = 0; i < plan.trajectories_size(); ++i) addQuery(request, plan, i, w + 10, w);
+    }
+    grpc::ClientContext context;
+    v1::ResolveRedundancyResponse response;
+    EXPECT_TRUE(client().planner().ResolveRedundancy(&context, request, &response).ok());
+    return response;
+  };
+  const auto free = resolve(0.0), penalised = resolve(5.0);
+  ASSERT_EQ(free.results_size(), penalised.results_size());
+  int optimised = 0, differ = 0;
+  for (int k = 0; k < free.results_size(); ++k) {
+    EXPECT_EQ(free.results(k).status(), penalised.results(k).status());
+    if (free.results(k).status() != v1::RESOLVE_STATUS_OK || free.results(k).evaluations() == 0) continue;
+    ++optimised;
+    differ += free.results(k).configuration().values(0) != penalised.results(k).configuration().values(0) ||
+              free.results(k).configuration().values(1) != penalised.results(k).configuration().values(1);
+  }
+  ASSERT_GT(optimised, 0);
+  EXPECT_GT(differ, 0);
+}
+
 TEST_F(ServerTest, ADynamicObstacleIsAvoidedAndCountedInB) {
   v1::PlanObjectPathResponse plan;
   ASSERT_TRUE(client().plan(planRequest("b"), plan).ok());
