@@ -31,13 +31,15 @@ include(GNUInstallDirs)
 include(M3planBuildOptions)
 include(M3planPlugin)
 
-# The commit this tree builds (at configure time), reported by the server and recorded by the
-# bench's tables with every run.
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
-  OUTPUT_VARIABLE M3PLAN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT M3PLAN_GIT_COMMIT)
-  set(M3PLAN_GIT_COMMIT unknown)
-endif()
+# The commit this tree builds, reported by the server and recorded by the bench's tables with
+# every run: a header written at build time (a value taken at configure time went stale with
+# every commit built without reconfiguring), rewritten only when the commit changed.
+set(M3PLAN_BUILD_COMMIT_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(m3plan_build_commit ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${M3PLAN_BUILD_COMMIT_DIR}/m3plan_build_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/M3planBuildCommit.cmake
+  BYPRODUCTS ${M3PLAN_BUILD_COMMIT_DIR}/m3plan_build_commit.hpp
+  VERBATIM)
 # Where the built-in plugins go, relative to the library directory (builtinPluginDirectory()).
 set(M3PLAN_PLUGIN_SUBDIR m3plan/plugins)
 set(M3PLAN_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/${M3PLAN_PLUGIN_SUBDIR})

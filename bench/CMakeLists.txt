@@ -9,8 +9,10 @@ add_executable(m3plan-bench
   scaling_benchmark.cpp
   timing_statistics.cpp
 )
-# The tables record the commit with every run (see the top-level CMakeLists); one file only.
-set_source_files_properties(tables_benchmark.cpp PROPERTIES COMPILE_DEFINITIONS M3PLAN_GIT_COMMIT="${M3PLAN_GIT_COMMIT}")
+# The tables record the commit with every run (m3plan_build_commit.hpp, see the top-level
+# CMakeLists; only tables_benchmark.cpp includes it).
+target_include_directories(m3plan-bench PRIVATE ${M3PLAN_BUILD_COMMIT_DIR})
+add_dependencies(m3plan-bench m3plan_build_commit)
 target_link_libraries(m3plan-bench PRIVATE m3plan::core m3plan_test_meshes m3plan::build_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(M3PLAN_BUILD_SERVER)
   # resolve and serve: the planning service in process and over gRPC.

@@ -20,6 +20,7 @@
 #include "m3plan/planning/deferred_release.hpp"
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "m3plan/version.hpp"
+#include "m3plan_build_commit.hpp"
 #ifdef M3PLAN_BENCH_SERVICE
 #include "tables_remote.hpp"
 #endif
@@ -104,10 +105,6 @@ std::string hostName() {
   if (gethostname(name, sizeof name - 1) != 0) return "unknown";
   return name;
 }
-
-#ifndef M3PLAN_GIT_COMMIT
-#define M3PLAN_GIT_COMMIT "unknown"
-#endif
 
 /// The code that plans an in-process run, in the server's build-id format (commit, compiler), so
 /// that runs resumed by another build are told apart in tables.md.

@@ -11,8 +11,9 @@ add_library(m3plan_service STATIC
   server_config.cpp)
 add_library(m3plan::service ALIAS m3plan_service)
 target_include_directories(m3plan_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# Only the file that reports it: a new commit then recompiles one file, not the library.
-set_source_files_properties(planner_service.cpp PROPERTIES COMPILE_DEFINITIONS M3PLAN_GIT_COMMIT="${M3PLAN_GIT_COMMIT}")
+# The build's commit (m3plan_build_commit.hpp; only planner_service.cpp includes it).
+target_include_directories(m3plan_service PRIVATE ${M3PLAN_BUILD_COMMIT_DIR})
+add_dependencies(m3plan_service m3plan_build_commit)
 target_link_libraries(m3plan_service
   PUBLIC m3plan::core m3plan::proto
   PRIVATE m3plan::build_options m3plan::ompl yaml-cpp OpenSSL::Crypto spdlog::spdlog)

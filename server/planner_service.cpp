@@ -19,12 +19,9 @@
 #include "m3plan/redundancy/nominal_formation.hpp"
 #include "m3plan/redundancy/redundancy_resolver.hpp"
 #include "m3plan/version.hpp"
+#include "m3plan_build_commit.hpp"
 #include "message_conversion.hpp"
 #include "service_error.hpp"
-
-#ifndef M3PLAN_GIT_COMMIT
-#define M3PLAN_GIT_COMMIT "unknown"
-#endif
 
 namespace m3plan::server {
 
