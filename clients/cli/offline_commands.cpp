@@ -54,6 +54,8 @@ LimitMargin jointLimitMargin(const model::RobotModel& model, const JointVector& 
 
 /// A six-joint arm's start joint closer than this to its limit pins the arm: `check` says so [rad].
 constexpr double kTightLimitMargin = 0.1;
+/// A goal whose best f_RC,i beats the threshold by less than this is thin: `check` says so.
+constexpr double kThinGoalMargin = 0.05;
 
 }  // namespace
 
@@ -88,6 +90,12 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
                 atGoal.nonEmpty ? "non-empty" : ("EMPTY (" + atGoal.reason + ")").c_str(), atStart.ok ? atStart.value : 0.0,
                 atStart.ok && atStart.value > schf->threshold() ? "" : " (not above the threshold: --strict-threshold refuses it)",
                 bestStart.nonEmpty ? bestStart.metric.value : 0.0, bestGoal.nonEmpty ? bestGoal.metric.value : 0.0);
+    // A goal this robot beats thres at by a hair has a small ASR: the planner's goal search
+    // (random samples, a few seeds) may miss it, and the edges into it rarely pass.
+    if (atGoal.nonEmpty && bestGoal.nonEmpty && bestGoal.metric.value < schf->threshold() + kThinGoalMargin) {
+      std::printf("         warning: its best f_RC at the goal beats the threshold by %.3f only: plans may end InvalidGoal or time out; a lower threshold or a goal with more room for its base helps\n",
+                  bestGoal.metric.value - schf->threshold());
+    }
     // A joint of a six-joint arm at its limit at the start pins the arm: tracking cannot move
     // that joint on, and the arm cannot change to an IK branch with room while it holds the
     // object. A redundant arm moves off the limit along its self-motion (docs/problem-files.md).

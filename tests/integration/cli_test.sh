@@ -43,6 +43,18 @@ expect 0 "the uploaded problem is listed once" "$cli" problems
 [ "$(grep -c ' b ' "$scratch/out.txt")" -eq 1 ] || { echo "FAIL: problem b listed $(grep -c ' b ' "$scratch/out.txt") times"; failures=$((failures + 1)); }
 expect 0 "offline check" "$cli" check "$src/configs/scenes/b.yaml"
 grep -q "f_RC at the start" "$scratch/out.txt" || { echo "FAIL: check reports the start's f_RC"; failures=$((failures + 1)); }
+# Scene (b)'s goal moved north, r2's base toward the workspace edge: at y 12.3 its best f_RC at the
+# goal beats thres by a hair (check warns), at 12.35 by nothing (check says how far off it is).
+for y in 12.3 12.35; do
+  sed "s|\.\./robots/|$src/configs/robots/|; s|^goal: {xyz: \[22.0, 7.5, 1.0\]|goal: {xyz: [22.0, $y, 1.0]|" \
+    "$src/configs/scenes/b.yaml" > "$scratch/b-north-$y.yaml"
+done
+expect 0 "check: a thin goal" "$cli" check "$scratch/b-north-12.3.yaml"
+grep -q "r2 .*best f_RC start 0.747, goal 0.41" "$scratch/out.txt" && grep -q "warning: its best f_RC at the goal beats the threshold by 0.01" "$scratch/out.txt" ||
+  { echo "FAIL: check warns of a thin goal"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 3 "check: a goal below thres" "$cli" check "$scratch/b-north-12.35.yaml"
+grep -q "the best f_RC 0.3[0-9]* against the threshold 0.400" "$scratch/out.txt" ||
+  { echo "FAIL: check names the best f_RC below thres"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # Plan quality options: the strict threshold, the base clearance, 100 Hz resampling.
 expect 0 "plan --strict-threshold --control-period 0.01" "$cli" plan --local --scene "$src/configs/scenes/a.yaml" --time 30 \
   --strict-threshold --control-period 0.01 --min-base-clearance 0.05

@@ -52,6 +52,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   const JointVector neutralArm = robot.neutralArmConfiguration();
   const kinematics::IkParams ik = params.ikFor(robot.armDof());
   int noIk = 0, collision = 0, low = 0, close = 0;
+  double bestBelow = -1.0;  // the best f_RC,i of the IK solutions below the bar: how far off the region is
   auto consider = [&](const Eigen::Vector3d& base, const JointVector& armSeed) {
     ++result.samples;
     double bound = 1.0;
@@ -69,7 +70,10 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
                                                   bar(result), query.minBaseClearance, ws);
     switch (c.outcome) {
       case CandidateOutcome::NoIk: ++noIk; return true;
-      case CandidateOutcome::BelowBar: ++low; return true;
+      case CandidateOutcome::BelowBar:
+        ++low;
+        bestBelow = std::max(bestBelow, c.metric.value);
+        return true;
       case CandidateOutcome::Collision: ++collision; return true;
       case CandidateOutcome::BaseTooClose: ++close; return true;
       case CandidateOutcome::MetricFailure: ++result.metricFailures; return true;
@@ -109,7 +113,12 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
     std::ostringstream counts;
     counts << " (" << result.samples << " samples: " << noIk << " without IK, " << collision << " in collision, "
            << low << " below the threshold, " << close << " closer than " << query.minBaseClearance
-           << " m to an obstacle, " << result.metricFailures << " metric failures)";
+           << " m to an obstacle, " << result.metricFailures << " metric failures";
+    if (bestBelow >= 0.0) {
+      counts.precision(3);
+      counts << "; the best f_RC " << std::fixed << bestBelow << " against the threshold " << bar(result);
+    }
+    counts << ')';
     result.reason += counts.str();
   }
   return result;

@@ -94,6 +94,25 @@ TEST_F(AsrTest, ThresholdOneEmptiesTheRegion) {
   EXPECT_FALSE(r.reason.empty());
 }
 
+TEST_F(AsrTest, AnEmptyRegionNamesTheBestMetricFoundBelowTheThreshold) {
+  // The best f_RC,i the argmax variant finds at the start, and a threshold just above it: the
+  // region is empty and the reason says how far off its best IK solution was.
+  collision::TeamWorkspace ws(*scene.problem->team);
+  const auto best = test::makeSampler("centralized")->sample(scene, queryFor(1, scene.problem->startObjectPose), ws);
+  ASSERT_TRUE(best.nonEmpty) << best.reason;
+  AsrParams p;
+  p.threshold = best.metric.value + 0.01;
+  const auto r = test::makeSampler("semi_coupled", p)->sample(scene, queryFor(1, scene.problem->startObjectPose), ws);
+  ASSERT_FALSE(r.nonEmpty);
+  const auto at = r.reason.find("the best f_RC ");
+  ASSERT_NE(at, std::string::npos) << r.reason;
+  const double named = std::stod(r.reason.substr(at + 14));
+  EXPECT_GT(named, 0.0) << r.reason;
+  EXPECT_LE(named, p.threshold) << r.reason;
+  EXPECT_GT(named, best.metric.value - 0.2) << r.reason;  // an IK solution near the best, not any
+  EXPECT_NE(r.reason.find("against the threshold"), std::string::npos) << r.reason;
+}
+
 TEST_F(AsrTest, ObjectInsideAWallHasNoWitness) {
   Pose inWall = scene.problem->startObjectPose;
   inWall.translation().head<2>() << 7.0, 3.0;  // scene (c)'s first wall
