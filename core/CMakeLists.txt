@@ -50,6 +50,7 @@ add_library(m3plan_core SHARED
   src/planning/ompl_object_space.cpp
   src/planning/planner_registry.cpp
   src/planning/start_check.cpp
+  src/planning/ground_reachability.cpp
   src/planning/partial_shortcuts.cpp
   src/planning/helper_crew.cpp
   src/planning/team_following.cpp

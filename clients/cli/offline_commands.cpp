@@ -13,6 +13,7 @@
 #include "m3plan/kinematics/inverse_kinematics.hpp"
 #include "m3plan/kinematics/jacobian.hpp"
 #include "m3plan/planning/base_candidate.hpp"
+#include "m3plan/planning/ground_reachability.hpp"
 #include "m3plan/planning/object_motion_planner.hpp"
 #include "m3plan/planning/path_validation.hpp"
 #include "m3plan/redundancy/grasp_tracking.hpp"
@@ -104,6 +105,10 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
       std::printf("         warning: joint '%s' starts %.3f rad from its limit; `m3plan solve-start --keep-bases` proposes an arm with room\n",
                   limit.joint.c_str(), limit.margin);
     }
+  }
+  if (const auto why = planning::groundReachabilityRefusal(scene, planning::PlanParams{}.closedChainTolerance); !why.empty()) {
+    std::cout << "the goal is unreachable: " << why << '\n';
+    return 3;
   }
   if (!plannable) std::cout << "the goal cannot be planned to at this threshold\n";
   return plannable ? 0 : 3;

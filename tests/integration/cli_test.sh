@@ -55,6 +55,15 @@ grep -q "r2 .*best f_RC start 0.747, goal 0.41" "$scratch/out.txt" && grep -q "w
 expect 3 "check: a goal below thres" "$cli" check "$scratch/b-north-12.35.yaml"
 grep -q "the best f_RC 0.3[0-9]* against the threshold 0.400" "$scratch/out.txt" ||
   { echo "FAIL: check names the best f_RC below thres"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# A wall across the open hall between start and goal: check and plan say the goal is cut off.
+sed "s|\.\./\.\./configs/robots/|$src/configs/robots/|; s|  obstacles: \[\]|  obstacles:\n    - box: {center: [4.5, 5], size: [0.3, 10], height: 2.5}|" \
+  "$src/tests/data/open_pair.yaml" > "$scratch/walled.yaml"
+expect 3 "check: a goal behind a wall" "$cli" check "$scratch/walled.yaml"
+grep -q "the goal is unreachable: robot 'r1': its base cannot get from its start" "$scratch/out.txt" ||
+  { echo "FAIL: check says the goal is cut off"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 3 "plan: a goal behind a wall" "$cli" plan --local --scene "$scratch/walled.yaml" --time 30
+grep -q "INVALID_GOAL: goal unreachable: robot 'r1'" "$scratch/out.txt" ||
+  { echo "FAIL: plan says the goal is cut off"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # Plan quality options: the strict threshold, the base clearance, 100 Hz resampling.
 expect 0 "plan --strict-threshold --control-period 0.01" "$cli" plan --local --scene "$src/configs/scenes/a.yaml" --time 30 \
   --strict-threshold --control-period 0.01 --min-base-clearance 0.05

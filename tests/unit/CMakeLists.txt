@@ -58,6 +58,7 @@ m3plan_unit_test(m3plan_planning_tests
   planning/partial_shortcuts_test.cpp
   planning/virtual_structure_test.cpp
   planning/deferred_release_test.cpp
+  planning/ground_reachability_test.cpp
 )
 # The object state space is internal to core (OMPL stays out of its public headers).
 target_include_directories(m3plan_planning_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

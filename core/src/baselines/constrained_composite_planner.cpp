@@ -27,6 +27,7 @@
 #include "m3plan/collision/state_check.hpp"
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/base_candidate.hpp"
+#include "m3plan/planning/ground_reachability.hpp"
 #include "m3plan/planning/deferred_release.hpp"
 #include "m3plan/redundancy/grasp_tracking.hpp"
 #include "../planning/planner_registry.hpp"
@@ -492,6 +493,9 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
     if (ends.goal.size() == 0) {
       return finish(PlanStatus::InvalidGoal, "goal: no composite configuration found in " +
                                                  std::to_string(params_.goalSearches) + " searches (last: " + why + ")");
+    }
+    if (auto out = planning::groundReachabilityRefusal(scene_, params.closedChainTolerance); !out.empty()) {
+      return finish(PlanStatus::InvalidGoal, "goal unreachable: " + out);
     }
   }
 

@@ -25,6 +25,7 @@
 
 #include "m3plan/kinematics/forward_kinematics.hpp"
 #include "m3plan/planning/base_candidate.hpp"
+#include "m3plan/planning/ground_reachability.hpp"
 #include "m3plan/redundancy/nominal_formation.hpp"
 #include "corridor_guide.hpp"
 #include "edge_steps.hpp"
@@ -1017,6 +1018,8 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
       if (why.rfind("robot '", 0) == 0) why += " (" + std::to_string(kGoalSearches) + " searches)";
       return finish(PlanStatus::InvalidGoal, "goal: " + why);
     }
+    // A goal no base can drive to would be searched for until the time limit.
+    if (auto out = groundReachabilityRefusal(scene_, params.closedChainTolerance); !out.empty()) return finish(PlanStatus::InvalidGoal, "goal unreachable: " + out);
   }
 
   const auto deadline = startTime + std::chrono::duration<double>(params.timeLimit);
