@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
                           "schf, decoupled, centralized, a fully centralized baseline (pj, at, tb) or the virtual-structure baseline (virtual)")
       ->check(CLI::IsMember({"schf", "semi_coupled", "decoupled", "centralized", "pj", "at", "tb", "virtual"}));
   planCommand->add_flag("--paper-mode", plan.paperMode,
-                        "SCHF as the paper compared it: iterative IK only, no corridor guide (guide bias 0)");
+                        "SCHF as the paper compared it: iterative IK only, no corridor guide (guide bias 0), Eq. (13) as it stands (no motion penalty, every waypoint)");
   planCommand->add_option("--max-object-paths", plan.maxObjectPaths,
                           "object paths handed to the robots before giving up (0 = until the time limit; 1 = the "
                           "paper's single-attempt decoupled framework)")
@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
   planCommand->add_option("--motion-penalty", plan.motionPenalty,
                           "Eq. (13) times exp(-this x the base's squared departure from tracking, in steps); default 0.3, 0 = the paper's")
       ->check(CLI::Range(0.0, 100.0));
+  planCommand->add_option("--optimization-stride", plan.optimizationStride,
+                          "Nelder-Mead at every n-th waypoint while f_RC is above thres, tracking between; default 2, 1 = the paper's")
+      ->check(CLI::Range(1, 100));
   planCommand->add_flag("--json", json, "print one JSON object instead of a summary");
 
   m3plan::bench::ScalingOptions scaling;

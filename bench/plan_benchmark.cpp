@@ -92,7 +92,11 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& options) {
     if (options.minBaseClearance >= 0.0) params.resolver.tracking.minBaseClearance = options.minBaseClearance;
     if (options.repositionReach >= 0.0) params.resolver.repositionReach = options.repositionReach;
     if (options.motionPenalty >= 0.0) params.resolver.motionPenalty = options.motionPenalty;
-    if (options.paperMode) params.resolver.motionPenalty = 0.0;  // the paper's Eq. (13)
+    if (options.optimizationStride > 0) params.resolver.optimizationStride = options.optimizationStride;
+    if (options.paperMode) {
+      params.resolver.motionPenalty = 0.0;       // the paper's Eq. (13)
+      params.resolver.optimizationStride = 1;    // at every waypoint
+    }
     const auto r = planner->plan(params);
     planning::waitForReleases();  // the last run's cleanup off the machine before the next
     const bool ok = r.solved() && r.validation.valid;

@@ -43,6 +43,7 @@ struct PlanBenchmarkOptions {
   double minBaseClearance = -1.0;   ///< [m]; < 0 = the default
   double repositionReach = -1.0;    ///< ResolverParams::repositionReach [m]; < 0 = the default
   double motionPenalty = -1.0;      ///< ResolverParams::motionPenalty; < 0 = the default (0 in paper mode)
+  int optimizationStride = 0;       ///< ResolverParams::optimizationStride; 0 = the default (1 in paper mode)
   /// SCHF as the paper ran it against the centralized baselines: iterative IK only
   /// (`ik_closed_form: false` for samplers that check robots) and no corridor guide (guide bias 0).
   bool paperMode = false;

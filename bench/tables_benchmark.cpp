@@ -157,7 +157,8 @@ class CellRunner {
     params.threads = options_.threads;
     if (cell.framework == "schf_paper") {
       params.guideBias = 0.0;                 // the paper's SCHF had no corridor guide
-      params.resolver.motionPenalty = 0.0;    // and Eq. (13) as it stands
+      params.resolver.motionPenalty = 0.0;    // and Eq. (13) as it stands,
+      params.resolver.optimizationStride = 1;  // at every waypoint
     }
     if (cell.framework == "decoupled") params.maxObjectPaths = 1;  // Table IV: one object path, followed or not
     const auto result = planner.plan(params);

@@ -40,7 +40,8 @@ nlohmann::json planRemotely(cli::PlannerClient& client, const v1::InlineProblem&
     request.mutable_sampler()->set_name("semi_coupled");
     request.mutable_sampler()->set_config("ik_closed_form: false\n");
     request.mutable_tuning()->set_guide_bias(0.0);
-    request.mutable_tuning()->set_resolver_motion_penalty(0.0);  // the paper's Eq. (13)
+    request.mutable_tuning()->set_resolver_motion_penalty(0.0);  // the paper's Eq. (13),
+    request.mutable_tuning()->set_resolver_optimization_stride(1);  // at every waypoint
   }
   if (cell.framework == "decoupled") request.mutable_tuning()->set_max_object_paths(1);
   nlohmann::json record;

@@ -336,6 +336,9 @@ v1::PlanObjectPathResponse PlannerService::planObjectPath(const v1::PlanObjectPa
              tuning.resolver_motion_penalty() <= 100.0),
         "resolver_motion_penalty", "within [0, 100]");
   if (tuning.has_resolver_motion_penalty()) params.resolver.motionPenalty = tuning.resolver_motion_penalty();
+  check(tuning.resolver_optimization_stride() >= 0 && tuning.resolver_optimization_stride() <= 100,
+        "resolver_optimization_stride", "within [1, 100] (0 = default)");
+  if (tuning.resolver_optimization_stride() != 0) params.resolver.optimizationStride = tuning.resolver_optimization_stride();
   check(!tuning.has_min_base_clearance_m() ||
             (std::isfinite(tuning.min_base_clearance_m()) && tuning.min_base_clearance_m() >= 0.0 && tuning.min_base_clearance_m() <= 10.0),
         "min_base_clearance_m", "within [0, 10] m");

@@ -29,6 +29,7 @@ struct PlanOptions {
   std::string out, png, plot;
   std::vector<std::string> pluginDirs;
   std::optional<double> threshold, minBaseClearance, motionPenalty;
+  std::optional<int> optimizationStride;
   bool strictThreshold = false;
   double controlPeriod = 0.0, optimizeTime = 0.0;
   double time = 30.0;
@@ -65,6 +66,7 @@ int plan(PlannerClient& client, const PlanOptions& o) {
   if (o.minBaseClearance) request.mutable_tuning()->set_min_base_clearance_m(*o.minBaseClearance);
   if (o.strictThreshold) request.mutable_tuning()->set_strict_threshold(true);
   if (o.motionPenalty) request.mutable_tuning()->set_resolver_motion_penalty(*o.motionPenalty);
+  if (o.optimizationStride) request.mutable_tuning()->set_resolver_optimization_stride(*o.optimizationStride);
   request.mutable_tuning()->set_control_period_s(o.controlPeriod);
   request.mutable_tuning()->set_optimize_time_s(o.optimizeTime);
   request.set_time_limit_s(o.time);
@@ -180,6 +182,9 @@ int main(int argc, char** argv) {
   planCmd->add_option("--control-period", o.controlPeriod, "also sample the trajectory every this many seconds (0.01 = 100 Hz)");
   planCmd->add_option("--motion-penalty", o.motionPenalty,
                       "Eq. (13) times exp(-this x each base's squared departure from tracking): faster execution; default 0.3, 0 = the paper's");
+  planCmd->add_option("--optimization-stride", o.optimizationStride,
+                      "Nelder-Mead at every n-th waypoint while f_RC is above thres, tracking between; default 2, 1 = the paper's")
+      ->check(CLI::Range(1, 100));
   planCmd->add_option("--optimize-time", o.optimizeTime, "anytime path improvement [s]: an optimal planner's search (RRTstar, BITstar, …), else more shortcuts");
   planCmd->add_option("--time", o.time, "time limit [s]");
   planCmd->add_option("--seed", o.seed, "seed");

@@ -704,6 +704,9 @@ TEST_F(ServerTest, MalformedValuesAreInvalidArgumentsNamingTheField) {
   request = planRequest("b");
   request.mutable_tuning()->set_resolver_motion_penalty(-0.1);
   expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "resolver_motion_penalty");
+  request = planRequest("b");
+  request.mutable_tuning()->set_resolver_optimization_stride(101);
+  expectError(client().plan(request, r), grpc::StatusCode::INVALID_ARGUMENT, "resolver_optimization_stride: must be within [1, 100]");
   // ResolveRedundancy's own.
   v1::ResolveRedundancyRequest resolve;
   resolve.set_problem_id("b");

@@ -30,6 +30,7 @@ std::string ResolverParams::validate() const {
   if (!(repositionReach >= 0.0 && repositionReach <= 5.0)) return "resolver.reposition_reach must be in [0, 5] m";
   if (repositionEvaluations < 1) return "resolver.reposition_evaluations must be ≥ 1";
   if (!(motionPenalty >= 0.0 && motionPenalty <= 100.0)) return "resolver.motion_penalty must be in [0, 100]";
+  if (optimizationStride < 1 || optimizationStride > 100) return "resolver.optimization_stride must be in [1, 100]";
   if (const auto e = smoothing.validate(); !e.empty()) return "resolver." + e;
   if (const auto e = refinement.validate(); !e.empty()) return "resolver." + e;
   if (!(dynamicSafeDistance > 0.0) || !std::isfinite(dynamicSafeDistance)) return "resolver.dynamic_safe_distance must be > 0";
@@ -437,9 +438,16 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   const auto runChain = [&](int i, const ResolverParams& p, collision::TeamWorkspace& workspace, RobotChain& chain) {
     JointVector previous = start[static_cast<std::size_t>(i)];
     MetricValue previousMetric = startMetrics[static_cast<std::size_t>(i)];  // f_RC,i of `previous`
+    ResolverParams tracked = p;  // for the waypoints between optimisations (optimizationStride)
+    tracked.maxEvaluations = 0;
+    const auto stride = static_cast<std::size_t>(p.optimizationStride);
+    const double floor = hints ? hints->threshold : 0.0;
+    const auto checked = [&](std::size_t k) { return anchored && k < waypoints && !hints->witnesses[k].empty(); };
     for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
       if (cancel && cancel->load(std::memory_order_relaxed)) return false;  // assembly reports it
-      auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], p, workspace, {},
+      const bool onlyTrack = stride > 1 && k % stride != 0 && p.optimizeBelow < 0.0 && !checked(k) && !checked(k + 1) &&
+                             previousMetric.ok && previousMetric.value > floor;
+      auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], onlyTrack ? tracked : p, workspace, {},
                                  guided ? &hints->formation[k][static_cast<std::size_t>(i)] : nullptr, &previousMetric);
       if (r.ok && anchored && !hints->witnesses[k].empty()) {
         takeWitness(scene, i, objectPath, k, hints->witnesses[k][static_cast<std::size_t>(i)], hints->threshold, start,

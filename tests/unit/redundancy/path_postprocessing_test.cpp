@@ -34,6 +34,7 @@ PathResolution rawPath(const planning::PlanningScene& s) {
   params.refinement.interpolationTolerance = 0.0;
   params.optimizeOnlyWhenDegraded = false;  // Eq. (13) at every waypoint: the zigzag smoothing removes
   params.motionPenalty = 0.0;               // (the paper's, unpenalised: the motion penalty zigzags less)
+  params.optimizationStride = 1;            // and at every waypoint, not every other
   auto r = resolvePath(s, path, s.problem->startConfigurations, params);
   r.objectPath = path;
   return r;

@@ -229,11 +229,13 @@ std::vector<Pose> alongX(const planning::PlanningScene& s, int last, double step
 }
 
 /// One configuration per waypoint: smoothing and both refinements off.
+/// Eq. (13) as resolvePath solves it, without the post-processing, at every waypoint.
 ResolverParams unrefined() {
   ResolverParams p;
   p.smoothing.passes = 0;
   p.refinement.maxAngleStep = 0.0;
   p.refinement.interpolationTolerance = 0.0;
+  p.optimizationStride = 1;
   return p;
 }
 
@@ -680,7 +682,8 @@ TEST(RedundancyResolution, ARobotWhoseOptimisedChainFailsFollowsByTrackingAndThe
   const auto& s = test::shippedPlanningScene("a");
   const auto path = southAndTurning(s, 288);
   ResolverParams retrying;
-  retrying.motionPenalty = 0.0;  // the paper's Eq. (13), whose chain fails here
+  retrying.motionPenalty = 0.0;  // the paper's Eq. (13), whose chain fails here,
+  retrying.optimizationStride = 1;  // at every waypoint
   ResolverParams strictlyOptimised = retrying;
   strictlyOptimised.trackWhereOptimisationFails = false;
   const auto failed = resolvePath(s, path, s.problem->startConfigurations, strictlyOptimised);
@@ -712,6 +715,7 @@ TEST(RedundancyResolution, WhereTrackingFailsTooTheFurtherFailureIsReportedOnAny
   const auto path = southAndTurning(s, 300);
   ResolverParams params;
   params.motionPenalty = 0.0;
+  params.optimizationStride = 1;
   const auto one = resolvePath(s, path, s.problem->startConfigurations, params);
   expectFailure(one, 0, "robot 'r1' cannot follow the object at waypoint 290");
   ResolverParams more = params;
@@ -757,6 +761,61 @@ TEST(RedundancyResolution, ARobotWhosePenalisedChainFailsTakesTheFreeOptimumBefo
   ASSERT_TRUE(many.ok) << many.failure;
   EXPECT_EQ(many.configurations, one.configurations);
   EXPECT_EQ(many.evaluations, one.evaluations);
+}
+
+TEST(RedundancyResolution, TheOptimizationStrideTracksBetweenOptimisedWaypointsAboveTheFloor) {
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  const auto& start = s.problem->startConfigurations;
+  const auto path = alongX(s, 40, 0.02);
+  ResolverParams every = unrefined();
+  every.optimizeOnlyWhenDegraded = false;  // Nelder–Mead wherever the stride allows it
+  ResolverParams second = every;
+  second.optimizationStride = 2;
+  const auto all = resolvePath(s, path, start, every), half = resolvePath(s, path, start, second);
+  ASSERT_TRUE(all.ok && half.ok) << all.failure << half.failure;
+  EXPECT_LT(half.evaluations, 0.6 * static_cast<double>(all.evaluations));
+  EXPECT_GT(half.evaluations, 0.4 * static_cast<double>(all.evaluations));
+  // Every odd waypoint is plain tracking from the one before (f_RC is above 0 throughout), every
+  // even one Nelder–Mead's.
+  ResolverParams tracking = second;
+  tracking.maxEvaluations = 0;
+  collision::TeamWorkspace ws(team);
+  int optimisedAway = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    for (int i = 0; i < team.size(); ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      ASSERT_GT(half.metrics[k - 1][u].value, 0.0);
+      const auto t = resolveRedundancy(s, i, half.configurations[k - 1][u], path[k - 1], path[k], tracking, ws);
+      ASSERT_TRUE(t.ok) << t.reason;
+      if (k % 2 == 1) {
+        EXPECT_EQ(half.configurations[k][u], t.q) << "waypoint " << k << ", robot " << i;
+      } else {
+        optimisedAway += half.configurations[k][u] != t.q;
+      }
+    }
+  }
+  EXPECT_GT(optimisedAway, 10);
+  // Nelder–Mead at the waypoint before a checked state as well (the witness is at 12).
+  PathHints checked;
+  checked.witnesses.assign(path.size(), {});
+  checked.witnesses[12] = all.configurations[12];
+  const auto anchored = resolvePath(s, path, start, second, nullptr, &checked);
+  ASSERT_TRUE(anchored.ok) << anchored.failure;
+  int movedBeforeTheCheck = 0;
+  for (int i = 0; i < team.size(); ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const auto t = resolveRedundancy(s, i, anchored.configurations[10][u], path[10], path[11], tracking, ws);
+    movedBeforeTheCheck += anchored.configurations[11][u] != t.q;
+  }
+  EXPECT_GT(movedBeforeTheCheck, 0);
+  // A floor above every f_RC (the hints' threshold): Eq. (13) at every waypoint, as stride 1.
+  PathHints floor;
+  floor.threshold = 0.99;
+  EXPECT_EQ(resolvePath(s, path, start, second, nullptr, &floor).configurations,
+            resolvePath(s, path, start, every, nullptr, &floor).configurations);
+  second.optimizationStride = 0;
+  EXPECT_EQ(second.validate(), "resolver.optimization_stride must be in [1, 100]");
 }
 
 TEST(ResolverParams, ValidationNamesTheField) {

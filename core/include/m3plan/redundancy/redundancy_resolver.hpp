@@ -39,6 +39,16 @@ struct ResolverParams {
   /// \brief Run Nelder–Mead only when plain tracking scores below the previous waypoint's
   /// f_RC,i (the metric is degrading). Default true; false optimises at every waypoint.
   bool optimizeOnlyWhenDegraded = true;
+  /// \brief resolvePath: Nelder–Mead at every optimizationStride-th waypoint only, plain tracking
+  /// at those between, while the robot's f_RC,i at the previous waypoint is above the hints'
+  /// threshold (0 without hints); at a checked state (PathHints::witnesses) and the waypoint
+  /// before it, and wherever f_RC,i is not above the threshold, at every waypoint. One step of
+  /// tracking loses little of what the next optimisation regains: 2 makes the decentralized layer
+  /// 20–27 % faster on the shipped scenes at a median f_RC 0.01–0.02 lower, the same execution
+  /// time and the same checked states above thres (docs/benchmarks.md). Not with optimizeBelow
+  /// (strict_threshold), whose floor is kept at every waypoint. Default 2; 1 is the paper's
+  /// Eq. (13) at every waypoint.
+  int optimizationStride = 2;
   /// \brief When ≥ 0, replaces the rule above: optimise exactly when plain tracking scores at
   /// most this value, so that a floor on f_RC,i costs optimisation only where it is needed (the
   /// planner's strict_threshold sets it to thres). Default −1 (off).
