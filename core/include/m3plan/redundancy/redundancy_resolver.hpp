@@ -44,8 +44,8 @@ struct ResolverParams {
   /// threshold (0 without hints); at a checked state (PathHints::witnesses) and the waypoint
   /// before it, and wherever f_RC,i is not above the threshold, at every waypoint. One step of
   /// tracking loses little of what the next optimisation regains: 2 makes the decentralized layer
-  /// 20–27 % faster on the shipped scenes at a median f_RC 0.01–0.02 lower, the same execution
-  /// time and the same checked states above thres (docs/benchmarks.md). Not with optimizeBelow
+  /// 20–27 % faster on the shipped scenes at a median f_RC 0.01–0.02 lower, about the same
+  /// execution time and no more checked states at or below thres (docs/benchmarks.md). Not with optimizeBelow
   /// (strict_threshold), whose floor is kept at every waypoint. Default 2; 1 is the paper's
   /// Eq. (13) at every waypoint.
   int optimizationStride = 2;
