@@ -30,7 +30,8 @@ class GroundConnection {
 
   /// True when a cell within `radius` of `to` that `holds` accepts (given its centre) is reached
   /// from the cell containing `from`; nullopt when that cell is below the bar or outside the
-  /// field (the start is off this ground).
+  /// field (the start is off this ground), or when the search visited kMaxVisits cells first (a
+  /// huge field: cannot tell within ~1 s).
   std::optional<bool> connects(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius,
                                const std::function<bool(const Eigen::Vector2d&)>& holds) const {
     int i = 0, j = 0;
@@ -45,7 +46,8 @@ class GroundConnection {
       if (passable(ci, cj)) open.emplace((centre(ci, cj) - to).norm(), c);
     };
     push(i, j);
-    while (!open.empty()) {
+    for (long visits = 0; !open.empty(); ++visits) {
+      if (visits >= kMaxVisits) return std::nullopt;
       const auto [distance, c] = open.top();
       open.pop();
       const int ci = c % nx_, cj = c / nx_;
@@ -62,6 +64,8 @@ class GroundConnection {
   }
 
  private:
+  static constexpr long kMaxVisits = 8'000'000;  // ~0.7 s; a 4 M-cell component took 0.34 s
+
   int index(int i, int j) const { return j * nx_ + i; }
   Eigen::Vector2d centre(int i, int j) const {
     return field_.origin().head<2>() + Eigen::Vector2d(i + 0.5, j + 0.5) * field_.cellSize();
@@ -137,7 +141,7 @@ std::string groundReachabilityRefusal(const PlanningScene& scene, double closedC
     const auto holds = [&](const Eigen::Vector2d& centre) {
       return mayHoldFrom(*member.robot, centre, field.cellSize(), graspPose, closedChainTolerance);
     };
-    // A start cell off that ground (nullopt) cannot tell: never refuse on it.
+    // A start cell off that ground, or a search too large (nullopt), cannot tell: never refuse on it.
     if (ground.connects(q.head<2>(), grasp.head<2>(), reach, holds).value_or(true)) continue;
     std::ostringstream why;
     why.precision(2);
