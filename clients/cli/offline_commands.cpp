@@ -130,9 +130,19 @@ int renderScene(const std::string& path, const std::string& out) {
 // leaves no room to move, and then no goal configuration beats the threshold. With keepBases each
 // base stays where the problem puts it and only the arm is solved, from more random seeds.
 int solveStart(const std::string& path, bool keepBases) {
-  const auto problem = world::loadProblem(path);
-  const auto checker = makeChecker(problem);
+  // A draft: the robots' starts may be missing (a new scene) or of another size (a robot swapped).
+  const auto problem = world::loadProblem(path, {.startsOptional = true});
   const auto& team = *problem.team;
+  for (const int i : problem.unsetStarts) {
+    const auto& member = team.members[static_cast<std::size_t>(i)];
+    if (keepBases) {
+      std::cerr << "robot '" << member.name << "': --keep-bases needs its start (" << member.robot->dof()
+                << " values for " << member.robot->name() << "); without --keep-bases every base is proposed\n";
+      return 1;
+    }
+    std::printf("# %s: no start of %d values in the file; solved from its grasp\n", member.name.c_str(), member.robot->dof());
+  }
+  const auto checker = makeChecker(problem);
   const double minClearance = redundancy::TrackingParams{}.minBaseClearance;
   std::vector<JointVector> solved;
   kinematics::IkParams ik;

@@ -81,6 +81,17 @@ grep -q "tuning.min_base_clearance_m: must be within \[0, 10\] m" "$scratch/out.
 expect 0 "solve-start proposes a valid start" "$cli" solve-start "$src/configs/scenes/c.yaml"
 grep -q "# valid start" "$scratch/out.txt" && grep -q "from the nearest joint limit" "$scratch/out.txt" ||
   { echo "FAIL: solve-start report"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# A new scene without robot starts: check names what is missing, solve-start proposes them.
+sed "s|\.\./\.\./configs/robots/|$src/configs/robots/|; /^    start: \[/d" "$src/tests/data/open_pair.yaml" > "$scratch/no-starts.yaml"
+expect 1 "check: a scene without robot starts" "$cli" check "$scratch/no-starts.yaml"
+grep -q "missing required key 'team\[0\].start' (\`m3plan solve-start\` proposes" "$scratch/out.txt" ||
+  { echo "FAIL: check points to solve-start"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 0 "solve-start: a scene without robot starts" "$cli" solve-start "$scratch/no-starts.yaml"
+grep -q "# r1: no start of 9 values in the file; solved from its grasp" "$scratch/out.txt" && grep -q "# valid start" "$scratch/out.txt" ||
+  { echo "FAIL: solve-start proposes the missing starts"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 1 "solve-start --keep-bases: a scene without robot starts" "$cli" solve-start --keep-bases "$scratch/no-starts.yaml"
+grep -q "robot 'r1': --keep-bases needs its start" "$scratch/out.txt" ||
+  { echo "FAIL: --keep-bases names the robot without a start"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # A start joint at its limit: check warns, solve-start --keep-bases gives that arm room and keeps
 # every base and every arm that had room, and check is then quiet.
 pinned_r3="[2.000000, 7.500000, -0.000000, 6.099538, 6.261305, -1.121065, -1.998647, -1.387149, -3.141593]"

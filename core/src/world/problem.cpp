@@ -127,15 +127,16 @@ ProblemReferences fileReferences(const std::filesystem::path& baseDirectory) {
   return references;
 }
 
-Problem loadProblem(const std::filesystem::path& path) {
+Problem loadProblem(const std::filesystem::path& path, const ProblemParseOptions& options) {
   const auto text = io::readTextFile(path);
   if (!text) throw WorldError(path.string() + ": cannot open problem file");
-  Problem p = parseProblem(*text, path.string(), fileReferences(path.parent_path()));
+  Problem p = parseProblem(*text, path.string(), fileReferences(path.parent_path()), options);
   p.sourcePath = path;
   return p;
 }
 
-Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemReferences& references) {
+Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemReferences& references,
+                     const ProblemParseOptions& options) {
   const std::string& source = sourceName;
   const Reader r(source);
   const YAML::Node root = r.parse(yamlText);
@@ -186,9 +187,20 @@ Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
       }
       if (!m.robot) r.fail("'" + where + ".robot': unknown robot '" + robot + "'");
       m.grasp = readPose(r, member, "grasp", where + ".");
-      const auto q = r.numbers(r.requireNode(member, "start", where + "."), where + ".start",
-                               static_cast<std::size_t>(m.robot->dof()));
-      p.startConfigurations.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
+      const auto dof = static_cast<std::size_t>(m.robot->dof());
+      const YAML::Node start = member["start"];
+      if (options.startsOptional && (!start || !start.IsSequence() || start.size() != dof)) {
+        p.unsetStarts.push_back(static_cast<int>(i));
+        p.startConfigurations.push_back(m.robot->neutralConfiguration());
+      } else {
+        if (!start) r.fail("missing required key '" + where + ".start' (`m3plan solve-start` proposes start configurations)");
+        if (start.IsSequence() && start.size() != dof) {
+          r.fail("'" + where + ".start' must have " + std::to_string(dof) + " values for " + m.robot->name() + " (got " +
+                 std::to_string(start.size()) + "; `m3plan solve-start` proposes start configurations)");
+        }
+        const auto q = r.numbers(start, where + ".start", dof);
+        p.startConfigurations.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
+      }
       t->members.push_back(std::move(m));
     }
     p.team = t;

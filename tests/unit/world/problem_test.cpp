@@ -108,7 +108,30 @@ TEST(ProblemFile, UnknownKey) {
 
 TEST(ProblemFile, StartOfWrongLength) {
   EXPECT_THAT(problemError(replaced(validProblem(), "start: [0, 0, 0, 0, 0, 0, 0, 0, 0]", "start: [0, 0, 0]")),
-              HasSubstr("'team[0].start' must have 9 values (got 3)"));
+              HasSubstr("'team[0].start' must have 9 values for ur5_omni (got 3; `m3plan solve-start` proposes"));
+  EXPECT_THAT(problemError(replaced(validProblem(), "    start: [0, 0, 0, 0, 0, 0, 0, 0, 0]\n", "")),
+              HasSubstr("missing required key 'team[0].start' (`m3plan solve-start` proposes"));
+}
+
+TEST(ProblemText, ADraftMayLeaveOutOrMissizeTheRobotsStarts) {
+  // What `m3plan solve-start` reads: a new scene without starts, or one whose robot was swapped.
+  ProblemReferences refs;
+  const auto model = model::loadRobotModel(test::robotPath("ur5_omni"));
+  refs.robot = [&](const std::string&) { return model; };
+  refs.environment = [](const std::string&, const Eigen::AlignedBox3d&) -> std::shared_ptr<const Environment> { return nullptr; };
+  const std::string two = validProblem();
+  const std::string second = "  - name: r2\n    robot: the-ur5\n    grasp: {xyz: [0.5, 0, 0], rpy: [0, -1.5707963, 0]}\n";
+  const std::string text = replaced(two, "start: {xyz: [2, 2, 1]", second + "start: {xyz: [2, 2, 1]");
+  const Problem draft = parseProblem(replaced(text, "start: [0, 0, 0, 0, 0, 0, 0, 0, 0]", "start: [1, 2]"), "draft", refs,
+                                     {.startsOptional = true});
+  EXPECT_EQ(draft.unsetStarts, (std::vector<int>{0, 1}));
+  ASSERT_EQ(draft.startConfigurations.size(), 2u);
+  EXPECT_EQ(draft.startConfigurations[1], model->neutralConfiguration());
+  const Problem given = parseProblem(replaced(text, "  - name: r2\n", "  - name: r2\n    start: [1, 1, 0, 0, 0, 0, 0, 0, 0]\n"),
+                                     "draft", refs, {.startsOptional = true});
+  EXPECT_TRUE(given.unsetStarts.empty());
+  EXPECT_EQ(given.startConfigurations[1][0], 1.0);
+  EXPECT_THROW(parseProblem(text, "strict", refs), WorldError);  // r2's start is required otherwise
 }
 
 TEST(ProblemFile, StartOutsideBounds) {

@@ -38,6 +38,18 @@ struct Problem {
   PoseBounds objectBounds;
   /// \brief The problem file.
   std::filesystem::path sourcePath;
+  /// \brief Robots (team indices) whose start the file does not give, or gives with another
+  /// number of values than the robot has coordinates: only when parsed with
+  /// ProblemParseOptions::startsOptional (their startConfigurations are the robot's neutral
+  /// configuration at the origin); empty otherwise.
+  std::vector<int> unsetStarts;
+};
+
+/// \brief How strictly a problem is read.
+struct ProblemParseOptions {
+  /// \brief A team member's `start` may be missing or of another size (a draft for
+  /// `m3plan solve-start`, which proposes the starts). Default false: required.
+  bool startsOptional = false;
 };
 
 /// \brief How a problem's references are resolved: a team member's `robot:` value and an
@@ -57,13 +69,14 @@ ProblemReferences fileReferences(const std::filesystem::path& baseDirectory);
 
 /// \brief Parses problem YAML text (the format of a problem file) with `references` resolving
 /// its robots and environment file; `sourceName` prefixes every message. Checks as loadProblem.
-Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemReferences& references);
+Problem parseProblem(const std::string& yamlText, const std::string& sourceName, const ProblemReferences& references,
+                     const ProblemParseOptions& options = {});
 
 /// \brief Reads a problem file: loads its environment (a `.bt`/`.ot` file or inline primitives)
 /// and its robots, and checks its structure (sizes, ranges, start and goal within bounds).
 /// Collision and closed-chain checks of the start need the collision layer:
 /// collision::validateProblem. Throws WorldError (or model::ModelError for a bad robot).
-Problem loadProblem(const std::filesystem::path& path);
+Problem loadProblem(const std::filesystem::path& path, const ProblemParseOptions& options = {});
 
 /// \brief Reads an environment spec file (the `environment:` section of a problem file on its
 /// own) or a problem file, and returns its environment.
