@@ -86,11 +86,17 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
     const JointVector& q = problem->startConfigurations[static_cast<std::size_t>(i)];
     kinematics::computeFrames(*member.robot, q, ws.robots[static_cast<std::size_t>(i)]);
     const auto atStart = planning::safeMetric(scene, i, q, problem->startObjectPose, ws.robots[static_cast<std::size_t>(i)]);
-    std::printf("  %-6s (%s): goal ASR at threshold %.2f %s; f_RC at the start %.3f%s; best f_RC start %.3f, goal %.3f\n",
+    // The argmax search keeps only configurations above thres: none found is said, not printed as 0.
+    const auto bestText = [](const planning::AsrResult& r) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3f", r.metric.value);
+      return r.nonEmpty ? std::string(text) : std::string("none above the threshold");
+    };
+    std::printf("  %-6s (%s): goal ASR at threshold %.2f %s; f_RC at the start %.3f%s; best f_RC start %s, goal %s\n",
                 member.name.c_str(), member.robot->name().c_str(), schf->threshold(),
                 atGoal.nonEmpty ? "non-empty" : ("EMPTY (" + atGoal.reason + ")").c_str(), atStart.ok ? atStart.value : 0.0,
                 atStart.ok && atStart.value > schf->threshold() ? "" : " (not above the threshold: --strict-threshold refuses it)",
-                bestStart.nonEmpty ? bestStart.metric.value : 0.0, bestGoal.nonEmpty ? bestGoal.metric.value : 0.0);
+                bestText(bestStart).c_str(), bestText(bestGoal).c_str());
     // A goal this robot beats thres at by a hair has a small ASR: the planner's goal search
     // (random samples, a few seeds) may miss it, and the edges into it rarely pass.
     if (atGoal.nonEmpty && bestGoal.nonEmpty && bestGoal.metric.value < schf->threshold() + kThinGoalMargin) {

@@ -53,7 +53,7 @@ expect 0 "check: a thin goal" "$cli" check "$scratch/b-north-12.3.yaml"
 grep -q "r2 .*best f_RC start 0.747, goal 0.41" "$scratch/out.txt" && grep -q "warning: its best f_RC at the goal beats the threshold by 0.01" "$scratch/out.txt" ||
   { echo "FAIL: check warns of a thin goal"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 expect 3 "check: a goal below thres" "$cli" check "$scratch/b-north-12.35.yaml"
-grep -q "the best f_RC 0.3[0-9]* against the threshold 0.400" "$scratch/out.txt" ||
+grep -q "the best f_RC 0.3[0-9]* against the threshold 0.400" "$scratch/out.txt" && grep -q "best f_RC start 0.747, goal none above the threshold" "$scratch/out.txt" ||
   { echo "FAIL: check names the best f_RC below thres"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # A wall across the open hall between start and goal: check and plan say the goal is cut off.
 sed "s|\.\./\.\./configs/robots/|$src/configs/robots/|; s|  obstacles: \[\]|  obstacles:\n    - box: {center: [4.5, 5], size: [0.3, 10], height: 2.5}|" \
