@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <iterator>
 #include <random>
+#include <sstream>
 
 #include "common/temp_dir.hpp"
 #include "common/test_planning.hpp"
@@ -30,7 +30,9 @@ const double kTolerance = PlanParams{}.closedChainTolerance;
 /// at 0) centred on y = 5.
 PlanningScene hallWithWall(const test::TempDir& dir, double door) {
   std::ifstream in(test::testDataPath("open_pair.yaml"));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ostringstream read;
+  read << in.rdbuf();
+  std::string text = read.str();
   const std::string robots = "../../configs/robots/";
   for (auto at = text.find(robots); at != std::string::npos; at = text.find(robots)) {
     text.replace(at, robots.size(), (test::sourceDir() / "configs" / "robots").string() + "/");
