@@ -1019,7 +1019,9 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
       return finish(PlanStatus::InvalidGoal, "goal: " + why);
     }
     // A goal no base can drive to would be searched for until the time limit.
-    if (auto out = groundReachabilityRefusal(scene_, params.closedChainTolerance); !out.empty()) return finish(PlanStatus::InvalidGoal, "goal unreachable: " + out);
+    if (auto out = groundReachabilityRefusal(scene_, params.closedChainTolerance); !out.empty()) {
+      return finish(PlanStatus::InvalidGoal, "goal unreachable: " + out);
+    }
   }
 
   const auto deadline = startTime + std::chrono::duration<double>(params.timeLimit);
