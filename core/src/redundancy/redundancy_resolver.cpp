@@ -449,7 +449,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
                              previousMetric.ok && previousMetric.value > floor;
       auto r = resolveRedundancy(scene, i, previous, objectPath[k - 1], objectPath[k], onlyTrack ? tracked : p, workspace, {},
                                  guided ? &hints->formation[k][static_cast<std::size_t>(i)] : nullptr, &previousMetric);
-      if (r.ok && anchored && !hints->witnesses[k].empty()) {
+      if (r.ok && checked(k)) {
         takeWitness(scene, i, objectPath, k, hints->witnesses[k][static_cast<std::size_t>(i)], hints->threshold, start,
                     params.tracking, workspace, chain, r);
         // The ASR witness may be out of reach of where the robot is; the configuration the

@@ -21,11 +21,11 @@ double armReachBound(const model::RobotModel& robot);
 /// 2-D field of ground obstacles and the workspace edge, 8-connected cells), to a place from
 /// which its arm may hold its grasp on the goal object pose (kinematics::armMayReach at any
 /// heading, within `closedChainTolerance` [m]); empty when every robot's can, or when the test
-/// cannot tell (a start base off that ground, or more than 8 M cells to visit). Sound: a cell counts as ground the footprint fits
-/// on wherever a base pose the validation accepts could have its centre in it (its inscribed
-/// half width, less the field's interpolation and sampling slack), and as a place to hold the
-/// grasp from wherever some base pose centred in it might, so no goal that a plan could reach is
-/// refused. A best-first search toward the goal: 0.2–0.5 ms on the shipped scenes; where the goal
+/// cannot tell (a start base off that ground, or more than 8 M cells to visit). Sound: a cell
+/// counts as ground the footprint fits on wherever a base pose the validation accepts could have
+/// its centre in it (its inscribed half width, less the field's interpolation and sampling
+/// slack), and as a place to hold the grasp from wherever some base pose centred in it might, so
+/// no goal that a plan could reach is refused. A best-first search toward the goal: 0.2–0.5 ms on the shipped scenes; where the goal
 /// is cut off the whole component is visited (3 ms for 18 m × 16 m at 5 cm, 0.34 s for 4 M
 /// cells). Thread-safe.
 std::string groundReachabilityRefusal(const PlanningScene& scene, double closedChainTolerance);
