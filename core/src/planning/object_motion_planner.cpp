@@ -649,7 +649,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     guideParams.centringSmoothing = params.guideCentringSmoothing;
     guideParams.centringYawStep = params.guideCentringYawStep;
     if (auto path = detail::planGuidePath(scene, instance.nominalOffsets(), instance.radius(), guideParams, seed32, guideStop)) {
-      guide->path = std::move(path);
+      guide->replace(std::move(path));  // the earlier guides stay for near samples (GuideSlot)
       ++c.guidesFound;
     }
     c.guide += seconds(Clock::now() - t0) - guideWaited;
