@@ -280,12 +280,12 @@ std::vector<double> guideDensity(const std::vector<MinimalPose>& poses, const Re
   return density;
 }
 
-std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
-                                               double teamRadius, const GuideParams& params, std::uint32_t seed,
-                                               const ob::PlannerTerminationCondition& ptc) {
+std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
+                                                      double teamRadius, const GuideParams& params, std::uint32_t seed,
+                                                      const ob::PlannerTerminationCondition& ptc) {
   const auto& problem = *scene.problem;
   const RelaxedTeamCheck check(scene, nominalOffsets, params.baseRadius);
-  if (!check.valid(problem.startObjectPose) || !check.valid(problem.goalObjectPose)) return nullptr;
+  if (!check.valid(problem.startObjectPose) || !check.valid(problem.goalObjectPose)) return {};
   const double rotationWeight = 0.5 * problem.object->size.maxCoeff();
   auto space = makeObjectStateSpace(problem.objectBounds, rotationWeight);
   std::uint32_t samplers = 0;
@@ -338,34 +338,47 @@ std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const
     }
     return c;
   };
-  std::optional<og::PathGeometric> best;
-  double bestCost = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, og::PathGeometric>> found;
   for (int candidate = 0; candidate < std::max(1, params.candidates) && !ptc(); ++candidate) {
     auto path = relaxedPath(seed + static_cast<std::uint32_t>(candidate) * 7919U);
-    if (!path) continue;
-    if (const double c = cost(*path); c < bestCost) {
-      bestCost = c;
-      best = std::move(path);
-    }
+    if (path) found.emplace_back(cost(*path), std::move(*path));
   }
-  if (!best) return nullptr;
-  const og::PathGeometric& path = *best;
+  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
 
-  std::vector<MinimalPose> dense;
+  std::vector<std::vector<MinimalPose>> routes;
   ob::State* tmp = space->allocState();
-  for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
-    const int steps = edgeSteps(stateToPose(path.getState(k)), stateToPose(path.getState(k + 1)), teamRadius,
-                                params.edgeResolution);
-    for (int s = 0; s < steps; ++s) {
-      space->interpolate(path.getState(k), path.getState(k + 1), static_cast<double>(s) / steps, tmp);
-      dense.push_back(stateToMinimal(tmp));
+  for (const auto& [routeCost, path] : found) {
+    if (routeCost > params.spareRouteCost * found.front().first) break;  // the shortest always passes
+    std::vector<MinimalPose>& dense = routes.emplace_back();
+    for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
+      const int steps = edgeSteps(stateToPose(path.getState(k)), stateToPose(path.getState(k + 1)), teamRadius,
+                                  params.edgeResolution);
+      for (int s = 0; s < steps; ++s) {
+        space->interpolate(path.getState(k), path.getState(k + 1), static_cast<double>(s) / steps, tmp);
+        dense.push_back(stateToMinimal(tmp));
+      }
     }
+    dense.push_back(stateToMinimal(path.getState(path.getStateCount() - 1)));
   }
-  dense.push_back(stateToMinimal(path.getState(path.getStateCount() - 1)));
   space->freeState(tmp);
-  centreGuidePoses(dense, check, problem.objectBounds, params, teamRadius);
-  auto density = guideDensity(dense, check, params);
-  return std::make_shared<const GuidePath>(std::move(dense), rotationWeight, std::move(density));
+  return routes;
+}
+
+std::shared_ptr<const GuidePath> guideFromRoute(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
+                                                double teamRadius, const GuideParams& params, std::vector<MinimalPose> route) {
+  if (route.empty()) return nullptr;
+  const auto& problem = *scene.problem;
+  const RelaxedTeamCheck check(scene, nominalOffsets, params.baseRadius);
+  centreGuidePoses(route, check, problem.objectBounds, params, teamRadius);
+  auto density = guideDensity(route, check, params);
+  return std::make_shared<const GuidePath>(std::move(route), 0.5 * problem.object->size.maxCoeff(), std::move(density));
+}
+
+std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
+                                               double teamRadius, const GuideParams& params, std::uint32_t seed,
+                                               const ob::PlannerTerminationCondition& ptc) {
+  auto routes = planGuideRoutes(scene, nominalOffsets, teamRadius, params, seed, ptc);
+  return routes.empty() ? nullptr : guideFromRoute(scene, nominalOffsets, teamRadius, params, std::move(routes.front()));
 }
 
 }  // namespace m3plan::planning::detail

@@ -120,6 +120,11 @@ struct GuideParams {
   /// (b), (e), (f), 30 seeds: median rotation 1.94 → 1.86, 4.48 → 4.44, 2.08 → 2.02 rad; 1 =
   /// the bases' travel; 4 gained nothing more).
   double candidateRotationCost = 2.0;
+  /// planGuideRoutes also returns the other candidates costing at most this times the shortest:
+  /// the planner's refreshes take them before planning again. Costlier ones are mostly another
+  /// way round (scene (c), 60 seeds, one thread: with every candidate median rotation 6.87 → 9.10
+  /// rad; with 1.15 6.97 rad and planning 1.34 → 1.09 s). Default 1.15.
+  double spareRouteCost = 1.15;
 };
 
 /// Moves every pose but the first and last, by steps in x, y and yaw, towards `centringRoom` for
@@ -135,8 +140,19 @@ std::vector<double> guideDensity(const std::vector<MinimalPose>& poses, const Re
                                  const GuideParams& params);
 
 /// Plans the relaxed problem from start to goal `candidates` times with OMPL's RRTConnect
-/// (seeded), straightens each and keeps the shortest, densifies it, centres it and weights it by room; null when `ptc` ends first or start or goal
-/// fail the relaxation.
+/// (seeded) and straightens each: the shortest route (rotations counted at candidateRotationCost
+/// times the team's radius) and those within `spareRouteCost` of it, shortest first, densified
+/// at `edgeResolution`; empty when `ptc` ends first or start or goal fail the relaxation.
+std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
+                                                      double teamRadius, const GuideParams& params, std::uint32_t seed,
+                                                      const ompl::base::PlannerTerminationCondition& ptc);
+
+/// A route of planGuideRoutes made a guide: centred (centreGuidePoses) and weighted by room
+/// (guideDensity); null for an empty route.
+std::shared_ptr<const GuidePath> guideFromRoute(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
+                                                double teamRadius, const GuideParams& params, std::vector<MinimalPose> route);
+
+/// The shortest route of planGuideRoutes made a guide; null when there is none.
 std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,
                                                double teamRadius, const GuideParams& params, std::uint32_t seed,
                                                const ompl::base::PlannerTerminationCondition& ptc);

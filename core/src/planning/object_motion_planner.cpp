@@ -12,6 +12,7 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -634,25 +635,37 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   const bool guided = params.guideBias > 0.0 && sampler.checksRobots();
   auto guide = std::make_shared<detail::GuideSlot>();
   int guidesPlanned = 0;
+  // The other routes of a guide's planning (GuideParams::spareRouteCost), the shortest last: a
+  // refresh takes the next of them before it plans again (scene (c) refreshes ~4 times per plan,
+  // a planning takes ~0.1 s there).
+  std::vector<std::vector<MinimalPose>> spareRoutes;
   auto planGuide = [&] {
     reporter.enter(PlanPhase::Guide);
     const auto t0 = Clock::now();
-    // Paused while another racer finishes its path, as the search is: that racer has the cores.
-    double guideWaited = 0.0;
-    const ob::PlannerTerminationCondition guideStop([&] {
-      guideWaited += outcome.finishing.waitWhileFinishing(stopRequested);
-      return stopRequested() || seconds(Clock::now() - t0) - guideWaited > params.guideTime;
-    });
-    const auto seed32 = static_cast<std::uint32_t>(mix(seed, 0x67756964ULL + static_cast<std::uint64_t>(guidesPlanned++)));
     detail::GuideParams guideParams;
     guideParams.candidates = params.guideCandidates;
     guideParams.centringSmoothing = params.guideCentringSmoothing;
     guideParams.centringYawStep = params.guideCentringYawStep;
-    if (auto path = detail::planGuidePath(scene, instance.nominalOffsets(), instance.radius(), guideParams, seed32, guideStop)) {
-      guide->replace(std::move(path));  // the earlier guides stay for near samples (GuideSlot)
+    if (spareRoutes.empty()) {
+      // Paused while another racer finishes its path, as the search is: that racer has the cores.
+      double guideWaited = 0.0;
+      const ob::PlannerTerminationCondition guideStop([&] {
+        guideWaited += outcome.finishing.waitWhileFinishing(stopRequested);
+        return stopRequested() || seconds(Clock::now() - t0) - guideWaited > params.guideTime;
+      });
+      const auto seed32 = static_cast<std::uint32_t>(mix(seed, 0x67756964ULL + static_cast<std::uint64_t>(guidesPlanned++)));
+      spareRoutes = detail::planGuideRoutes(scene, instance.nominalOffsets(), instance.radius(), guideParams, seed32, guideStop);
+      std::reverse(spareRoutes.begin(), spareRoutes.end());
+      c.guide -= guideWaited;
+    }
+    if (!spareRoutes.empty()) {
+      auto route = std::move(spareRoutes.back());
+      spareRoutes.pop_back();
+      // The earlier guides stay for near samples (GuideSlot).
+      guide->replace(detail::guideFromRoute(scene, instance.nominalOffsets(), instance.radius(), guideParams, std::move(route)));
       ++c.guidesFound;
     }
-    c.guide += seconds(Clock::now() - t0) - guideWaited;
+    c.guide += seconds(Clock::now() - t0);
   };
   if (guided) planGuide();
   std::uint32_t samplerCount = 0;

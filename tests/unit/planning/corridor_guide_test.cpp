@@ -279,6 +279,46 @@ TEST(CorridorGuide, TheGuideIsTheShortestOfItsCandidates) {
   EXPECT_GE(shorter, 1);
 }
 
+TEST(CorridorGuide, TheSpareRoutesAreTheOtherCandidatesWithinTheirCostOfTheShortest) {
+  const auto& scene = test::shippedPlanningScene("a");
+  const auto formation = startFormation(scene);
+  const double teamRadius = 2.2;
+  GuideParams every;
+  every.centringRoom = 0.0;  // guideFromRoute keeps the route's poses
+  every.spareRouteCost = 1e9;
+  GuideParams close = every;
+  close.spareRouteCost = 1.15;
+  const auto cost = [&](const std::vector<MinimalPose>& route) {
+    double c = 0.0;
+    for (std::size_t k = 1; k < route.size(); ++k) {
+      const MinimalPose d = route[k] - route[k - 1];
+      c += d.head<3>().norm() + every.candidateRotationCost * teamRadius *
+                                    (std::hypot(d[3], d[4]) + std::abs(std::remainder(d[5], 2.0 * std::numbers::pi)));
+    }
+    return c;
+  };
+  int dropped = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const auto all = planGuideRoutes(scene, formation, teamRadius, every, seed, ompl::base::timedPlannerTerminationCondition(20.0));
+    ASSERT_EQ(all.size(), 3u) << "seed " << seed;
+    for (std::size_t r = 1; r < all.size(); ++r) EXPECT_LE(cost(all[r - 1]), cost(all[r]) + 1e-6) << "seed " << seed;
+    // The first is the guide planGuidePath makes.
+    const auto guide = planGuidePath(scene, formation, teamRadius, every, seed, ompl::base::timedPlannerTerminationCondition(20.0));
+    ASSERT_TRUE(guide);
+    ASSERT_EQ(guide->poses().size(), all.front().size());
+    for (std::size_t k = 0; k < all.front().size(); ++k) EXPECT_TRUE(guide->poses()[k].isApprox(all.front()[k], 1e-12));
+    // The same candidates (same seed), cut at 1.15 times the shortest.
+    const auto near = planGuideRoutes(scene, formation, teamRadius, close, seed, ompl::base::timedPlannerTerminationCondition(20.0));
+    ASSERT_FALSE(near.empty());
+    std::size_t within = 0;
+    while (within < all.size() && cost(all[within]) <= 1.15 * cost(all.front()) + 1e-6) ++within;
+    EXPECT_EQ(near.size(), within) << "seed " << seed;
+    dropped += static_cast<int>(all.size() - near.size());
+  }
+  EXPECT_GE(dropped, 1);  // scene (a)'s candidates differ: some turn by π/2 through the gap, some do not
+  EXPECT_FALSE(guideFromRoute(scene, formation, teamRadius, every, {}));
+}
+
 TEST(CorridorGuide, DensityIsHigherWhereTheTeamHasLessRoom) {
   const auto& scene = test::shippedPlanningScene("c");
   const GuideParams params;
