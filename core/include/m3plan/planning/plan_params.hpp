@@ -41,8 +41,8 @@ struct PlanParams {
   /// path's and the guide's are calm. Default 0.1.
   double guideRotationSpread = 0.1;
   /// \brief Relaxed paths planned per guide (independent seeds, each straightened); the shortest,
-  /// rotations counted at twice the team's radius, is kept — the first one sets the route, e.g. a turn
-  /// by π/2 and back round a pillar. Default 3.
+  /// rotations counted at twice the team's radius, is the guide — the first one sets the route, e.g. a turn
+  /// by π/2 and back round a pillar — and those within 1.15 times its cost serve the next refreshes. Default 3.
   int guideCandidates = 3;
   /// \brief The guide's centring moves are averaged over this many poses (~0.1 m apart) on either
   /// side, so that neighbours do not turn different ways; 0 = each pose its own. Default 10.
@@ -54,11 +54,13 @@ struct PlanParams {
   double guideCentringYawStep = 0.0;
   /// \brief Time the relaxed path may take; planning goes on unguided after it [s]. Default 1.
   double guideTime = 1.0;
-  /// \brief After this many validity checks without an object path, a new relaxed path (another
-  /// seed) replaces the guide and the search goes on with its trees; 0 = never. Counted in checks,
-  /// not seconds, so that runs stay reproducible. Default 4000 (10000 before: a wrong guide then
-  /// held one-thread searches up to 11 s on scenes (c) and (f), and a made-up four-robot team
-  /// failed 1 run in 6 in 30 s; docs/benchmarks.md "Faster still").
+  /// \brief After this many validity checks without an object path, a new relaxed path (a spare
+  /// candidate of the last guide planning, else one planned with another seed) replaces the guide
+  /// and the search goes on with its trees; 0 = never. Counted in checks, not seconds, so that
+  /// runs stay reproducible. Default 4000 (10000 before: a wrong guide then held one-thread
+  /// searches up to 11 s on scenes (c) and (f), and a made-up four-robot team failed 1 run in 6
+  /// in 30 s; 2500 and 6000 with spare candidates: (c) 0.48 → 0.67 and 0.50 s; docs/benchmarks.md
+  /// "Faster still").
   long guideRefreshChecks = 4000;
   /// \brief Shortcut the object path before the decentralized layer (OMPL's shortcutting and
   /// vertex reduction, every shortcut checked like an edge). Default true.
