@@ -286,7 +286,7 @@ std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene
   const auto& problem = *scene.problem;
   const RelaxedTeamCheck check(scene, nominalOffsets, params.baseRadius);
   if (!check.valid(problem.startObjectPose) || !check.valid(problem.goalObjectPose)) return {};
-  const double rotationWeight = 0.5 * problem.object->size.maxCoeff();
+  const double rotationWeight = objectRotationWeight(problem);
   auto space = makeObjectStateSpace(problem.objectBounds, rotationWeight);
   std::uint32_t samplers = 0;
   space->setStateSamplerAllocator([seed, &samplers](const ob::StateSpace* s) {
@@ -371,7 +371,7 @@ std::shared_ptr<const GuidePath> guideFromRoute(const PlanningScene& scene, cons
   const RelaxedTeamCheck check(scene, nominalOffsets, params.baseRadius);
   centreGuidePoses(route, check, problem.objectBounds, params, teamRadius);
   auto density = guideDensity(route, check, params);
-  return std::make_shared<const GuidePath>(std::move(route), 0.5 * problem.object->size.maxCoeff(), std::move(density));
+  return std::make_shared<const GuidePath>(std::move(route), objectRotationWeight(problem), std::move(density));
 }
 
 std::shared_ptr<const GuidePath> planGuidePath(const PlanningScene& scene, const std::vector<Eigen::Vector3d>& nominalOffsets,

@@ -628,7 +628,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   PlannerInstance instance(scene, sampler, params, seed);
   const auto& problem = *scene.problem;
   ProgressReporter reporter(progress, instance.counters());
-  auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
+  auto space = detail::makeObjectStateSpace(problem.objectBounds, detail::objectRotationWeight(problem));
   space->registerDefaultProjection(std::make_shared<detail::GroundProjection>(space.get()));
   auto& c = instance.counters();
   // Corridor guidance: a relaxed path planned first steers part of the samples (docs/planning.md).
@@ -646,9 +646,9 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     guideParams.candidates = params.guideCandidates;
     guideParams.centringSmoothing = params.guideCentringSmoothing;
     guideParams.centringYawStep = params.guideCentringYawStep;
+    double guideWaited = 0.0;
     if (spareRoutes.empty()) {
       // Paused while another racer finishes its path, as the search is: that racer has the cores.
-      double guideWaited = 0.0;
       const ob::PlannerTerminationCondition guideStop([&] {
         guideWaited += outcome.finishing.waitWhileFinishing(stopRequested);
         return stopRequested() || seconds(Clock::now() - t0) - guideWaited > params.guideTime;
@@ -656,7 +656,6 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       const auto seed32 = static_cast<std::uint32_t>(mix(seed, 0x67756964ULL + static_cast<std::uint64_t>(guidesPlanned++)));
       spareRoutes = detail::planGuideRoutes(scene, instance.nominalOffsets(), instance.radius(), guideParams, seed32, guideStop);
       std::reverse(spareRoutes.begin(), spareRoutes.end());
-      c.guide -= guideWaited;
     }
     if (!spareRoutes.empty()) {
       auto route = std::move(spareRoutes.back());
@@ -665,7 +664,7 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
       guide->replace(detail::guideFromRoute(scene, instance.nominalOffsets(), instance.radius(), guideParams, std::move(route)));
       ++c.guidesFound;
     }
-    c.guide += seconds(Clock::now() - t0);
+    c.guide += seconds(Clock::now() - t0) - guideWaited;
   };
   if (guided) planGuide();
   std::uint32_t samplerCount = 0;
@@ -1003,7 +1002,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
     if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
       return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
     }
-    auto space = detail::makeObjectStateSpace(problem.objectBounds, 0.5 * problem.object->size.maxCoeff());
+    auto space = detail::makeObjectStateSpace(problem.objectBounds, detail::objectRotationWeight(problem));
     ob::ScopedState<> goal(space);
     detail::poseToState(problem.goalObjectPose, goal.get());
     // The ASR search is sampling: a goal with few good configurations can fail one search and

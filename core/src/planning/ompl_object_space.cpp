@@ -1,6 +1,7 @@
 #include "ompl_object_space.hpp"
 
 #include "corridor_guide.hpp"
+#include "m3plan/world/problem.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -29,6 +30,8 @@ void writeMinimal(ob::State* state, const MinimalPose& m) {
 }
 
 }  // namespace
+
+double objectRotationWeight(const world::Problem& problem) { return 0.5 * problem.object->size.maxCoeff(); }
 
 std::shared_ptr<ob::CompoundStateSpace> makeObjectStateSpace(const world::PoseBounds& b, double rotationWeight) {
   auto position = std::make_shared<ob::RealVectorStateSpace>(3);

@@ -12,11 +12,18 @@
 #include "m3plan/math/pose.hpp"
 #include "m3plan/world/pose_bounds.hpp"
 
+namespace m3plan::world {
+struct Problem;
+}
+
 namespace m3plan::planning::detail {
 
 namespace ob = ompl::base;
 
 struct GuideSlot;
+
+/// The weight of the space's rotations: half the object's longest side [m per rad].
+double objectRotationWeight(const world::Problem& problem);
 
 /// Builds the space; yaw is an SO2 (wrapping) when its bounds span a full turn.
 std::shared_ptr<ob::CompoundStateSpace> makeObjectStateSpace(const world::PoseBounds& bounds, double rotationWeight);
