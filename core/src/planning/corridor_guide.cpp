@@ -190,6 +190,7 @@ bool RelaxedTeamCheck::valid(const Pose& objectPose) const {
 }
 
 bool RelaxedTeamCheck::valid(const Pose& objectPose, const Pose*& provenFree, double& margin) const {
+  ++checks_;
   // As PlannerInstance::objectFreeUntil: a pose the field proves free with margin m vouches for
   // the object at poses whose points all moved less than m from it.
   if (!provenFree || !scene_.checker->freeByMargin(*provenFree, margin, objectPose)) {
@@ -289,8 +290,12 @@ std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene
   const double rotationWeight = objectRotationWeight(problem);
   auto space = makeObjectStateSpace(problem.objectBounds, rotationWeight);
   std::uint32_t samplers = 0;
-  space->setStateSamplerAllocator([seed, &samplers](const ob::StateSpace* s) {
-    return std::make_shared<ObjectStateSampler>(s, seed * 2654435761U + ++samplers);
+  const MinimalPose startMinimal = toMinimalPose(problem.startObjectPose), goalMinimal = toMinimalPose(problem.goalObjectPose);
+  double band = -1.0;  // the heading band's half width while the band candidate is searched
+  space->setStateSamplerAllocator([&, seed](const ob::StateSpace* s) {
+    auto sampler = std::make_shared<ObjectStateSampler>(s, seed * 2654435761U + ++samplers);
+    if (band >= 0.0) sampler->setHeadingBand(startMinimal, goalMinimal, band);
+    return sampler;
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<RelaxedValidity>(si, check));
@@ -308,14 +313,16 @@ std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene
   // One relaxed path: RRTConnect, then — since the samples follow the guide, its swings become
   // the plan's, and relaxed checks are cheap — straightened hard: shortcuts, partial shortcuts of
   // its translation, tilt and yaw, then full shortcuts over the whole path.
-  const auto relaxedPath = [&](std::uint32_t pathSeed) -> std::optional<og::PathGeometric> {
+  const auto relaxedPath = [&](std::uint32_t pathSeed, std::size_t budget) -> std::optional<og::PathGeometric> {
+    const std::size_t before = check.checks();
+    const ob::PlannerTerminationCondition searchStop([&] { return ptc() || check.checks() - before > budget; });
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(start, goal, 1e-9);
     auto planner = std::make_shared<Seeded<og::RRTConnect>>(si, pathSeed);
     planner->setRange(params.range);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    if (planner->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
+    if (planner->solve(searchStop) != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     SeededSimplifier simplifier(si, pathSeed);
     simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
@@ -338,10 +345,33 @@ std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene
     }
     return c;
   };
+  // Total rotation of a candidate (tilt and yaw, as the space's distance counts them) [rad].
+  const auto rotation = [](const og::PathGeometric& p) {
+    double r = 0.0;
+    for (std::size_t k = 1; k < p.getStateCount(); ++k) {
+      const auto a = stateToMinimal(p.getState(k - 1)), b = stateToMinimal(p.getState(k));
+      r += distance(a, b, 1.0) - distance(a, b, 0.0);
+    }
+    return r;
+  };
   std::vector<std::pair<double, og::PathGeometric>> found;
   for (int candidate = 0; candidate < std::max(1, params.candidates) && !ptc(); ++candidate) {
-    auto path = relaxedPath(seed + static_cast<std::uint32_t>(candidate) * 7919U);
+    auto path = relaxedPath(seed + static_cast<std::uint32_t>(candidate) * 7919U, std::numeric_limits<std::size_t>::max());
     if (path) found.emplace_back(cost(*path), std::move(*path));
+  }
+  // A route that winds (the team turned lengthwise through a gap and back, or the long way round)
+  // may have a calm twin the uniform candidates missed: a search whose samples keep the straight
+  // start–goal heading ± headingBand finds it or fails within its budget, and joins the pick by
+  // cost (scene (e): rotation 4.47 → 1.9 rad, a third of the validity checks; docs/benchmarks.md).
+  if (params.headingBand > 0.0 && !found.empty() && !ptc()) {
+    const auto shortest = std::min_element(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    const double straightTurn = std::abs(wrapAngle(goalMinimal[5] - startMinimal[5]));
+    if (rotation(shortest->second) > straightTurn + params.headingBandWinding) {
+      band = params.headingBand;
+      auto path = relaxedPath(seed + 0x62616e64U, static_cast<std::size_t>(params.headingBandChecks));
+      band = -1.0;
+      if (path) found.emplace_back(cost(*path), std::move(*path));
+    }
   }
   std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
 

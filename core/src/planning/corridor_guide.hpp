@@ -73,11 +73,14 @@ class RelaxedTeamCheck {
   bool valid(const Pose& objectPose, const Pose*& provenFree, double& margin) const;
   /// The tightest nominal base centre's distance from the ground obstacles [m].
   double room(const Pose& objectPose) const;
+  /// Poses checked so far (by this check's one planning, single-threaded).
+  std::size_t checks() const { return checks_; }
 
  private:
   const PlanningScene& scene_;
   std::vector<Eigen::Vector3d> nominal_;
   double baseRadius_;
+  mutable std::size_t checks_ = 0;
 };
 
 /// Tunables of corridor guidance.
@@ -125,6 +128,17 @@ struct GuideParams {
   /// way round (scene (c), 60 seeds, one thread: with every candidate median rotation 6.87 → 9.10
   /// rad; with 1.15 6.97 rad and planning 1.34 → 1.09 s). Default 1.15.
   double spareRouteCost = 1.15;
+  /// A winding route often has a calm twin the uniform candidates missed: when the shortest
+  /// candidate turns more than the straight start–goal turn plus headingBandWinding [rad], one
+  /// more relaxed search keeps every sample's yaw within headingBand [rad] of the straight heading
+  /// at its progress along the start–goal line, for at most headingBandChecks relaxed checks, and
+  /// its path joins the pick. headingBand 0 = never. Defaults 0.5, π, 6000 (scene (e), 30 seeds,
+  /// one thread: median rotation 4.47 → 2.14 rad, validity checks −53 %; the band searches that
+  /// succeeded took 900–5 900 checks; where none exists, (c), (d), a failed one costs ~3 % and
+  /// ~10 % of the guide time).
+  double headingBand = 0.5;
+  double headingBandWinding = 3.141592653589793;
+  long headingBandChecks = 6000;
 };
 
 /// Moves every pose but the first and last, by steps in x, y and yaw, towards `centringRoom` for

@@ -143,7 +143,22 @@ void ObjectStateSampler::sampleUniform(ob::State* state) {
     return;
   }
   for (int k = 0; k < 6; ++k) m[k] = random_.uniformReal(lower_[k], upper_[k]);
+  if (bandHalfWidth_ >= 0.0) {
+    const Eigen::Vector2d a = bandStart_.head<2>(), ab = bandGoal_.head<2>() - a;
+    const double t = ab.squaredNorm() > 1e-12 ? std::clamp((m.head<2>() - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    m[5] = bandStart_[5] + t * std::remainder(bandGoal_[5] - bandStart_[5], 2.0 * std::numbers::pi) +
+           random_.uniformReal(-bandHalfWidth_, bandHalfWidth_);
+    writeMinimal(state, m);
+    clampAndWrap(state);
+    return;
+  }
   writeMinimal(state, m);
+}
+
+void ObjectStateSampler::setHeadingBand(const MinimalPose& start, const MinimalPose& goal, double halfWidth) {
+  bandStart_ = start;
+  bandGoal_ = goal;
+  bandHalfWidth_ = halfWidth;
 }
 
 void ObjectStateSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {

@@ -48,6 +48,9 @@ class ObjectStateSampler : public ob::StateSampler {
   /// each angle (state-space distance).
   /// Near samples follow the guide with the same probability `bias` (sampleAlongGuide).
   void setGuide(std::shared_ptr<const GuideSlot> guide, double bias, double spread, double rotationSpread);
+  /// A heading band: every uniform sample's yaw is the straight start–goal heading at the
+  /// sample's progress along the start–goal line (its projection), ± `halfWidth` [rad].
+  void setHeadingBand(const MinimalPose& start, const MinimalPose& goal, double halfWidth);
 
  private:
   void sampleAlongGuide(ob::State* state, const ob::State* near, double distance);
@@ -60,6 +63,8 @@ class ObjectStateSampler : public ob::StateSampler {
   bool yawWraps_;
   std::shared_ptr<const GuideSlot> guide_;
   double guideBias_ = 0.0, guideSpread_ = 0.0, guideRotationSpread_ = 0.0;
+  MinimalPose bandStart_, bandGoal_;
+  double bandHalfWidth_ = -1.0;  // < 0: no band
 };
 
 /// Projection onto the ground position (x, y), 1 m cells: for KPIECE, STRIDE, ProjEST, SBL, PDST.

@@ -258,6 +258,7 @@ TEST(CorridorGuide, TheGuideIsTheShortestOfItsCandidates) {
   GuideParams one;
   one.centringRoom = 0.0;  // the planned path itself, densified
   one.candidates = 1;
+  one.headingBand = 0.0;  // the uniform candidates alone (the band: AWindingRouteGetsACalmTwin…)
   GuideParams three = one;
   three.candidates = 3;
   const auto cost = [&](const GuidePath& g) {
@@ -286,6 +287,7 @@ TEST(CorridorGuide, TheSpareRoutesAreTheOtherCandidatesWithinTheirCostOfTheShort
   GuideParams every;
   every.centringRoom = 0.0;  // guideFromRoute keeps the route's poses
   every.spareRouteCost = 1e9;
+  every.headingBand = 0.0;  // three candidates, no fourth
   GuideParams close = every;
   close.spareRouteCost = 1.15;
   const auto cost = [&](const std::vector<MinimalPose>& route) {
@@ -317,6 +319,43 @@ TEST(CorridorGuide, TheSpareRoutesAreTheOtherCandidatesWithinTheirCostOfTheShort
   }
   EXPECT_GE(dropped, 1);  // scene (a)'s candidates differ: some turn by π/2 through the gap, some do not
   EXPECT_FALSE(guideFromRoute(scene, formation, teamRadius, every, {}));
+}
+
+TEST(CorridorGuide, AWindingRouteGetsACalmTwinWhereOneExists) {
+  // Scene (e): the uniform candidates wind (0.6–6.3 rad where the straight heading needs none),
+  // and a calm route exists along the straight heading. The band's candidate joins the pick: the
+  // guide never costs more, and over a few seeds it turns less at least once.
+  const auto& scene = test::shippedPlanningScene("e");
+  const auto formation = startFormation(scene);
+  const double teamRadius = 2.2;
+  GuideParams uniform;
+  uniform.centringRoom = 0.0;
+  uniform.headingBand = 0.0;
+  GuideParams band = uniform;
+  band.headingBand = 0.5;
+  band.headingBandWinding = -1.0;  // searched for every guide here
+  const auto rotation = [](const GuidePath& g) {
+    double r = 0.0;
+    for (std::size_t k = 1; k < g.poses().size(); ++k) {
+      const MinimalPose d = g.poses()[k] - g.poses()[k - 1];
+      r += std::hypot(d[3], d[4]) + std::abs(std::remainder(d[5], 2.0 * std::numbers::pi));
+    }
+    return r;
+  };
+  const auto cost = [&](const GuidePath& g) {
+    double c = 0.0;
+    for (std::size_t k = 1; k < g.poses().size(); ++k) c += (g.poses()[k].head<3>() - g.poses()[k - 1].head<3>()).norm();
+    return c + uniform.candidateRotationCost * teamRadius * rotation(g);
+  };
+  int calmer = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const auto a = planGuidePath(scene, formation, teamRadius, uniform, seed, ompl::base::timedPlannerTerminationCondition(20.0));
+    const auto b = planGuidePath(scene, formation, teamRadius, band, seed, ompl::base::timedPlannerTerminationCondition(20.0));
+    ASSERT_TRUE(a && b) << "seed " << seed;
+    EXPECT_LE(cost(*b), cost(*a) + 1e-6) << "seed " << seed;
+    if (rotation(*b) < rotation(*a) - 0.5) ++calmer;  // half a radian less turning
+  }
+  EXPECT_GE(calmer, 1);
 }
 
 TEST(CorridorGuide, DensityIsHigherWhereTheTeamHasLessRoom) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -73,6 +74,29 @@ TEST_F(ObjectStateSamplerTest, NearSamplesWrapTheYaw) {
     if (yaw < 0.0) ++wrapped;
   }
   EXPECT_GT(wrapped, 300);  // 0.45 of the 1.0 rad window lies beyond +π
+}
+
+TEST_F(ObjectStateSamplerTest, AHeadingBandKeepsUniformSamplesNearTheStraightHeadingAcrossTheWrap) {
+  ObjectStateSampler sampler(space.get(), 17);
+  MinimalPose start, goal;
+  start << 2.0, 7.0, 1.0, 0.0, 0.0, 3.0;
+  goal << 22.0, 7.0, 1.0, 0.0, 0.0, -3.0;  // the short turn: +0.28 rad, across +π
+  const double turn = 2.0 * std::numbers::pi - 6.0;
+  sampler.setHeadingBand(start, goal, 0.2);
+  int wrapped = 0;
+  double widest = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    sampler.sampleUniform(sample);
+    const MinimalPose m = stateToMinimal(sample);
+    ASSERT_TRUE(bounds().contains(m)) << m.transpose();
+    const double t = std::clamp((m[0] - 2.0) / 20.0, 0.0, 1.0);  // progress along the start–goal line
+    const double off = std::abs(std::remainder(m[5] - (3.0 + t * turn), 2.0 * std::numbers::pi));
+    EXPECT_LE(off, 0.2 + 1e-9) << m.transpose();
+    widest = std::max(widest, off);
+    if (m[5] < 0.0) ++wrapped;
+  }
+  EXPECT_GT(widest, 0.18);  // the whole band is used
+  EXPECT_GT(wrapped, 600);  // the heading passes +π half way
 }
 
 TEST_F(ObjectStateSamplerTest, GaussianSamplesScaleAnglesByTheRotationWeight) {
