@@ -362,13 +362,13 @@ std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene
   // A route that winds (the team turned lengthwise through a gap and back, or the long way round)
   // may have a calm twin the uniform candidates missed: a search whose samples keep the straight
   // start–goal heading ± headingBand finds it or fails within its budget, and joins the pick by
-  // cost (scene (e): rotation 4.47 → 1.9 rad, a third of the validity checks; docs/benchmarks.md).
+  // cost (scene (e): median rotation 4.47 → 2.14 rad, half the validity checks; docs/benchmarks.md).
   if (params.headingBand > 0.0 && !found.empty() && !ptc()) {
     const auto shortest = std::min_element(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     const double straightTurn = std::abs(wrapAngle(goalMinimal[5] - startMinimal[5]));
     if (rotation(shortest->second) > straightTurn + params.headingBandWinding) {
       band = params.headingBand;
-      auto path = relaxedPath(seed + 0x62616e64U, static_cast<std::size_t>(params.headingBandChecks));
+      auto path = relaxedPath(seed + 0x62616e64U, static_cast<std::size_t>(std::max(0L, params.headingBandChecks)));
       band = -1.0;
       if (path) found.emplace_back(cost(*path), std::move(*path));
     }
