@@ -28,10 +28,14 @@ namespace og = ompl::geometric;
 
 double wrapAngle(double a) { return std::remainder(a, 2.0 * 3.141592653589793); }
 
+/// The rotation between two minimal poses as the space's distance counts it: tilt plus yaw [rad].
+double rotationBetween(const MinimalPose& a, const MinimalPose& b) {
+  return std::hypot(b[3] - a[3], b[4] - a[4]) + std::abs(wrapAngle(b[5] - a[5]));
+}
+
 /// The space's distance between two minimal poses (compound: translation + weighted rotations).
 double distance(const MinimalPose& a, const MinimalPose& b, double rotationWeight) {
-  const double tilt = std::hypot(b[3] - a[3], b[4] - a[4]);
-  return (b.head<3>() - a.head<3>()).norm() + rotationWeight * (tilt + std::abs(wrapAngle(b[5] - a[5])));
+  return (b.head<3>() - a.head<3>()).norm() + rotationWeight * rotationBetween(a, b);
 }
 
 class RelaxedValidity : public ob::StateValidityChecker {
@@ -345,12 +349,10 @@ std::vector<std::vector<MinimalPose>> planGuideRoutes(const PlanningScene& scene
     }
     return c;
   };
-  // Total rotation of a candidate (tilt and yaw, as the space's distance counts them) [rad].
   const auto rotation = [](const og::PathGeometric& p) {
     double r = 0.0;
     for (std::size_t k = 1; k < p.getStateCount(); ++k) {
-      const auto a = stateToMinimal(p.getState(k - 1)), b = stateToMinimal(p.getState(k));
-      r += distance(a, b, 1.0) - distance(a, b, 0.0);
+      r += rotationBetween(stateToMinimal(p.getState(k - 1)), stateToMinimal(p.getState(k)));
     }
     return r;
   };
