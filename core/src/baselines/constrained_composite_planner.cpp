@@ -561,8 +561,11 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
     planner->setProblemDefinition(pdef);
     planner->setup();
     release.leftovers = std::make_shared<Leftovers>(Leftovers{scene_, owned, pdef, planner});
-    const ob::PlannerTerminationCondition ptc([&] { return stopRequested(); });
+    const auto stopFn = [&] { return stopRequested(); };
     while (!stopRequested()) {
+      // A condition of its own for each solve(): OMPL's RRT* and RRT# call terminate() on theirs,
+      // which latches it (see ObjectMotionPlanner).
+      const ob::PlannerTerminationCondition ptc(stopFn);
       if (progress) progress->phase = PlanPhase::Centralized;
       auto t0 = Clock::now();
       const ob::PlannerStatus status = planner->solve(ptc);

@@ -722,13 +722,13 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   const auto pathLimitReached = [&] {
     return params.maxObjectPaths > 0 && outcome.handed.load(std::memory_order_relaxed) >= params.maxObjectPaths;
   };
-  const ob::PlannerTerminationCondition ptc([&] {
+  const auto terminationFn = [&] {
     reporter.publish();
     waited += outcome.finishing.waitWhileFinishing(stopRequested);
     if (stopRequested() || improvedLongEnough() || pathLimitReached()) return true;
     // A guide refresh would interrupt an anytime search that has a path already.
     return refreshing && c.validityChecks >= refreshAt && !(anytime && hasFoundSolution(*planner));
-  });
+  };
 
   // Helper threads for the finishing racer (the others wait meanwhile, their cores idle): started
   // when first needed, asleep between uses.
@@ -744,6 +744,12 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
     solveStart = t0;
     waited = 0.0;
     reporter.enter(PlanPhase::Centralized);
+    // A condition of its own for each solve(): OMPL's RRT* and RRT# call terminate() on the one
+    // they were given when they return a path (an approximate one too), which latches it, so that
+    // every later solve() with it — after a guide refresh, with fresh trees, or the anytime search
+    // going on after a path the robots could not follow — returned at once, and the search spun
+    // until the time limit.
+    const ob::PlannerTerminationCondition ptc(terminationFn);
     const ob::PlannerStatus status = planner->solve(ptc);
     c.centralized += seconds(Clock::now() - t0) - waited;
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {

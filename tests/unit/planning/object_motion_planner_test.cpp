@@ -128,6 +128,23 @@ TEST(Planner, AStuckSearchGetsNewGuidesAndStaysReproducible) {
   for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0));
 }
 
+TEST(Planner, AnAnytimeSearchGoesOnAfterAGuideRefresh) {
+  // OMPL's RRT* latches the termination condition it returns with (terminate()): a search that
+  // got a new guide before its first path, planning on with the same condition, returned at once
+  // ever after and spun until the time limit.
+  const auto& scene = test::shippedPlanningScene("b");
+  PlanParams params;
+  params.threads = 1;
+  params.planner = "RRTstar";
+  params.optimizeTime = 0.2;
+  params.guideRefreshChecks = 50;  // a refresh before RRT*'s first path (hundreds of checks)
+  params.timeLimit = 60.0;         // generous for a sanitizer build
+  const auto r = planOn(scene, "schf", params);
+  ASSERT_EQ(r.status, PlanStatus::ExactSolution) << r.message;
+  EXPECT_GE(r.timing.guidePathsFound, 2);
+  EXPECT_TRUE(r.validation.valid) << r.validation.firstFailure;
+}
+
 TEST(Planner, BadGuideParametersAreInvalid) {
   PlanParams params;
   params.guideBias = 1.5;
