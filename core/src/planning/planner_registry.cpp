@@ -4,6 +4,8 @@
 #include <cstdlib>
 
 #include <ompl/base/samplers/informed/RejectionInfSampler.h>
+#include <ompl/datastructures/GreedyKCenters.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
@@ -30,6 +32,47 @@ namespace m3plan::planning::detail {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+namespace {
+
+// Pointers to members reach what OMPL keeps protected: the generator of GreedyKCenters and the
+// k-centres pivot selector of NearestNeighborsGNAT.
+template <typename T>
+struct KCentersGenerator : ompl::GreedyKCenters<T> {
+  static ompl::RNG& of(ompl::GreedyKCenters<T>& centres) { return centres.*(&KCentersGenerator::rng_); }
+};
+template <typename T>
+struct GnatPivotSelector : ompl::NearestNeighborsGNAT<T> {
+  static ompl::GreedyKCenters<T>& of(ompl::NearestNeighborsGNAT<T>& gnat) { return gnat.*(&GnatPivotSelector::pivotSelector_); }
+};
+
+/// STRIDE picks the state it grows from by walking its GNAT, whose shape depends on the pivots a
+/// k-centres search draws with a generator of its own, seeded from OMPL's process-wide sequence:
+/// the same seed gave a different run in another process, or after other runs (scene (a), seed 1:
+/// 2 089 and 15 888 validity checks). setup() and clear() build a new tree; its pivots are
+/// seeded here from the planner's seed.
+class SeededStride : public Seeded<og::STRIDE> {
+ public:
+  SeededStride(const ob::SpaceInformationPtr& si, std::uint32_t seed) : Seeded<og::STRIDE>(si, seed), seed_(seed) {}
+  void setup() override {
+    og::STRIDE::setup();
+    seedTree();
+  }
+  void clear() override {
+    og::STRIDE::clear();
+    seedTree();
+  }
+
+ private:
+  void seedTree() {
+    if (!tree_) return;
+    KCentersGenerator<Motion*>::of(GnatPivotSelector<Motion*>::of(*tree_)).setLocalSeed(seed_ + 0x9e3779b9u * ++trees_);
+  }
+  std::uint32_t seed_;
+  std::uint32_t trees_ = 0;
+};
+
+}  // namespace
+
 const std::map<std::string, PlannerEntry>& plannerFactories() {
   static const std::map<std::string, PlannerEntry> factories = [] {
     std::map<std::string, PlannerEntry> f;
@@ -45,7 +88,8 @@ const std::map<std::string, PlannerEntry>& plannerFactories() {
     add("EST", static_cast<og::EST*>(nullptr));
     add("BiEST", static_cast<og::BiEST*>(nullptr));
     add("ProjEST", static_cast<og::ProjEST*>(nullptr));
-    add("STRIDE", static_cast<og::STRIDE*>(nullptr));
+    f["STRIDE"] = {[](const ob::SpaceInformationPtr& si, std::uint32_t seed) { return std::make_shared<SeededStride>(si, seed); },
+                   false};
     add("PRM", static_cast<og::PRM*>(nullptr));
     add("SBL", static_cast<og::SBL*>(nullptr));
     add("LazyRRT", static_cast<og::LazyRRT*>(nullptr));

@@ -128,6 +128,23 @@ TEST(Planner, AStuckSearchGetsNewGuidesAndStaysReproducible) {
   for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0));
 }
 
+TEST(Planner, AStrideRunIsReproducibleForItsSeed) {
+  // STRIDE grows from states it finds by walking its GNAT, whose pivots were drawn from OMPL's
+  // process-wide seed sequence: a second run with the same seed went another way.
+  const auto& scene = test::shippedPlanningScene("a");
+  PlanParams params;
+  params.threads = 1;
+  params.planner = "STRIDE";
+  params.seed = 3;
+  const auto a = planOn(scene, "schf", params);
+  ASSERT_TRUE(a.solved()) << a.message;
+  const auto b = planOn(scene, "schf", params);
+  ASSERT_TRUE(b.solved()) << b.message;
+  EXPECT_EQ(a.timing.validityChecks, b.timing.validityChecks);
+  ASSERT_EQ(a.objectPath.size(), b.objectPath.size());
+  for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0));
+}
+
 TEST(Planner, AnAnytimeSearchGoesOnAfterAGuideRefresh) {
   // OMPL's RRT* latches the termination condition it returns with (terminate()): a search that
   // got a new guide before its first path, planning on with the same condition, returned at once
