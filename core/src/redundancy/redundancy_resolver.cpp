@@ -3,6 +3,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -314,55 +315,13 @@ void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<
   r.metric = witness;
 }
 
-/// ResolverParams::repositionReach: robot i, resolved to r at a checked state (object at
-/// `objectPose`) at or below `threshold`, moves to the best configuration Eq. (13)'s objective
-/// finds near it, base up to `reach` away, the arm by IK warm-started from r's (its own branch);
-/// the way there in equal steps of at most half the step limits, the arm at each solved from the
-/// blend of both arms (else from the last step's), each step passing tracking's checks. Returns the steps from r (first)
-/// up to the one before the better configuration, which becomes r; empty when nothing above
-/// `threshold` was found or reached.
-Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const Pose& objectPose, double threshold,
-                             const std::vector<const JointVector*>& hintedPlaces, const ResolverParams& params,
-                             collision::TeamWorkspace& ws, ResolvedConfiguration& r) {
-  const double reach = params.repositionReach;
-  const auto& tracking = params.tracking;
-  // The search's own step rule: the base anywhere in the box, each arm joint within
-  // max(reach, two steps) rad of r's (what the move below can still take in small steps).
-  ResolverParams wide = params;
-  wide.tracking.maxBaseStep = reach;
-  wide.tracking.maxJointStep = std::max(reach, 2.0 * tracking.maxJointStep);
-  const Pose grasp = scene.problem->team->graspInWorld(i, objectPose);
-  Objective objective{scene, i, r.q, grasp, objectPose, wide, ws, {}, r.metric.value, r.q, r.metric, 0};
-  nlopt::opt opt(nlopt::LN_NELDERMEAD, 3);
-  opt.set_lower_bounds({r.q[0] - reach, r.q[1] - reach, r.q[2] - reach});
-  opt.set_upper_bounds({r.q[0] + reach, r.q[1] + reach, r.q[2] + reach});
-  opt.set_max_objective(callObjective, &objective);
-  opt.set_maxeval(params.repositionEvaluations);
-  opt.set_initial_step({0.3 * reach, 0.3 * reach, 0.3 * reach});
-  opt.set_xtol_abs(1e-4);
-  std::vector<double> x{r.q[0], r.q[1], r.q[2]};
-  // The hints' base places (where a good configuration exists, maybe on another branch) with
-  // the arm solved from r's: the search starts from the best of them and r.
-  for (const JointVector* place : hintedPlaces) {
-    if (!place || ((*place).head<2>() - r.q.head<2>()).cwiseAbs().maxCoeff() > reach ||
-        std::abs(std::remainder((*place)[2] - r.q[2], 2.0 * std::numbers::pi)) > reach) {
-      continue;
-    }
-    const double before = objective.bestValue;
-    const double base[3] = {(*place)[0], (*place)[1], r.q[2] + std::remainder((*place)[2] - r.q[2], 2.0 * std::numbers::pi)};
-    objective(base);
-    if (objective.bestValue > before) x = {base[0], base[1], base[2]};
-  }
-  double value = 0.0;
-  try {
-    opt.optimize(x, value);
-  } catch (const std::exception&) {
-    // As in resolveRedundancy: the best point seen is kept.
-  }
-  r.evaluations += objective.evaluations;
-  Reposition out;
-  if (!(objective.bestValue > threshold)) return out;
-  const JointVector& target = objective.best;
+/// The steps of robot i from r.q to `target` while the object waits at `objectPose`: equal
+/// steps of at most half the step limits, the arm at each solved from the blend of both arms
+/// (else from the last step's), each step passing tracking's checks. The steps from r (first) up
+/// to the one before `target`; empty when a step fails.
+Reposition stepInPlace(const planning::PlanningScene& scene, int i, const Pose& objectPose, const Pose& grasp,
+                       const ResolvedConfiguration& r, const JointVector& target, const TrackingParams& tracking,
+                       collision::TeamWorkspace& ws) {
   JointVector d = target - r.q;
   d[2] = std::remainder(d[2], 2.0 * std::numbers::pi);
   double largest = std::max(d.head<2>().norm() / tracking.maxBaseStep, std::abs(d[2]) / tracking.maxJointStep);
@@ -371,6 +330,7 @@ Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const 
   const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * largest)));
   const auto& model = *scene.problem->team->members[static_cast<std::size_t>(i)].robot;
   auto& kws = ws.robots[static_cast<std::size_t>(i)];
+  Reposition out;
   out.q.push_back(r.q);
   out.metrics.push_back(r.metric);
   JointVector q = r.q;
@@ -391,9 +351,81 @@ Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const 
     out.metrics.push_back(planning::safeMetric(scene, i, q, objectPose, kws));
   }
   if (!withinStepLimits(q, target, tracking)) return {};
-  r.q = target;
-  r.metric = objective.bestMetric;
   return out;
+}
+
+/// ResolverParams::repositionReach: robot i, resolved to r at a checked state (object at
+/// `objectPose`) at or below `threshold`, moves to the best configuration Eq. (13)'s objective
+/// finds near it, base up to `reach` away, the arm by IK warm-started from r's (its own branch),
+/// in steps (stepInPlace). Where that finds nothing above `threshold` or cannot get there, to a
+/// hinted configuration above it however far (the state's ASR witness, or what the edge checks
+/// followed into it), if the steps get there: a base turned far from its formation to pass a gap
+/// comes back to a witness by the formation only a long way on, and the search's box, which must
+/// stay small to find good configurations, does not reach it. Returns the steps from r (first)
+/// up to the one before the better configuration, which becomes r; empty when none was reached.
+Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const Pose& objectPose, double threshold,
+                             const std::vector<const JointVector*>& hintedPlaces, const ResolverParams& params,
+                             collision::TeamWorkspace& ws, ResolvedConfiguration& r) {
+  const double reach = params.repositionReach;
+  const auto& tracking = params.tracking;
+  // The search's own step rule: the base anywhere in the box, each arm joint within
+  // max(reach, two steps) rad of r's (what the move below can still take in small steps).
+  ResolverParams wide = params;
+  wide.tracking.maxBaseStep = reach;
+  wide.tracking.maxJointStep = std::max(reach, 2.0 * tracking.maxJointStep);
+  const Pose grasp = scene.problem->team->graspInWorld(i, objectPose);
+  Objective objective{scene, i, r.q, grasp, objectPose, wide, ws, {}, r.metric.value, r.q, r.metric, 0};
+  nlopt::opt opt(nlopt::LN_NELDERMEAD, 3);
+  opt.set_lower_bounds({r.q[0] - reach, r.q[1] - reach, r.q[2] - reach});
+  opt.set_upper_bounds({r.q[0] + reach, r.q[1] + reach, r.q[2] + reach});
+  opt.set_max_objective(callObjective, &objective);
+  opt.set_maxeval(params.repositionEvaluations);
+  opt.set_initial_step({0.3 * reach, 0.3 * reach, 0.3 * reach});
+  opt.set_xtol_abs(1e-4);
+  std::vector<double> x{r.q[0], r.q[1], r.q[2]};
+  const auto withinReach = [&](const JointVector& place) {
+    return (place.head<2>() - r.q.head<2>()).cwiseAbs().maxCoeff() <= reach &&
+           std::abs(std::remainder(place[2] - r.q[2], 2.0 * std::numbers::pi)) <= reach;
+  };
+  // The hints' base places (where a good configuration exists, maybe on another branch) with
+  // the arm solved from r's: the search starts from the best of them and r.
+  for (const JointVector* place : hintedPlaces) {
+    if (!place || !withinReach(*place)) continue;
+    const double before = objective.bestValue;
+    const double base[3] = {(*place)[0], (*place)[1], r.q[2] + std::remainder((*place)[2] - r.q[2], 2.0 * std::numbers::pi)};
+    objective(base);
+    if (objective.bestValue > before) x = {base[0], base[1], base[2]};
+  }
+  double value = 0.0;
+  try {
+    opt.optimize(x, value);
+  } catch (const std::exception&) {
+    // As in resolveRedundancy: the best point seen is kept.
+  }
+  r.evaluations += objective.evaluations;
+  if (objective.bestValue > threshold) {
+    if (auto out = stepInPlace(scene, i, objectPose, grasp, r, objective.best, tracking, ws); !out.q.empty()) {
+      r.q = objective.best;
+      r.metric = objective.bestMetric;
+      return out;
+    }
+  }
+  const auto& model = *scene.problem->team->members[static_cast<std::size_t>(i)].robot;
+  auto& kws = ws.robots[static_cast<std::size_t>(i)];
+  for (const JointVector* place : hintedPlaces) {
+    if (!place || place->size() != r.q.size()) continue;
+    JointVector target = *place;
+    target[2] = r.q[2] + std::remainder(target[2] - r.q[2], 2.0 * std::numbers::pi);  // the base turns the short way
+    kinematics::computeFrames(model, target, kws);
+    const MetricValue metric = planning::safeMetric(scene, i, target, objectPose, kws);
+    if (!(metric.value > threshold) || !robotFree(scene, i, target, objectPose, ws)) continue;
+    if (auto out = stepInPlace(scene, i, objectPose, grasp, r, target, tracking, ws); !out.q.empty()) {
+      r.q = std::move(target);
+      r.metric = metric;
+      return out;
+    }
+  }
+  return {};
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -448,6 +449,69 @@ TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateRepositionsTher
     above += moved.metrics.back()[i].value > hints.threshold;
   }
   EXPECT_EQ(above, moved.repositions);  // each robot that moved beats the threshold where it stops
+}
+
+TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateMovesToAWitnessBeyondTheSearchReach) {
+  // The robots start with their bases turned up to 1.2 rad from the start formation (as a base
+  // turns to pass a gap), which costs them formation; at the last waypoint, a checked state, the witnesses
+  // are the configurations of tracking from the problem's start, more than the 0.5 rad the search
+  // there may turn a base away, and the threshold just above what the turned robots reach, with
+  // a search that finds nothing (one evaluation): a robot whose witness beats the threshold
+  // turns its base back there in steps while the object waits.
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  const std::vector<Pose> path = pushedAlongX(s);
+  ResolverParams params = unrefined();
+  params.maxEvaluations = 0;
+  params.repositionReach = 0.0;
+  const auto plain = resolvePath(s, path, s.problem->startConfigurations, params);
+  ASSERT_TRUE(plain.ok) << plain.failure;
+  collision::TeamWorkspace ws(team);
+  std::vector<JointVector> turnedStart;
+  for (int i = 0; i < team.size(); ++i) {
+    // As far as 1.2 rad as the arm lets it (0.1 rad less each time).
+    for (double turn = 1.2; turn > 0.55; turn -= 0.1) {
+      JointVector seed = s.problem->startConfigurations[static_cast<std::size_t>(i)];
+      seed[2] += turn;
+      const auto ik = kinematics::solveIk(*team.members[static_cast<std::size_t>(i)].robot, team.graspInWorld(i, path.front()),
+                                          seed, kinematics::IkMode::BaseFixed, TrackingParams{}.ik, ws.robots[static_cast<std::size_t>(i)]);
+      if (ik.status != kinematics::IkStatus::Solved) continue;
+      turnedStart.push_back(ik.q);
+      break;
+    }
+    ASSERT_EQ(turnedStart.size(), static_cast<std::size_t>(i) + 1) << "robot " << i << ": no turned start";
+  }
+  const auto turned = resolvePath(s, path, turnedStart, params);
+  ASSERT_TRUE(turned.ok) << turned.failure;
+  const std::size_t last = path.size() - 1;
+  PathHints hints;
+  hints.threshold = highestMetricAt(turned, last) + 1e-9;
+  hints.witnesses.resize(path.size());
+  hints.witnesses[last] = plain.configurations[last];
+  // Robots whose witness beats the threshold beyond the search's reach: what this test checks.
+  std::vector<bool> beats;
+  for (std::size_t i = 0; i < hints.witnesses[last].size(); ++i) {
+    const double turn = std::remainder(plain.configurations[last][i][2] - turned.configurations[last][i][2], 2.0 * std::numbers::pi);
+    beats.push_back(std::abs(turn) > 0.5 && plain.metrics[last][i].value > hints.threshold);
+  }
+  ASSERT_TRUE(std::find(beats.begin(), beats.end(), true) != beats.end()) << "no witness beats the threshold beyond reach: this test checks nothing";
+  params.repositionReach = 0.5;
+  params.repositionEvaluations = 1;
+  const auto moved = resolvePath(s, path, turnedStart, params, nullptr, &hints);
+  ASSERT_TRUE(moved.ok) << moved.failure;
+  EXPECT_GE(moved.repositions, static_cast<int>(std::count(beats.begin(), beats.end(), true)));
+  ASSERT_GT(moved.objectPath.size(), path.size());
+  for (std::size_t k = last; k < moved.objectPath.size(); ++k) EXPECT_TRUE(moved.objectPath[k].isApprox(path[last], 1e-12));
+  for (std::size_t i = 0; i < beats.size(); ++i) {
+    if (beats[i]) {
+      EXPECT_LT((moved.configurations.back()[i] - plain.configurations[last][i]).cwiseAbs().maxCoeff(), 1e-9) << "robot " << i;
+      EXPECT_GT(moved.metrics.back()[i].value, hints.threshold) << "robot " << i;
+    }
+    for (std::size_t k = last + 1; k < moved.configurations.size(); ++k) {
+      EXPECT_TRUE(withinStepLimits(moved.configurations[k - 1][i], moved.configurations[k][i], params.tracking)) << k << " " << i;
+      EXPECT_LT(residual(s, static_cast<int>(i), moved.configurations[k][i], path[last]), 1e-3) << k << " " << i;
+    }
+  }
 }
 
 /// Scene (c)'s three robots along a short turning path; `jumpAt` > 0 teleports the object there.

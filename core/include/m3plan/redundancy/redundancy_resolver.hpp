@@ -63,7 +63,9 @@ struct ResolverParams {
   /// cannot take either hint repositions there while the object waits: Eq. (13)'s objective over
   /// base places up to this far [m] (and as many radians of yaw) from where it is, the arm by IK
   /// from its own configuration (so on its own branch), then its base moved there in steps
-  /// within the step limits, the arm solved at each. Default 0.5; 0 = off.
+  /// within the step limits, the arm solved at each; where that search finds nothing above
+  /// thres or cannot get there, the same steps toward a hint above thres however far away.
+  /// Default 0.5; 0 = off.
   double repositionReach = 0.5;
   /// \brief Objective evaluations of that search. Default 60.
   int repositionEvaluations = 60;
