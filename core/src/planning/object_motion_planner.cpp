@@ -699,6 +699,12 @@ void race(const PlanningScene& scene, const AsrSampler& sampler, const PlanParam
   if (params.range > 0.0 && planner->params().hasParam("range")) {
     planner->params().setParam("range", std::to_string(params.range));
   }
+  // STRIDE grows from states it picks where its tree is sparse, by a GNAT over the states; over
+  // their ground projection (the one KPIECE uses) it grows where the tree is sparse on the ground,
+  // along the corridor, instead of filling the six-dimensional neighbourhood of the start (scene
+  // (a), 30 seeds, one thread: validity checks −33 %; (d), (e), (f): 3, 2, 0 of 5 seeds solved →
+  // 5, 3, 3; docs/benchmarks.md, eleventh round).
+  if (planner->params().hasParam("use_projected_distance")) planner->params().setParam("use_projected_distance", "1");
   planner->setProblemDefinition(pdef);
   planner->setup();
   // The decentralized layer spreads the robots over the plan's threads (same result for any count).
