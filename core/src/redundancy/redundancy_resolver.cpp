@@ -3,7 +3,6 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <exception>

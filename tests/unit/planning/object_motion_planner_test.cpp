@@ -19,6 +19,13 @@ PlanResult planOn(const PlanningScene& scene, const std::string& framework, Plan
   return ObjectMotionPlanner(scene, test::makeSampler(framework, asr)).plan(params);
 }
 
+/// Two plans of one request: the same search (validity checks) and the same object path, pose for pose.
+void expectTheSamePlan(const PlanResult& a, const PlanResult& b) {
+  EXPECT_EQ(a.timing.validityChecks, b.timing.validityChecks);
+  ASSERT_EQ(a.objectPath.size(), b.objectPath.size());
+  for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0)) << "pose " << k;
+}
+
 class EveryListedPlanner : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(EveryListedPlanner, SolvesWithGenerousTime) {
@@ -123,9 +130,7 @@ TEST(Planner, AStuckSearchGetsNewGuidesAndStaysReproducible) {
   const auto b = planOn(scene, "schf", params);
   ASSERT_TRUE(b.solved()) << b.message;
   EXPECT_EQ(a.timing.guidePathsFound, b.timing.guidePathsFound);
-  EXPECT_EQ(a.timing.validityChecks, b.timing.validityChecks);
-  ASSERT_EQ(a.objectPath.size(), b.objectPath.size());
-  for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0));
+  expectTheSamePlan(a, b);
 }
 
 TEST(Planner, AStrideRunIsReproducibleForItsSeed) {
@@ -140,9 +145,7 @@ TEST(Planner, AStrideRunIsReproducibleForItsSeed) {
   ASSERT_TRUE(a.solved()) << a.message;
   const auto b = planOn(scene, "schf", params);
   ASSERT_TRUE(b.solved()) << b.message;
-  EXPECT_EQ(a.timing.validityChecks, b.timing.validityChecks);
-  ASSERT_EQ(a.objectPath.size(), b.objectPath.size());
-  for (std::size_t k = 0; k < a.objectPath.size(); ++k) EXPECT_TRUE(a.objectPath[k].isApprox(b.objectPath[k], 0.0));
+  expectTheSamePlan(a, b);
 }
 
 TEST(Planner, AnAnytimeSearchGoesOnAfterAGuideRefresh) {

@@ -453,11 +453,11 @@ TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateRepositionsTher
 
 TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateMovesToAWitnessBeyondTheSearchReach) {
   // The robots start with their bases turned up to 1.2 rad from the start formation (as a base
-  // turns to pass a gap), which costs them formation; at the last waypoint, a checked state, the witnesses
-  // are the configurations of tracking from the problem's start, more than the 0.5 rad the search
-  // there may turn a base away, and the threshold just above what the turned robots reach, with
-  // a search that finds nothing (one evaluation): a robot whose witness beats the threshold
-  // turns its base back there in steps while the object waits.
+  // turns to pass a gap), which costs them formation. At the last waypoint, a checked state, the
+  // witnesses are the configurations of tracking from the problem's start, more than the 0.5 rad
+  // the search there may turn a base away; the threshold is just above what the turned robots
+  // reach, and the search finds nothing (one evaluation): a robot whose witness beats the
+  // threshold turns its base back there in steps while the object waits.
   const auto& s = test::shippedPlanningScene("a");
   const auto& team = *s.problem->team;
   const std::vector<Pose> path = pushedAlongX(s);
