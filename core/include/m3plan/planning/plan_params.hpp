@@ -16,7 +16,8 @@ struct PlanParams {
   /// \brief Allowed time for the whole call: centralized + decentralized + validation [s].
   /// Default 10.
   double timeLimit = 10.0;
-  /// \brief Seed: equal seeds give equal results for a given thread count.
+  /// \brief Seed: with one thread equal seeds give equal results (not with BKPIECE1 or PRM,
+  /// whose OMPL code draws on generators it does not let us seed); racing threads follow timing.
   std::uint64_t seed = 1;
   /// \brief Planner instances racing on the problem (first validated solution wins); 0 = one
   /// per hardware thread. Default 0.
