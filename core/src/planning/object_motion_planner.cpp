@@ -208,6 +208,7 @@ class PlannerInstance {
     hints.formation.reserve(edgeEnds.size());
     hints.witnesses.resize(edgeEnds.size());
     hints.followed.resize(edgeEnds.size());
+    hints.departures.resize(edgeEnds.size());
     for (std::size_t k = 0; k < edgeEnds.size(); ++k) {
       const std::size_t end = edgeEnds[k];
       hints.formation.push_back(ahead[end] ? ahead[end]->offsets : nominal_);
@@ -216,6 +217,11 @@ class PlannerInstance {
       if (const Witness* own = atVertex ? asrWitness(path.getState(end)) : nullptr) {
         hints.witnesses[k] = own->configurations;
         if (const auto it = cache_.find(keyOf(path.getState(end))); it != cache_.end()) hints.followed[k] = it->second;
+        // Where the check of the edge on to the next vertex started.
+        if (end + 1 < path.getStateCount()) {
+          const std::vector<JointVector>* next = departure(path.getState(end), path.getState(end + 1));
+          if (next) hints.departures[k] = *next;
+        }
       }
     }
     return hints;
@@ -251,6 +257,35 @@ class PlannerInstance {
       w.offsets.push_back(redundancy::NominalFormation::relativeBase(team.graspInWorld(i, pose), q[0], q[1], q[2]));
     }
   }
+
+  /// What an edge check from `from` toward `to` verified the robots can follow on from: the
+  /// configurations it started from (or, checked the other way, arrived with). A state's cached
+  /// witness is replaced by whichever edge is checked into it last, so where the decentralized
+  /// layer arrives at a vertex by one edge it may not be where the next edge was checked from
+  /// (PathHints::departures).
+  void recordDeparture(const ob::State* from, const ob::State* to, const std::vector<JointVector>& configurations) {
+    auto& list = departures_[keyOf(from)];
+    // A roadmap's milestone is checked toward many neighbours: the latest few are enough.
+    if (list.size() >= kDeparturesPerState) list.erase(list.begin());
+    list.push_back({detail::stateToPose(to), configurations});
+  }
+  /// The departure from `from` along the edge toward `next`: an edge checked from `from` that
+  /// `next` lies on (a shortcut's end or a subdivision cut an edge short), the latest such.
+  const std::vector<JointVector>* departure(const ob::State* from, const ob::State* next) const {
+    const auto it = departures_.find(keyOf(from));
+    if (it == departures_.end()) return nullptr;
+    ob::State* to = si_->allocState();
+    const std::vector<JointVector>* found = nullptr;
+    const double toNext = si_->distance(from, next);
+    for (auto d = it->second.rbegin(); d != it->second.rend() && !found; ++d) {
+      detail::poseToState(d->to, to);
+      // On the interpolation from `from` to `to` (each subspace's geodesic), the distances add up.
+      if (toNext + si_->distance(next, to) <= si_->distance(from, to) + 1e-6) found = &d->configurations;
+    }
+    si_->freeState(to);
+    return found;
+  }
+  static constexpr std::size_t kDeparturesPerState = 64;
 
   /// Sets (or replaces) the witness of a state: the start's is the problem's start configuration.
   void setWitness(const ob::State* s, std::vector<JointVector> configurations) {
@@ -321,6 +356,8 @@ class PlannerInstance {
         return false;
       }
     }
+    // Following on from s1 toward s2 repeats this check from `origin`, or reverses it from q.
+    recordDeparture(s1, s2, forward ? origin : q);
     // The far end's witness becomes the configuration followed into it, so that along a tree the
     // witnesses form one continuous motion from its root.
     setWitness(forward ? s2 : s1, std::move(q));
@@ -355,6 +392,8 @@ class PlannerInstance {
       for (std::size_t m = 1; m < states.size(); ++m) {
         if (!allAboveThreshold(detail::stateToPose(states[m]), atVertices[m])) return false;
       }
+      recordDeparture(states[0], states[1], cache_.at(keyOf(states.front())));
+      for (std::size_t m = 1; m + 1 < states.size(); ++m) recordDeparture(states[m], states[m + 1], atVertices[m]);
       for (std::size_t m = 1; m < states.size(); ++m) {
         if (m + 1 < states.size()) recordWitness(states[m], atVertices[m]);
         setWitness(states[m], std::move(atVertices[m]));
@@ -452,6 +491,12 @@ class PlannerInstance {
   std::vector<Eigen::Vector3d> nominal_;
   std::unordered_map<StateKey, std::vector<JointVector>, StateKeyHash> cache_;
   std::unordered_map<StateKey, Witness, StateKeyHash> asrWitnesses_;
+  /// departures_[from]: the edges checked from that state, the latest last (see recordDeparture).
+  struct Departure {
+    Pose to;
+    std::vector<JointVector> configurations;
+  };
+  std::unordered_map<StateKey, std::vector<Departure>, StateKeyHash> departures_;
   int lastFailed_ = 0;
   Counters counters_;
   ob::SpaceInformationPtr si_;

@@ -427,6 +427,85 @@ Reposition repositionInPlace(const planning::PlanningScene& scene, int i, const 
   return {};
 }
 
+/// Which checked state robot i's chain went back to last, and how many of its hints were tried.
+struct ResumeState {
+  std::size_t anchor = 0;
+  std::size_t hintsTried = 0;
+};
+
+/// ResolverParams::resumeFromCheckedState: robot i cannot follow at some waypoint past its last
+/// checked state j (chain.lastAnchor). The edge checks verified the next edge from where its check
+/// started (PathHints::departures), not from wherever the chain arrived at j, so the chain is cut
+/// back to j and the robot moves in place, the object waiting at j, to the next untried hint there
+/// — that departure, what the edge checks followed into j, j's ASR witness (each polished to
+/// tracking's tolerance) — in steps (stepInPlace), to follow on from it. Returns the hint it moved
+/// to (the chain's configuration at j, the move kept as j's reposition); none when no hint is left
+/// or none can be reached.
+std::optional<ResolvedConfiguration> resumeAtAnchor(const planning::PlanningScene& scene, int i, const std::vector<Pose>& objectPath,
+                                                    const PathHints& hints, const TrackingParams& tracking,
+                                                    collision::TeamWorkspace& ws, RobotChain& chain, ResumeState& resume) {
+  const std::size_t j = chain.lastAnchor;
+  if (resume.anchor != j) resume = {j, 0};
+  const auto& team = *scene.problem->team;
+  const auto& model = *team.members[static_cast<std::size_t>(i)].robot;
+  auto& kws = ws.robots[static_cast<std::size_t>(i)];
+  const Pose grasp = team.graspInWorld(i, objectPath[j]);
+  const std::vector<std::vector<JointVector>>* lists[] = {&hints.departures, &hints.followed, &hints.witnesses};
+  const auto hinted = [&](std::size_t h) -> const JointVector* {
+    const auto& list = *lists[h];
+    if (list.empty() || list[j].empty()) return nullptr;
+    return &list[j][static_cast<std::size_t>(i)];
+  };
+  constexpr double kSameStart = 1e-4;
+  ResolvedConfiguration arrived;
+  arrived.ok = true;
+  arrived.q = chain.q[j - 1];
+  arrived.metric = chain.metrics[j - 1];
+  for (; resume.hintsTried < std::size(lists); ++resume.hintsTried) {
+    const JointVector* hint = hinted(resume.hintsTried);
+    if (!hint || hint->size() != arrived.q.size()) continue;
+    // A hint within 0.1 mm / mrad of one tried before (a witness that is also what was followed)
+    // is no new start.
+    bool tried = false;
+    for (std::size_t h = 0; h < resume.hintsTried; ++h) {
+      const JointVector* earlier = hinted(h);
+      tried = tried || (earlier && earlier->size() == hint->size() && (*earlier - *hint).cwiseAbs().maxCoeff() < kSameStart);
+    }
+    if (tried) continue;
+    // The ASR's IK holds the grasp to its own (looser) tolerance; what the checks followed, to tracking's.
+    const auto polished = kinematics::solveIk(model, grasp, *hint, kinematics::IkMode::BaseFixed, tracking.ik, kws);
+    if (polished.status != kinematics::IkStatus::Solved || !withinStepLimits(*hint, polished.q, tracking)) continue;
+    JointVector target = polished.q;
+    target[2] = arrived.q[2] + std::remainder(target[2] - arrived.q[2], 2.0 * std::numbers::pi);  // the base turns the short way
+    if ((target - arrived.q).cwiseAbs().maxCoeff() < kSameStart) continue;  // there already: following on from it failed
+    if (!robotFree(scene, i, target, objectPath[j], ws)) continue;
+    Reposition moved = stepInPlace(scene, i, objectPath[j], grasp, arrived, target, tracking, ws);
+    if (moved.q.empty()) continue;
+    kinematics::computeFrames(model, target, kws);
+    ResolvedConfiguration out;
+    out.ok = true;
+    out.metric = planning::safeMetric(scene, i, target, objectPath[j], kws);
+    out.q = std::move(target);
+    // Cut the chain back to j; a move already made at j is followed by this one.
+    chain.discardedEvaluations += std::accumulate(chain.evaluations.begin() + static_cast<std::ptrdiff_t>(j), chain.evaluations.end(), 0L);
+    chain.q.resize(j);
+    chain.metrics.resize(j);
+    chain.evaluations.resize(j);
+    chain.repositions.erase(chain.repositions.upper_bound(j), chain.repositions.end());
+    if (auto it = chain.repositions.find(j); it != chain.repositions.end()) {
+      it->second.q.insert(it->second.q.end(), moved.q.begin(), moved.q.end());
+      it->second.metrics.insert(it->second.metrics.end(), moved.metrics.begin(), moved.metrics.end());
+    } else {
+      chain.repositions.emplace(j, std::move(moved));
+    }
+    chain.q[j - 1] = out.q;
+    chain.metrics[j - 1] = out.metric;
+    ++resume.hintsTried;
+    return out;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 PathResolution resolvePath(const planning::PlanningScene& scene, const std::vector<Pose>& objectPath,
@@ -444,7 +523,8 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
   const bool anchored = hints && !hints->witnesses.empty();
   const bool followedKnown = anchored && !hints->followed.empty();
   if ((guided && hints->formation.size() != objectPath.size()) || (anchored && hints->witnesses.size() != objectPath.size()) ||
-      (followedKnown && hints->followed.size() != objectPath.size())) {
+      (followedKnown && hints->followed.size() != objectPath.size()) ||
+      (anchored && !hints->departures.empty() && hints->departures.size() != objectPath.size())) {
     throw std::invalid_argument("resolvePath: hints need one entry per waypoint");
   }
   out.configurations.push_back(start);
@@ -474,6 +554,7 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
     const auto stride = static_cast<std::size_t>(p.optimizationStride);
     const double floor = hints ? hints->threshold : 0.0;
     const auto checked = [&](std::size_t k) { return anchored && k < waypoints && !hints->witnesses[k].empty(); };
+    ResumeState resume;
     for (std::size_t k = 1; k < waypoints && k <= firstFailure.load(std::memory_order_relaxed); ++k) {
       if (cancel && cancel->load(std::memory_order_relaxed)) return false;  // assembly reports it
       const bool onlyTrack = stride > 1 && k % stride != 0 && p.optimizeBelow < 0.0 && !checked(k) && !checked(k + 1) &&
@@ -500,6 +581,14 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
         chain.lastAnchor = k;
       }
       chain.evaluations.push_back(r.evaluations);
+      if (!r.ok && p.resumeFromCheckedState && anchored && chain.lastAnchor > 0) {
+        if (const auto resumed = resumeAtAnchor(scene, i, objectPath, *hints, p.tracking, workspace, chain, resume)) {
+          previous = resumed->q;
+          previousMetric = resumed->metric;
+          k = chain.lastAnchor;  // the loop goes on at the waypoint after it
+          continue;
+        }
+      }
       if (!r.ok) {
         chain.failedAt = k;
         chain.reason = r.reason;
@@ -594,12 +683,12 @@ PathResolution resolvePath(const planning::PlanningScene& scene, const std::vect
       }
     }
     if (keep == tried.size()) continue;
-    long discarded = std::accumulate(chain.evaluations.begin(), chain.evaluations.end(), 0L);
+    long discarded = std::accumulate(chain.evaluations.begin(), chain.evaluations.end(), chain.discardedEvaluations);
     for (std::size_t j = 0; j < tried.size(); ++j) {
-      if (j != keep) discarded += std::accumulate(tried[j].evaluations.begin(), tried[j].evaluations.end(), 0L);
+      if (j != keep) discarded += std::accumulate(tried[j].evaluations.begin(), tried[j].evaluations.end(), tried[j].discardedEvaluations);
     }
     chain = std::move(tried[keep]);
-    chain.discardedEvaluations = discarded;
+    chain.discardedEvaluations += discarded;
   }
 
   // Assemble waypoint by waypoint, as if the robots had been resolved in turn at each one: the

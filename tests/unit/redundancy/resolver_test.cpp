@@ -514,6 +514,81 @@ TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateMovesToAWitness
   }
 }
 
+TEST(RedundancyResolution, ARobotThatCannotFollowGoesBackToTheLastCheckedStateAndFollowsOnFromWhatTheChecksFollowed) {
+  // Scene (a)'s object pushed 2 m toward the workspace's edge at x = 0. Robot r1 starts with its
+  // base turned (its footprint reaching further along x) and keeps it turned (no recentering); the
+  // minimum base clearance lies between what the turned and the straight base keep at the end, so
+  // the turned chain fails there. A checked state early on whose followed configuration is the
+  // straight chain's: the robot goes back there, turns its base in place and follows on.
+  const auto& s = test::shippedPlanningScene("a");
+  const auto& team = *s.problem->team;
+  std::vector<Pose> path;
+  for (int k = 0; k <= 50; ++k) {
+    Pose p = s.problem->startObjectPose;
+    p.translation().x() -= 0.04 * k;
+    path.push_back(p);
+  }
+  ResolverParams params = unrefined();
+  params.maxEvaluations = 0;
+  params.repositionReach = 0.0;
+  params.tracking.recentering = 0.0;
+  params.tracking.minBaseClearance = 0.0;
+  const int r1 = 0;
+  collision::TeamWorkspace ws(team);
+  std::vector<JointVector> turnedStart = s.problem->startConfigurations;
+  {
+    JointVector seed = turnedStart[r1];
+    seed[2] += 0.8;
+    const auto ik = kinematics::solveIk(*team.members[r1].robot, team.graspInWorld(r1, path.front()), seed,
+                                        kinematics::IkMode::BaseFixed, TrackingParams{}.ik, ws.robots[r1]);
+    ASSERT_EQ(ik.status, kinematics::IkStatus::Solved);
+    turnedStart[r1] = ik.q;
+  }
+  const auto plain = resolvePath(s, path, s.problem->startConfigurations, params);
+  const auto turned = resolvePath(s, path, turnedStart, params);
+  ASSERT_TRUE(plain.ok) << plain.failure;
+  ASSERT_TRUE(turned.ok) << turned.failure;
+  const auto clearance = [&](const PathResolution& r, std::size_t k) {
+    const JointVector& q = r.configurations[k][r1];
+    return s.checker->baseClearance(r1, q[0], q[1], q[2]);
+  };
+  const std::size_t last = path.size() - 1;
+  ASSERT_GT(clearance(plain, last), clearance(turned, last) + 0.02) << "the turned base does not reach further";
+  params.tracking.minBaseClearance = 0.5 * (clearance(plain, last) + clearance(turned, last));
+  double plainLeast = 1e9;
+  for (std::size_t k = 0; k <= last; ++k) plainLeast = std::min(plainLeast, clearance(plain, k));
+  ASSERT_GT(plainLeast, params.tracking.minBaseClearance);
+  std::size_t firstShort = 0;
+  while (clearance(turned, firstShort) >= params.tracking.minBaseClearance) ++firstShort;
+  ASSERT_GE(firstShort, 3u) << "the turned chain fails too early for a checked state before it";
+  const std::size_t checkedAt = 2;
+  PathHints hints;
+  hints.threshold = 0.0;
+  hints.witnesses.resize(path.size());
+  hints.followed.resize(path.size());
+  hints.witnesses[checkedAt] = plain.configurations[checkedAt];
+  hints.followed[checkedAt] = plain.configurations[checkedAt];
+
+  params.resumeFromCheckedState = false;
+  const auto failed = resolvePath(s, path, turnedStart, params, nullptr, &hints);
+  ASSERT_FALSE(failed.ok) << "the turned chain follows: this test checks nothing";
+  params.resumeFromCheckedState = true;
+  const auto resumed = resolvePath(s, path, turnedStart, params, nullptr, &hints);
+  ASSERT_TRUE(resumed.ok) << resumed.failure;
+  EXPECT_EQ(resumed.repositions, 1);
+  ASSERT_GT(resumed.objectPath.size(), path.size());
+  // The object waits at the checked state while r1 turns; r1 leaves it with the followed
+  // configuration and ends where the straight chain ends, every step within the limits.
+  const std::size_t extra = resumed.objectPath.size() - path.size();
+  for (std::size_t k = checkedAt; k <= checkedAt + extra; ++k) EXPECT_TRUE(resumed.objectPath[k].isApprox(path[checkedAt], 1e-12)) << k;
+  EXPECT_LT((resumed.configurations[checkedAt + extra][r1] - plain.configurations[checkedAt][r1]).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((resumed.configurations.back()[r1] - plain.configurations.back()[r1]).cwiseAbs().maxCoeff(), 1e-9);
+  for (std::size_t k = 1; k < resumed.configurations.size(); ++k) {
+    EXPECT_TRUE(withinStepLimits(resumed.configurations[k - 1][r1], resumed.configurations[k][r1], params.tracking)) << k;
+    EXPECT_LT(residual(s, r1, resumed.configurations[k][r1], resumed.objectPath[k]), 1e-3) << k;
+  }
+}
+
 /// Scene (c)'s three robots along a short turning path; `jumpAt` > 0 teleports the object there.
 std::vector<Pose> turningPath(const planning::PlanningScene& s, int jumpAt = 0) {
   std::vector<Pose> path;

@@ -85,7 +85,8 @@ struct PlanResult {
   /// or followed there by a partial shortcut — the goal among them, not the start.
   std::vector<std::size_t> checkedWaypoints;
   /// \brief How many times a robot repositioned at a checked state while the object waited
-  /// there (ResolverParams::repositionReach); each shows as the state's pose repeated.
+  /// there (ResolverParams::repositionReach and resumeFromCheckedState); each shows as the
+  /// state's pose repeated.
   int repositions = 0;
   /// \brief One trajectory per robot, in team order.
   std::vector<RobotTrajectory> trajectories;

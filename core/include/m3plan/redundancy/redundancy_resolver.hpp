@@ -69,6 +69,14 @@ struct ResolverParams {
   double repositionReach = 0.5;
   /// \brief Objective evaluations of that search. Default 60.
   int repositionEvaluations = 60;
+  /// \brief resolvePath with PathHints: a robot that cannot follow at a waypoint goes back to
+  /// the last checked state it passed and, while the object waits there, moves in steps to the
+  /// configuration the next edge's check started from (PathHints::departures; else the one the
+  /// edge checks followed into the state, else its ASR witness), then follows on from there —
+  /// the edge checks verified the next edge from that configuration, not from wherever the
+  /// robot's chain arrived (shortcuts, graph and bidirectional planners join edges checked from
+  /// different configurations). Each hint is tried once per checked state. Default true.
+  bool resumeFromCheckedState = true;
   /// \brief resolvePath: a robot whose optimised chain fails (Nelder–Mead can leave its base
   /// where a later waypoint is out of reach; a motion penalty can keep it where the free optimum
   /// steps aside) follows the whole path again — without the penalty where there was one, then by
@@ -130,7 +138,7 @@ struct PathResolution {
   bool ok = false;
   /// \brief The object at each waypoint: the input path with the waypoints refinement inserted,
   /// and a checked state's pose repeated where robots reposition there
-  /// (ResolverParams::repositionReach).
+  /// (ResolverParams::repositionReach, resumeFromCheckedState).
   std::vector<Pose> objectPath;
   /// \brief How many times a robot repositioned at a checked state while the object waited.
   int repositions = 0;
@@ -170,6 +178,11 @@ struct PathHints {
   /// tried like the witnesses where those leave a robot at or below `threshold`. Empty elsewhere,
   /// or all empty.
   std::vector<std::vector<JointVector>> followed;
+  /// \brief departures[k]: at a checked state, the configurations the edge check of the path's
+  /// next edge started from (or, where that edge was checked the other way, arrived with):
+  /// following on from them repeats the check. A state's followed configuration is whichever
+  /// edge was checked into it last, so it need not be this. Empty elsewhere, or all empty.
+  std::vector<std::vector<JointVector>> departures;
   /// \brief The f_RC threshold the witnesses beat. Default 0 (no approach moves).
   double threshold = 0.0;
 };
