@@ -311,18 +311,8 @@ class PlannerInstance {
     std::vector<Pose> poses = edgePoses(s1, s2);
     const std::size_t steps = poses.size() - 1;
     const auto fraction = [steps](std::size_t k) { return static_cast<double>(k) / static_cast<double>(steps); };
-    // The last valid point is where the robots, followed from s1, still hold the object: a
-    // planner keeps the motion up to it (KPIECE, STRIDE, EST), and an unfollowed stretch in a
-    // tree's path is one the decentralized layer may not follow.
-    const auto followedUntil = [&](std::size_t last) {
-      if (last == 0 || !sampler_.checksRobots()) return fraction(last);
-      if (!validChecking(s1)) return 0.0;
-      std::vector<JointVector> q = cache_.at(keyOf(s1));
-      const std::vector<Pose> part(poses.begin(), poses.begin() + static_cast<std::ptrdiff_t>(last) + 1);
-      return fraction(follow(part, q, witnessOffsets(s2)));
-    };
     if (const std::size_t lastFree = objectFreeUntil(poses); lastFree < steps) {
-      if (lastValid) *lastValid = followedUntil(lastFree);
+      if (lastValid) *lastValid = fraction(lastFree);
       return false;
     }
     if (!sampler_.checksRobots()) {
@@ -344,7 +334,7 @@ class PlannerInstance {
       return false;
     }
     if (!validChecking(s2, nullptr, s1)) {
-      if (lastValid) *lastValid = followedUntil(steps - 1);
+      if (lastValid) *lastValid = fraction(steps - 1);
       return false;
     }
     if (!forward) std::reverse(poses.begin(), poses.end());

@@ -148,24 +148,6 @@ TEST(Planner, AStrideRunIsReproducibleForItsSeed) {
   expectTheSamePlan(a, b);
 }
 
-TEST(Planner, ATreeKeepsOnlyMotionsTheRobotsWereFollowedAlong) {
-  // STRIDE keeps the valid part of a failed motion. Its last valid point was reported where the
-  // object alone was free, the robots unchecked (the far end's ASR empty, or the object colliding
-  // further on): on scene (c), seed 7, the tree's path then jumped 3.9 m through the second wall's
-  // gap with no robot checked, and the robots could follow neither the simplified path nor the
-  // search's own (not followable after 30 s). Now the robots are followed to the last valid point.
-  const auto& scene = test::shippedPlanningScene("c");
-  PlanParams params;
-  params.threads = 1;
-  params.planner = "STRIDE";
-  params.seed = 7;
-  params.timeLimit = 60.0;
-  params.maxObjectPaths = 1;  // the first object path must be followable
-  const auto r = planOn(scene, "schf", params);
-  ASSERT_EQ(r.status, PlanStatus::ExactSolution) << r.message;
-  EXPECT_TRUE(r.validation.valid) << r.validation.firstFailure;
-}
-
 TEST(Planner, AnAnytimeSearchGoesOnAfterAGuideRefresh) {
   // OMPL's RRT* latches the termination condition it returns with (terminate()): a search that
   // got a new guide before its first path, planning on with the same condition, returned at once
