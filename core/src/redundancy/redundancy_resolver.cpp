@@ -250,6 +250,15 @@ struct RobotChain {
   std::string reason;
 };
 
+/// `q` (an ASR witness: its IK holds the grasp to its own, looser tolerance) solved again to
+/// tracking's tolerance with the base kept; none when that fails or moves a joint beyond a step.
+std::optional<JointVector> polishedGrasp(const model::RobotModel& model, const Pose& grasp, const JointVector& q,
+                                         const TrackingParams& tracking, kinematics::KinematicsWorkspace& kws) {
+  const auto polished = kinematics::solveIk(model, grasp, q, kinematics::IkMode::BaseFixed, tracking.ik, kws);
+  if (polished.status != kinematics::IkStatus::Solved || !withinStepLimits(q, polished.q, tracking)) return std::nullopt;
+  return polished.q;
+}
+
 /// At a checked state (waypoint k), robot i's ASR witness w there (valid, f_RC,i > thres): taken
 /// when it scores higher than the resolved r and lies one step from the previous waypoint; else,
 /// when r does not beat `threshold`, an approach over the last few waypoints — the base moved
@@ -264,11 +273,9 @@ void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<
   const auto at = [&](std::size_t waypoint) -> const JointVector& {
     return waypoint == 0 ? start[static_cast<std::size_t>(i)] : chain.q[waypoint - 1];
   };
-  // The ASR's IK holds the grasp to its own (looser) tolerance: polished to tracking's, base kept.
-  const auto polished = kinematics::solveIk(model, team.graspInWorld(i, objectPath[k]), asrWitness, kinematics::IkMode::BaseFixed,
-                                            tracking.ik, kws);
-  if (polished.status != kinematics::IkStatus::Solved || !withinStepLimits(asrWitness, polished.q, tracking)) return;
-  const JointVector& w = polished.q;
+  const auto polished = polishedGrasp(model, team.graspInWorld(i, objectPath[k]), asrWitness, tracking, kws);
+  if (!polished) return;
+  const JointVector& w = *polished;
   kinematics::computeFrames(model, w, kws);
   const MetricValue witness = planning::safeMetric(scene, i, w, objectPath[k], kws);
   if (!witness.ok || !(witness.value > r.metric.value)) return;
@@ -472,10 +479,9 @@ std::optional<ResolvedConfiguration> resumeAtAnchor(const planning::PlanningScen
       tried = tried || (earlier && earlier->size() == hint->size() && (*earlier - *hint).cwiseAbs().maxCoeff() < kSameStart);
     }
     if (tried) continue;
-    // The ASR's IK holds the grasp to its own (looser) tolerance; what the checks followed, to tracking's.
-    const auto polished = kinematics::solveIk(model, grasp, *hint, kinematics::IkMode::BaseFixed, tracking.ik, kws);
-    if (polished.status != kinematics::IkStatus::Solved || !withinStepLimits(*hint, polished.q, tracking)) continue;
-    JointVector target = polished.q;
+    const auto polished = polishedGrasp(model, grasp, *hint, tracking, kws);
+    if (!polished) continue;
+    JointVector target = *polished;
     target[2] = arrived.q[2] + std::remainder(target[2] - arrived.q[2], 2.0 * std::numbers::pi);  // the base turns the short way
     if ((target - arrived.q).cwiseAbs().maxCoeff() < kSameStart) continue;  // there already: following on from it failed
     if (!robotFree(scene, i, target, objectPath[j], ws)) continue;
