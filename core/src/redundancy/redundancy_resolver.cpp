@@ -323,15 +323,23 @@ void takeWitness(const planning::PlanningScene& scene, int i, const std::vector<
 
 /// The steps of robot i from r.q to `target` while the object waits at `objectPose`: equal
 /// steps of at most half the step limits, the arm at each solved from the blend of both arms
-/// (else from the last step's), each step passing tracking's checks. The steps from r (first) up
-/// to the one before `target`; empty when a step fails.
+/// (else from the last step's), each step passing tracking's checks. Where the base cannot take
+/// the blended place (the arm at the edge of its reach: a base that turned far from its formation
+/// to pass a gap, scenes (a) and (e)), whole-body IK from the blend lets it step beside it; steps
+/// toward `target` from wherever that left the robot follow the schedule, up to as many again.
+/// The steps from r (first) up to the one before `target`; empty when a step fails.
 Reposition stepInPlace(const planning::PlanningScene& scene, int i, const Pose& objectPose, const Pose& grasp,
                        const ResolvedConfiguration& r, const JointVector& target, const TrackingParams& tracking,
                        collision::TeamWorkspace& ws) {
-  JointVector d = target - r.q;
-  d[2] = std::remainder(d[2], 2.0 * std::numbers::pi);
-  double largest = std::max(d.head<2>().norm() / tracking.maxBaseStep, std::abs(d[2]) / tracking.maxJointStep);
-  if (d.size() > kBaseDof) largest = std::max(largest, d.tail(d.size() - kBaseDof).cwiseAbs().maxCoeff() / tracking.maxJointStep);
+  // How many steps of the step limits the move from a to `target` takes.
+  const auto stepsTo = [&](const JointVector& a) {
+    JointVector d = target - a;
+    d[2] = std::remainder(d[2], 2.0 * std::numbers::pi);
+    double largest = std::max(d.head<2>().norm() / tracking.maxBaseStep, std::abs(d[2]) / tracking.maxJointStep);
+    if (d.size() > kBaseDof) largest = std::max(largest, d.tail(d.size() - kBaseDof).cwiseAbs().maxCoeff() / tracking.maxJointStep);
+    return std::make_pair(d, largest);
+  };
+  const auto [d, largest] = stepsTo(r.q);
   // Twice the steps the limits need: IK from a blended seed does not land on the blend.
   const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * largest)));
   const auto& model = *scene.problem->team->members[static_cast<std::size_t>(i)].robot;
@@ -340,23 +348,32 @@ Reposition stepInPlace(const planning::PlanningScene& scene, int i, const Pose& 
   out.q.push_back(r.q);
   out.metrics.push_back(r.metric);
   JointVector q = r.q;
-  for (int s = 1; s < steps; ++s) {
-    JointVector seed = r.q + (static_cast<double>(s) / steps) * d;
+  // One step from q to a configuration holding the grasp near `seed`.
+  const auto advance = [&](JointVector seed) {
+    const auto acceptable = [&](const kinematics::IkResult& ik) {
+      return ik.status == kinematics::IkStatus::Solved && withinStepLimits(q, ik.q, tracking) &&
+             baseClearEnough(scene, i, ik.q, tracking) && robotFree(scene, i, ik.q, objectPose, ws);
+    };
     auto ik = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, tracking.ik, kws);
-    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(q, ik.q, tracking)) {
+    if (!acceptable(ik)) {
       seed.tail(seed.size() - kBaseDof) = q.tail(q.size() - kBaseDof);  // the arm from the last step instead
       ik = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::BaseFixed, tracking.ik, kws);
     }
-    if (ik.status != kinematics::IkStatus::Solved || !withinStepLimits(q, ik.q, tracking) || !baseClearEnough(scene, i, ik.q, tracking) ||
-        !robotFree(scene, i, ik.q, objectPose, ws)) {
-      return {};
-    }
+    if (!acceptable(ik)) ik = kinematics::solveIk(model, grasp, seed, kinematics::IkMode::WholeBody, tracking.ik, kws);
+    if (!acceptable(ik)) return false;
     q = ik.q;
     kinematics::computeFrames(model, q, kws);
     out.q.push_back(q);
     out.metrics.push_back(planning::safeMetric(scene, i, q, objectPose, kws));
+    return true;
+  };
+  for (int s = 1; s < steps; ++s) {
+    if (!advance(r.q + (static_cast<double>(s) / steps) * d)) return {};
   }
-  if (!withinStepLimits(q, target, tracking)) return {};
+  for (int extra = 0; !withinStepLimits(q, target, tracking); ++extra) {
+    const auto [rest, restSteps] = stepsTo(q);
+    if (extra == steps || !advance(q + std::min(1.0, 0.5 / restSteps) * rest)) return {};
+  }
   return out;
 }
 

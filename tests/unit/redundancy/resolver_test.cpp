@@ -514,6 +514,59 @@ TEST(RedundancyResolution, ARobotBelowTheThresholdAtACheckedStateMovesToAWitness
   }
 }
 
+TEST(RedundancyResolution, ARobotWhoseBaseCannotTakeTheStraightWayToTheWitnessStepsBesideIt) {
+  // Taken from a default plan of scene (a) (seed 29, one thread): just past the wall's gap robot
+  // r1 (iiwa) arrives at a checked state with its base turned 1.46 rad and 0.87 m from where the
+  // state's witness has it (f_RC 0.001, its formation factor 0.002). Moving the base straight to
+  // the witness's place with the arm solved for a fixed base fails at the first step (the grasp
+  // leaves the arm's reach there); whole-body IK from the blend lets the base step beside it, and
+  // the robot arrives at the witness while the object waits.
+  const auto& s = test::shippedPlanningScene("a");
+  const auto pose = [](double x, double y, double z, double qx, double qy, double qz, double qw) {
+    Pose p = Pose::Identity();
+    p.translation() = Eigen::Vector3d(x, y, z);
+    p.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+    return p;
+  };
+  const std::vector<Pose> path{
+      pose(10.489703555227887, 7.061633054942904, 0.9687052001551204, 0.009957868264523115, 0.010883366849669309,
+           0.8177757889781722, 0.5753478531695152),
+      pose(10.491235230636816, 7.061398865222758, 0.9686832515743554, 0.009960820824196328, 0.010886139150841976,
+           0.817791980389502, 0.575324735113582)};
+  const auto joints = [](std::initializer_list<double> v) {
+    JointVector q(static_cast<Eigen::Index>(v.size()));
+    std::copy(v.begin(), v.end(), q.data());
+    return q;
+  };
+  const std::vector<JointVector> arriving{
+      joints({10.439719983325919, 5.371620936876603, 0.42122572840306188, 1.5391229399460011, 1.1510145786114574,
+              -0.94184629528336139, -2.0816711496638907, -0.31170123281074136, -1.7801832198091361, 0.8495423468533071}),
+      joints({9.8146021301999351, 8.9435141127745013, -1.2260112524784896, -0.18450813714729239, -1.0910780364105217,
+              1.1871001925519531, -3.2337868716222951, -1.3865451849392305, -1.6007608161552425})};
+  const JointVector witness = joints({11.232966363585255, 5.0111258877010689, 1.8776211639165616, 0.72046037852017031,
+                                      1.3745601320082887, -1.0897387578782198, -1.52646725587064, 0.21628127516557591,
+                                      -0.84902966228486487, 0.96178959380360995});
+  ResolverParams params = unrefined();
+  params.maxEvaluations = 0;  // plain tracking: the robots arrive as they did there
+  const auto plain = resolvePath(s, path, arriving, params);
+  ASSERT_TRUE(plain.ok) << plain.failure;
+  PathHints hints;
+  hints.threshold = 0.4;
+  ASSERT_LT(plain.metrics[1][0].value, hints.threshold) << "r1 arrives above the threshold: this test checks nothing";
+  hints.witnesses.resize(path.size());
+  hints.witnesses[1] = {witness, plain.configurations[1][1]};
+  const auto moved = resolvePath(s, path, arriving, params, nullptr, &hints);
+  ASSERT_TRUE(moved.ok) << moved.failure;
+  EXPECT_EQ(moved.repositions, 1);
+  EXPECT_GT(moved.metrics.back()[0].value, hints.threshold);
+  EXPECT_LT((moved.configurations.back()[0] - witness).cwiseAbs().maxCoeff(), 1e-9);
+  for (std::size_t k = 2; k < moved.configurations.size(); ++k) {
+    EXPECT_TRUE(moved.objectPath[k].isApprox(path[1], 1e-12));
+    EXPECT_TRUE(withinStepLimits(moved.configurations[k - 1][0], moved.configurations[k][0], params.tracking)) << k;
+    EXPECT_LT(residual(s, 0, moved.configurations[k][0], path[1]), 1e-3) << k;
+  }
+}
+
 TEST(RedundancyResolution, ARobotThatCannotFollowGoesBackToTheLastCheckedStateAndFollowsOnFromWhatTheChecksFollowed) {
   // Scene (a)'s object pushed 2 m toward the workspace's edge at x = 0. Robot r1 starts with its
   // base turned (its footprint reaching further along x) and keeps it turned (no recentering); the
