@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <numbers>
+#include <string>
 #include <random>
 #include <iostream>
 
@@ -156,11 +158,18 @@ int solveStart(const std::string& path, bool keepBases) {
   ik.maxAttempts = 1;
   ik.maxIterations = 200;
   std::mt19937_64 rng(1);
+  // Link poses of the robots placed so far: a base is not proposed on top of another robot.
+  std::vector<std::vector<Pose>> placedLinks;
   for (int i = 0; i < team.size(); ++i) {
     const auto& robot = *team.members[static_cast<std::size_t>(i)].robot;
     const Pose grasp = team.graspInWorld(i, problem.startObjectPose);
     Eigen::Vector2d approach = grasp.linear().col(2).head<2>();
-    if (approach.norm() < 1e-6) approach = Eigen::Vector2d::UnitX();
+    if (approach.norm() < 0.3) {
+      // A grasp from above (or below) points nowhere on the ground: the base stands outward of
+      // the object's centre, behind the grasp as seen from it.
+      approach = problem.startObjectPose.translation().head<2>() - grasp.translation().head<2>();
+      if (approach.norm() < 1e-6) approach = Eigen::Vector2d::UnitX();
+    }
     approach.normalize();
     const double behind = std::atan2(approach.y(), approach.x());
     const double mount = robot.armJoints().front().origin.translation().x();
@@ -174,13 +183,24 @@ int solveStart(const std::string& path, bool keepBases) {
     }
     double bestScore = -1.0, bestMu = 0.0, bestB = 0.0, bestMargin = 0.0;
     JointVector best;
+    std::vector<Pose> bestLinks;
+    // Why no candidate was kept, counted: what the failure message says.
+    int solutions = 0, inCollision = 0, onAnotherRobot = 0;
     // Scores a collision-free configuration q (base clearance `clearance`); `preference` > 1
     // lets it win against candidates that score up to that factor more.
     const auto consider = [&](const JointVector& q, double clearance, double preference) {
+      ++solutions;
       kinematics::computeLinkPoses(robot, q, ws);
       if (checker->robotEnvironmentContact(i, ws.linkPoses) || checker->selfContact(i, ws.linkPoses) ||
           checker->robotObjectContact(i, ws.linkPoses, problem.startObjectPose)) {
+        ++inCollision;
         return;
+      }
+      for (int j = 0; j < i; ++j) {
+        if (checker->robotRobotContact(i, ws.linkPoses, j, placedLinks[static_cast<std::size_t>(j)])) {
+          ++onAnotherRobot;
+          return;
+        }
       }
       const double margin = std::min(1e9, jointLimitMargin(robot, q).margin);
       const double mu = std::clamp(kinematics::manipulability(robot, q, ws) / muMax, 0.0, 1.0);
@@ -192,11 +212,17 @@ int solveStart(const std::string& path, bool keepBases) {
         bestMu = mu;
         bestB = b;
         bestMargin = margin;
+        bestLinks = ws.linkPoses;
       }
     };
+    int basesTried = 0, basesTooClose = 0;
     const auto tryBase = [&](const Eigen::Vector3d& base) {
+      ++basesTried;
       const double clearance = checker->baseClearance(i, base.x(), base.y(), base.z());
-      if (clearance < minClearance) return;
+      if (clearance < minClearance) {
+        ++basesTooClose;
+        return;
+      }
       for (const auto& s : seeds) {
         JointVector seed = s;
         seed.head<3>() = base;
@@ -224,16 +250,40 @@ int solveStart(const std::string& path, bool keepBases) {
       }
     }
     if (bestScore < 0) {
-      std::cerr << "robot '" << team.members[static_cast<std::size_t>(i)].name
-                << (keepBases ? "': no collision-free IK solution from its start base, or that base is closer than "
-                              : "': no collision-free IK solution around its grasp with the base ")
-                << minClearance << " m " << (keepBases ? "to an obstacle\n" : "clear of obstacles\n");
+      const std::string& name = team.members[static_cast<std::size_t>(i)].name;
+      std::cerr << "robot '" << name << "': ";
+      if (keepBases && basesTooClose > 0) {
+        const JointVector& own = problem.startConfigurations[static_cast<std::size_t>(i)];
+        std::cerr << "its start base is " << checker->baseClearance(i, own[0], own[1], own[2])
+                  << " m from the nearest obstacle or the workspace edge (at least " << minClearance << " m needed)\n";
+      } else if (basesTooClose == basesTried) {
+        std::cerr << "no base place around its grasp keeps " << minClearance << " m from the obstacles (" << basesTried
+                  << " tried)\n";
+      } else if (solutions == 0) {
+        std::cerr << "the grasp is out of the arm's reach " << (keepBases ? "from its start base" : "from every base place tried")
+                  << " (no IK solution from " << (basesTried - basesTooClose) * static_cast<int>(seeds.size()) << " seeds)\n";
+      } else {
+        std::cerr << "no collision-free IK solution " << (keepBases ? "from its start base" : "around its grasp") << ": of "
+                  << solutions << " solutions, " << inCollision << " in collision with the environment, itself or the object, "
+                  << onAnotherRobot << " with a robot placed before it\n";
+      }
       return 1;
     }
+    // F is 1 at the start (the start is the formation): f_RC there is μ · B.
+    const double startMetric = bestMu * bestB, defaultThreshold = 0.4;
+    char note[160] = "";
+    if (!(startMetric > defaultThreshold)) {
+      std::snprintf(note, sizeof note, " (f_RC at the start %.2f, not above the default threshold %.1f: --strict-threshold refuses it)",
+                    startMetric, defaultThreshold);
+    } else if (startMetric <= 0.5) {
+      std::snprintf(note, sizeof note, " (f_RC at the start %.2f: little margin above the default threshold %.1f)", startMetric,
+                    defaultThreshold);
+    }
     std::printf("# %s: dexterity %.2f, base clearance factor %.2f, %.2f rad from the nearest joint limit%s\n",
-                team.members[static_cast<std::size_t>(i)].name.c_str(), bestMu, bestB, bestMargin,
-                bestMu * bestB > 0.5 ? "" : " (f_RC at the start below 0.5: little margin above the default threshold 0.4)");
+                team.members[static_cast<std::size_t>(i)].name.c_str(), bestMu, bestB, bestMargin, note);
+    best[2] = std::remainder(best[2], 2.0 * std::numbers::pi);  // the base's yaw in [-π, π]
     solved.push_back(best);
+    placedLinks.push_back(std::move(bestLinks));
   }
   collision::TeamWorkspace tws(team);
   const auto report = collision::checkCompositeState(*checker, problem.startObjectPose, solved, 1e-6,

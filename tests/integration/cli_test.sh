@@ -92,6 +92,30 @@ grep -q "# r1: no start of 9 values in the file; solved from its grasp" "$scratc
 expect 1 "solve-start --keep-bases: a scene without robot starts" "$cli" solve-start --keep-bases "$scratch/no-starts.yaml"
 grep -q "robot 'r1': --keep-bases needs its start" "$scratch/out.txt" ||
   { echo "FAIL: --keep-bases names the robot without a start"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# Two robots grasping a crate from above (the grasps point nowhere on the ground): their bases
+# stand outward of the crate, apart, not on top of each other.
+cat > "$scratch/from-above.yaml" <<EOF
+name: from-above
+environment:
+  resolution: 0.05
+  workspace: {min: [0, 0, 0], max: [14, 8, 3]}
+  obstacles: []
+object: {name: crate, size: [0.6, 0.4, 0.3]}
+team:
+  - {name: left, robot: $src/configs/robots/ur5_omni.yaml, grasp: {xyz: [-0.2, 0, 0.15], rpy: [3.14159265, 0, 0]}}
+  - {name: right, robot: $src/configs/robots/iiwa14_omni.yaml, grasp: {xyz: [0.2, 0, 0.15], rpy: [3.14159265, 0, 0]}}
+start: {xyz: [2.5, 4.0, 0.8], rpy: [0, 0, 0.785398]}
+goal: {xyz: [12.0, 4.2, 0.8], rpy: [0, 0, 0]}
+bounds: {x: [0.5, 13.5], y: [0.5, 7.5], z: [0.5, 1.3], roll: [-0.25, 0.25], pitch: [-0.25, 0.25], yaw: [-3.1416, 3.1416]}
+EOF
+expect 0 "solve-start: grasps from above" "$cli" solve-start "$scratch/from-above.yaml"
+grep -q "# valid start" "$scratch/out.txt" || { echo "FAIL: solve-start places the bases apart"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# A base kept where the grasp is out of its arm's reach: solve-start says so.
+sed "/name: right/ s|grasp: {|start: [5.5, 4.0, 0, 0, 0, 0, 0, 0, 0, 0], grasp: {|; /name: left/ s|grasp: {|start: [1.9, 3.4, 0.785398, 0, 0, 0, 0, 0, 0], grasp: {|" \
+  "$scratch/from-above.yaml" > "$scratch/out-of-reach.yaml"
+expect 1 "solve-start --keep-bases: a grasp out of reach" "$cli" solve-start --keep-bases "$scratch/out-of-reach.yaml"
+grep -q "robot 'right': the grasp is out of the arm's reach from its start base" "$scratch/out.txt" ||
+  { echo "FAIL: solve-start names the unreachable grasp"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # A start joint at its limit: check warns, solve-start --keep-bases gives that arm room and keeps
 # every base and every arm that had room, and check is then quiet.
 pinned_r3="[2.000000, 7.500000, -0.000000, 6.099538, 6.261305, -1.121065, -1.998647, -1.387149, -3.141593]"
