@@ -49,6 +49,15 @@ std::vector<double> numbers(const std::string& text, std::size_t count, const st
   return values;
 }
 
+/// The server names an uploaded scene by its request field ("inline_problem: …"); the user knows
+/// it by its file.
+CallError namingTheFile(const CallError& e, const std::string& file) {
+  std::string message = std::string(e.what()).substr(e.code().size() + 2);
+  const std::string field = "inline_problem: ";
+  if (message.rfind(field, 0) == 0) message = file + ": " + message.substr(field.size());
+  return CallError(e.code(), message);
+}
+
 int plan(PlannerClient& client, const PlanOptions& o) {
   v1::PlanObjectPathRequest request;
   if (!o.scene.empty()) {
@@ -88,14 +97,19 @@ int plan(PlannerClient& client, const PlanOptions& o) {
   };
   v1::PlanObjectPathResponse response;
   try {
-    response = client.plan(request, showProgress);
+    try {
+      response = client.plan(request, showProgress);
+    } catch (const CallError& e) {
+      // Behind a load balancer the uploads may have gone to another replica: send the models with
+      // the plan itself, once.
+      if (o.scene.empty() || !lacksUploadedModel(e, request.inline_problem())) throw;
+      std::cerr << "m3plan: " << e.what() << "\nm3plan: sending the scene's models with the plan\n";
+      *request.mutable_inline_problem() = selfContainedScene(o.scene);
+      response = client.plan(request, showProgress);
+    }
   } catch (const CallError& e) {
-    // Behind a load balancer the uploads may have gone to another replica: send the models with
-    // the plan itself, once.
-    if (o.scene.empty() || !lacksUploadedModel(e, request.inline_problem())) throw;
-    std::cerr << "m3plan: " << e.what() << "\nm3plan: sending the scene's models with the plan\n";
-    *request.mutable_inline_problem() = selfContainedScene(o.scene);
-    response = client.plan(request, showProgress);
+    if (o.scene.empty()) throw;
+    throw namingTheFile(e, o.scene);
   }
   if (terminal && !o.progressLines) std::fprintf(stderr, "\r\033[K");
   std::cout << (o.scene.empty() ? "problem " + o.problem : "scene " + o.scene) << " (" << response.problem_id() << ")\n";

@@ -116,6 +116,11 @@ sed "/name: right/ s|grasp: {|start: [5.5, 4.0, 0, 0, 0, 0, 0, 0, 0, 0], grasp: 
 expect 1 "solve-start --keep-bases: a grasp out of reach" "$cli" solve-start --keep-bases "$scratch/out-of-reach.yaml"
 grep -q "robot 'right': the grasp is out of the arm's reach from its start base" "$scratch/out.txt" ||
   { echo "FAIL: solve-start names the unreachable grasp"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# A scene file the server refuses: the message names the file and the coordinate out of range.
+sed "s|^goal: {xyz: \[12.0, 4.2, 0.8\]|goal: {xyz: [12.0, 4.2, 0.15]|" "$scratch/out-of-reach.yaml" > "$scratch/goal-low.yaml"
+expect 1 "a goal below the bounds" "$cli" plan --scene "$scratch/goal-low.yaml" --time 5
+grep -qF "INVALID_ARGUMENT: $scratch/goal-low.yaml: the goal object pose is outside 'bounds' (z = 0.150 m, not in [0.500, 1.300])" \
+  "$scratch/out.txt" || { echo "FAIL: the refusal names the file and the coordinate"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # A start joint at its limit: check warns, solve-start --keep-bases gives that arm room and keeps
 # every base and every arm that had room, and check is then quiet.
 pinned_r3="[2.000000, 7.500000, -0.000000, 6.099538, 6.261305, -1.121065, -1.998647, -1.387149, -3.141593]"

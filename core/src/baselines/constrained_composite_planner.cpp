@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <mutex>
 #include <numbers>
 #include <sstream>
@@ -444,8 +445,8 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
     if (auto why = planning::detail::startRefusal(scene_, params); !why.empty()) return finish(PlanStatus::InvalidStart, why);
     collision::TeamWorkspace ws(team);
     const double minClearance = params.resolver.tracking.minBaseClearance;
-    if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
-      return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
+    if (auto out = problem.objectBounds.outside(toMinimalPose(problem.goalObjectPose)); !out.empty()) {
+      return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds (" + out + ")");
     }
     if (scene_.checker->objectCollides(problem.goalObjectPose)) {
       return finish(PlanStatus::InvalidGoal, "goal: the object collides with the environment");
@@ -661,7 +662,7 @@ PlanResult ConstrainedCompositePlanner::plan(const PlanParams& params, const std
   }
   if (cancel && cancel->load()) return finish(PlanStatus::Cancelled, "cancelled by the caller");
   std::ostringstream limit;
-  limit << params.timeLimit;
+  limit << std::setprecision(3) << params.timeLimit;
   if (outcome.pathsFound > 0 && !outcome.lastFailure.empty()) {
     return finish(PlanStatus::NotFollowable, std::to_string(outcome.pathsFound) +
                                                  " composite paths found, none passed the validation (last: " +

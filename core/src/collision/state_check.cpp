@@ -87,8 +87,8 @@ StateReport checkCompositeState(const SceneCollisionChecker& checker, const Pose
     add(StateFault::BadConfiguration, -1, "the object pose is not finite");
     return report;
   }
-  if (bounds && !bounds->contains(toMinimalPose(objectPose))) {
-    add(StateFault::ObjectOutOfBounds, -1, "the object pose is outside the problem's bounds");
+  if (auto out = bounds ? bounds->outside(toMinimalPose(objectPose)) : std::string(); !out.empty()) {
+    add(StateFault::ObjectOutOfBounds, -1, "the object pose is outside the problem's bounds (" + out + ")");
   }
   if (checker.objectCollides(objectPose)) add(StateFault::ObjectCollision, -1, "the object collides with the environment");
   if (static_cast<int>(configurations.size()) != n) {

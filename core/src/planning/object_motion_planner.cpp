@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <sstream>
 #include <mutex>
@@ -1056,8 +1057,8 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
         }
       }
     }
-    if (!problem.objectBounds.contains(toMinimalPose(problem.goalObjectPose))) {
-      return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds");
+    if (auto out = problem.objectBounds.outside(toMinimalPose(problem.goalObjectPose)); !out.empty()) {
+      return finish(PlanStatus::InvalidGoal, "the goal object pose is outside the bounds (" + out + ")");
     }
     auto space = detail::makeObjectStateSpace(problem.objectBounds, detail::objectRotationWeight(problem));
     ob::ScopedState<> goal(space);
@@ -1146,7 +1147,7 @@ PlanResult ObjectMotionPlanner::plan(const PlanParams& params, const std::atomic
   if (!outcome.fault.empty()) return finish(PlanStatus::PlannerError, "planner " + params.planner + " failed: " + outcome.fault);
   if (cancel && cancel->load()) return finish(PlanStatus::Cancelled, "cancelled by the caller");
   std::ostringstream limit;
-  limit << params.timeLimit;
+  limit << std::setprecision(3) << params.timeLimit;  // a deadline's share is no round number
   // No failure recorded: the time limit cut every resolution short, so nothing says the robots
   // could not follow — that is a time-out.
   if (c.objectPathsFound > 0 && outcome.lastFailure.empty()) {

@@ -211,8 +211,12 @@ Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
     r.fail("malformed value at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 
-  if (!p.objectBounds.contains(toMinimalPose(p.startObjectPose))) r.fail("the start object pose is outside 'bounds'");
-  if (!p.objectBounds.contains(toMinimalPose(p.goalObjectPose))) r.fail("the goal object pose is outside 'bounds'");
+  if (auto out = p.objectBounds.outside(toMinimalPose(p.startObjectPose)); !out.empty()) {
+    r.fail("the start object pose is outside 'bounds' (" + out + ")");
+  }
+  if (auto out = p.objectBounds.outside(toMinimalPose(p.goalObjectPose)); !out.empty()) {
+    r.fail("the goal object pose is outside 'bounds' (" + out + ")");
+  }
   return p;
 }
 
