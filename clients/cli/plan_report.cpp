@@ -80,9 +80,18 @@ void printPlanSummary(const v1::PlanObjectPathResponse& r, std::ostream& out) {
     if (r.repositions() > 0) out << format(" (%d robot moves there while the object waited)", r.repositions());
     out << "\n";
   }
+  const v1::RobotMetrics* lowest = nullptr;
   for (const auto& m : r.metrics()) {
     out << format("  %-6s f_RC min %.3f, 5th percentile %.3f, median %.3f\n", m.robot().c_str(), m.min(), m.p5(),
                   m.median());
+    if (!lowest || m.min() < lowest->min()) lowest = &m;
+  }
+  // The threshold binds at the checked states (Alg. 1); between them a robot may pass lower, which
+  // a user reading "validated" would not expect.
+  if (lowest && !(lowest->min() > r.threshold())) {
+    out << format("  note: robot '%s' passes f_RC %.3f on the way, not above the threshold %.2f "
+                  "(it binds at checked states; --strict-threshold holds it at every waypoint)\n",
+                  lowest->robot().c_str(), lowest->min(), r.threshold());
   }
   const auto& v = r.validation();
   out << format("validation: %s; closed-chain residual %.2e m / %.2e rad, min base clearance %.3f m, max joint step "

@@ -69,6 +69,11 @@ expect 0 "plan --strict-threshold --control-period 0.01" "$cli" plan --local --s
   --strict-threshold --control-period 0.01 --min-base-clearance 0.05
 grep -q "resampled every 0.010 s" "$scratch/out.txt" && grep -q "timing: .* s to execute within the velocity and acceleration limits" "$scratch/out.txt" ||
   { echo "FAIL: plan report lacks the timing or the resampling"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+! grep -q "note: robot" "$scratch/out.txt" || { echo "FAIL: a strict plan notes f_RC below thres"; failures=$((failures + 1)); }
+# By default the threshold binds at the checked states only: the report says where a robot passes lower.
+expect 0 "plan: f_RC below thres between checked states" "$cli" plan --local --scene "$src/configs/scenes/a.yaml" --seed 3 --threads 1
+grep -q "note: robot 'r[12]' passes f_RC 0\.[0-3][0-9]* on the way, not above the threshold 0.40 (it binds at checked states; --strict-threshold" \
+  "$scratch/out.txt" || { echo "FAIL: the report notes f_RC below thres"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # Scene (e) with r4 where it first stood, 0.25 m from the first wall: f_RC 0.28 at the start.
 sed "s|\.\./robots/|$src/configs/robots/|; /name: r4/,/start:/ s|start: \[.*\]|start: [5.300000, 7.500000, 3.141593, -0.617046, 2.086629, -1.071090, 1.475366, -0.118054, 0.699664, -0.608142]|" \
   "$src/configs/scenes/e.yaml" > "$scratch/e-low-start.yaml"
