@@ -8,6 +8,7 @@
 #include <optional>
 #include <queue>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "m3plan/collision/collision_world.hpp"
@@ -61,6 +62,25 @@ class GroundConnection {
       }
     }
     return false;
+  }
+
+  /// Whether any cell within `radius` of `to` is accepted by `holds`, and any such cell where a
+  /// base fits (passable): what a refusal says.
+  std::pair<bool, bool> holdingPlaces(const Eigen::Vector2d& to, double radius,
+                                      const std::function<bool(const Eigen::Vector2d&)>& holds) const {
+    bool anywhere = false;
+    const double cell = field_.cellSize();
+    int i0 = 0, j0 = 0, i1 = 0, j1 = 0;
+    cellOf(to - Eigen::Vector2d::Constant(radius), i0, j0);
+    cellOf(to + Eigen::Vector2d::Constant(radius), i1, j1);
+    for (int j = std::max(0, j0); j <= std::min(ny_ - 1, j1); ++j) {
+      for (int i = std::max(0, i0); i <= std::min(nx_ - 1, i1); ++i) {
+        if ((centre(i, j) - to).norm() > radius + cell || !holds(centre(i, j))) continue;
+        anywhere = true;
+        if (passable(i, j)) return {true, true};
+      }
+    }
+    return {anywhere, false};
   }
 
  private:
@@ -145,10 +165,22 @@ std::string groundReachabilityRefusal(const PlanningScene& scene, double closedC
     if (ground.connects(q.head<2>(), grasp.head<2>(), reach, holds).value_or(true)) continue;
     std::ostringstream why;
     why.precision(2);
-    why << std::fixed << "robot '" << member.name << "': its base cannot get from its start to any place its arm could hold "
-        << "its goal grasp at (" << grasp.x() << ", " << grasp.y() << ") from: no ground its footprint ("
-        << member.robot->footprintLength() << " m × " << member.robot->footprintWidth()
-        << " m) fits on connects them — a wall or obstacles close the way";
+    why << std::fixed << "robot '" << member.name << "': ";
+    // Say which: the arm reaches the grasp from nowhere, or only from where the base does not fit,
+    // or the base cannot drive there.
+    const auto [anywhere, fitting] = ground.holdingPlaces(grasp.head<2>(), reach, holds);
+    if (!anywhere) {
+      why << "its arm cannot hold its goal grasp at (" << grasp.x() << ", " << grasp.y() << ", " << grasp.z()
+          << ") from any base place (beyond the reach of its links)";
+    } else if (!fitting) {
+      why << "its arm could hold its goal grasp at (" << grasp.x() << ", " << grasp.y() << ", " << grasp.z()
+          << ") only from places its footprint (" << member.robot->footprintLength() << " m × "
+          << member.robot->footprintWidth() << " m) does not fit on";
+    } else {
+      why << "its base cannot get from its start to any place its arm could hold its goal grasp at (" << grasp.x() << ", "
+          << grasp.y() << ") from: no ground its footprint (" << member.robot->footprintLength() << " m × "
+          << member.robot->footprintWidth() << " m) fits on connects them — a wall or obstacles close the way";
+    }
     return why.str();
   }
   return "";

@@ -64,6 +64,19 @@ TEST(GroundReachability, AWallAcrossTheHallCutsTheGoalOff) {
   EXPECT_EQ(r.timing.guidePathsFound, 0);
 }
 
+TEST(GroundReachability, AGoalAboveEveryArmsReachIsSaidToBeOutOfReachNotWalledOff) {
+  // The hall with a wide door and the goal raised to 2.4 m: no wall cuts it off, no arm
+  // reaches that high from any base place, and the refusal says so.
+  const test::TempDir dir("high-goal");
+  auto problem = std::make_shared<world::Problem>(*hallWithWall(dir, 8.0).problem);  // a door wider than the team
+  problem->goalObjectPose.translation().z() = 2.4;
+  problem->objectBounds.upper[2] = 2.6;
+  const auto scene = plugin_host::createPlanningScene(test::builtinPlugins(), problem);
+  const std::string why = groundReachabilityRefusal(scene, kTolerance);
+  EXPECT_THAT(why, HasSubstr("robot 'r1': its arm cannot hold its goal grasp at ("));
+  EXPECT_THAT(why, HasSubstr("2.40) from any base place"));
+}
+
 TEST(GroundReachability, ADoorNarrowerThanEveryBaseCutsTheGoalOff) {
   const test::TempDir dir("narrow-door");
   EXPECT_THAT(groundReachabilityRefusal(hallWithWall(dir, 0.3), kTolerance), HasSubstr("robot 'r1'"));
