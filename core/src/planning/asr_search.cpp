@@ -51,7 +51,10 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
   const JointVector startArm = startQ.tail(robot.armDof());
   const JointVector neutralArm = robot.neutralArmConfiguration();
   const kinematics::IkParams ik = params.ikFor(robot.armDof());
-  int noIk = 0, collision = 0, low = 0, close = 0;
+  // low: solved below the bar; bounded: refused before IK, the metric's bound for the base place
+  // alone not above it (formation, clearance), which "below the threshold" would misread as a
+  // poor arm configuration.
+  int noIk = 0, collision = 0, low = 0, bounded = 0, close = 0;
   double bestBelow = -1.0;  // the best f_RC,i of the IK solutions below the bar: how far off the region is
   auto consider = [&](const Eigen::Vector3d& base, const JointVector& armSeed) {
     ++result.samples;
@@ -62,7 +65,7 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
       bound = 1.0;  // a failing bound only costs the IK it would have saved
     }
     if (!(bound > bar(result))) {
-      ++low;
+      ++bounded;
       return true;
     }
     ++result.ikCalls;
@@ -102,17 +105,18 @@ AsrResult searchAllowedSamplingRegion(const PlanningScene& scene, const AsrQuery
     more = consider(region.at(u), neutralArm);
   }
   if (!result.nonEmpty) {
-    const int worst = std::max({noIk, collision, low, close, result.metricFailures});
+    const int worst = std::max({noIk, collision, low + bounded, close, result.metricFailures});
     result.reason = worst == 0               ? "no sample"
                     : worst == noIk          ? "no IK solution from any base sample"
                     : worst == collision     ? "every IK solution collides"
                     : worst == close         ? "the bases are too close to obstacles (min_base_clearance)"
-                    : worst == low           ? "no configuration above the metric threshold"
+                    : worst == low + bounded ? "no configuration above the metric threshold"
                                              : "the metric failed on every sample";
     // The other rejections too: a failing metric plugin must show even where IK fails more often.
     std::ostringstream counts;
     counts << " (" << result.samples << " samples: " << noIk << " without IK, " << collision << " in collision, "
-           << low << " below the threshold, " << close << " closer than " << query.minBaseClearance
+           << low << " solved below the threshold, " << bounded << " whose base place alone cannot beat it, " << close
+           << " closer than " << query.minBaseClearance
            << " m to an obstacle, " << result.metricFailures << " metric failures";
     if (bestBelow >= 0.0) {
       counts.precision(3);
