@@ -173,7 +173,8 @@ int main(int argc, char** argv) {
   auto* plugins = app.add_subcommand("plugins", "list the plugins that load here (and those refused)");
   plugins->add_option("--plugin-path", pluginDirs, "extra plugin directory (repeatable)");
   auto* planners = app.add_subcommand("planners", "list the OMPL planners");
-  auto* validate = app.add_subcommand("validate", "validate a plan written by `plan --out` against its problem file");
+  auto* validate = app.add_subcommand(
+      "validate", "validate a plan written by `plan --out` against its problem file (its checks, and its start and goal)");
   validate->add_option("plan", planFile, "plan JSON")->required();
   validate->add_option("--scene", scene, "the problem file it was planned on")->required();
 

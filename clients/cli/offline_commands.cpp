@@ -330,10 +330,40 @@ int validatePlan(const std::string& planJson, const std::string& scenePath) {
                                                  params.resolver.tracking);
   for (const auto& c : v.checks) {
     std::printf("  %-14s %s  worst %.3g %s%s%s\n", c.name.c_str(), c.passed ? "passed" : "FAILED", c.worst, c.unit.c_str(),
-                c.detail.empty() ? "" : ": ", c.detail.c_str());
+                c.detail.empty() ? "" : "; first at ", c.detail.c_str());
   }
-  std::printf("%s: %d waypoints, %s\n", planJson.c_str(), v.waypoints, v.valid ? "valid" : ("INVALID: " + v.firstFailure).c_str());
-  return v.valid ? 0 : 3;
+  // The plan must be one of this scene's problem: from its start (object and robots) to its goal.
+  std::string endsFailure;
+  if (!path.objectPath.empty()) {
+    const auto poseOff = [](const Pose& a, const Pose& b) {
+      return std::max((a.translation() - b.translation()).norm(), Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
+    };
+    constexpr double kTolerance = 1e-6;  // [m, rad]: the plan copies them exactly
+    char text[200] = "";
+    const double offStart = poseOff(path.objectPath.front(), problem->startObjectPose);
+    const double offGoal = poseOff(path.objectPath.back(), problem->goalObjectPose);
+    if (offStart > kTolerance) {
+      std::snprintf(text, sizeof text, "the plan's object starts %.3g m/rad from the scene's start pose", offStart);
+    } else if (offGoal > kTolerance) {
+      std::snprintf(text, sizeof text, "the plan's object ends %.3g m/rad from the scene's goal pose", offGoal);
+    } else {
+      for (int i = 0; i < problem->team->size() && !*text; ++i) {
+        JointVector d = path.configurations.front()[static_cast<std::size_t>(i)] - problem->startConfigurations[static_cast<std::size_t>(i)];
+        d[2] = std::remainder(d[2], 2.0 * std::numbers::pi);
+        if (d.cwiseAbs().maxCoeff() > kTolerance) {
+          std::snprintf(text, sizeof text, "robot '%s' starts %.3g (m or rad, the largest coordinate) from the scene's start configuration",
+                        problem->team->members[static_cast<std::size_t>(i)].name.c_str(), d.cwiseAbs().maxCoeff());
+        }
+      }
+    }
+    endsFailure = text;
+    std::printf("  %-14s %s%s%s\n", "start_and_goal", endsFailure.empty() ? "passed" : "FAILED", endsFailure.empty() ? "" : ": ",
+                endsFailure.c_str());
+  }
+  const bool valid = v.valid && endsFailure.empty();
+  std::printf("%s: %d waypoints, %s\n", planJson.c_str(), v.waypoints,
+              valid ? "valid" : ("INVALID: " + (v.valid ? endsFailure : v.firstFailure)).c_str());
+  return valid ? 0 : 3;
 }
 
 }  // namespace m3plan::cli

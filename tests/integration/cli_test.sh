@@ -34,6 +34,13 @@ expect 0 "upload a scene file and plan it, writing JSON and pictures" \
   "$cli" plan --scene "$src/configs/scenes/b.yaml" --time 30 --out "$scratch/plan-b.json" --png "$scratch/plan-b.png" \
   --plot "$scratch/metrics-b.svg"
 expect 0 "the plan read back passes the validation again" "$cli" validate "$scratch/plan-b.json" --scene "$src/configs/scenes/b.yaml"
+grep -q "start_and_goal passed" "$scratch/out.txt" || { echo "FAIL: validate checks the start and goal"; failures=$((failures + 1)); }
+# Against a scene with another goal (b's, moved 0.5 m along y) the same plan is not valid.
+sed "s|^goal: {xyz: \[22.0, 7.5,|goal: {xyz: [22.0, 8.0,|" "$src/configs/scenes/b.yaml" |
+  sed "s|\.\./robots/|$src/configs/robots/|" > "$scratch/b-other-goal.yaml"
+expect 3 "validate: a plan for another goal" "$cli" validate "$scratch/plan-b.json" --scene "$scratch/b-other-goal.yaml"
+grep -q "INVALID: the plan's object ends .* from the scene's goal pose" "$scratch/out.txt" ||
+  { echo "FAIL: validate names the goal mismatch"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 for f in plan-b.json plan-b.png metrics-b.svg; do
   [ -s "$scratch/$f" ] || { echo "FAIL: $f missing"; failures=$((failures + 1)); }
 done
