@@ -134,10 +134,14 @@ void renderPlan(const world::Problem& problem, const v1::PlanObjectPathResponse&
     for (std::size_t k = 0; k < path.objectPath.size(); ++k) snapshots.push_back({path.objectPath[k], path.configurations[k]});
   }
   render::TopViewOptions options;
-  options.subtitle = shortStatus(response.status()) + ", " + response.planner() + " with " + frameworkLabel(response) +
-                     format(": %.1f m and %.1f rad of object motion, %d waypoints, min f_RC %.3f, planned in %.2f s",
-                            response.path_length_m(), response.path_rotation_rad(), response.object_path_size(),
-                            response.min_metric(), response.timing().total_s());
+  options.subtitle = shortStatus(response.status()) + ", " + response.planner() + " with " + frameworkLabel(response);
+  if (response.status() == v1::PLAN_STATUS_SOLVED) {
+    options.subtitle += format(": %.1f m and %.1f rad of object motion, %d waypoints, min f_RC %.3f, planned in %.2f s",
+                               response.path_length_m(), response.path_rotation_rad(), response.object_path_size(),
+                               response.min_metric(), response.timing().total_s());
+  } else {
+    options.subtitle += format(" after %.2f s: ", response.timing().total_s()) + response.message();  // no path to describe
+  }
   render::drawTopView(problem, snapshots, picture, options);
 }
 

@@ -125,7 +125,8 @@ void drawTopView(const world::Problem& problem, const std::vector<TeamSnapshot>&
   const auto& ws = env.workspace();
   const Projection p(ws, options.pixelsPerMetre);
   const double mapWidth = ws.sizes().x() * p.scale(), mapHeight = ws.sizes().y() * p.scale();
-  Canvas canvas(file, std::max(mapWidth + 2 * kMarginLeft, 640.0), mapHeight + kMarginTop + kMarginBottom);
+  // At least as wide as the legend's one line and a plan's subtitle (a narrow scene cut both).
+  Canvas canvas(file, std::max(mapWidth + 2 * kMarginLeft, 800.0), mapHeight + kMarginTop + kMarginBottom);
   const double crossable = options.crossableBelow >= 0 ? options.crossableBelow
                                                        : problem.objectBounds.upper[2] - 0.5 * problem.object->size.z();
 
