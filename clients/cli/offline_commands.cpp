@@ -141,11 +141,21 @@ int solveStart(const std::string& path, bool keepBases) {
   // A draft: the robots' starts may be missing (a new scene) or of another size (a robot swapped).
   const auto problem = world::loadProblem(path, {.startsOptional = true});
   const auto& team = *problem.team;
+  const auto baseGiven = [&](int i) {
+    return std::find(problem.givenBases.begin(), problem.givenBases.end(), i) != problem.givenBases.end();
+  };
   for (const int i : problem.unsetStarts) {
     const auto& member = team.members[static_cast<std::size_t>(i)];
+    if (baseGiven(i)) {
+      const JointVector& q = problem.startConfigurations[static_cast<std::size_t>(i)];
+      std::printf("# %s: only its base in the file (%.3f, %.3f, %.3f); its arm solved there\n", member.name.c_str(), q[0], q[1],
+                  q[2]);
+      continue;
+    }
     if (keepBases) {
       std::cerr << "robot '" << member.name << "': --keep-bases needs its start (" << member.robot->dof()
-                << " values for " << member.robot->name() << "); without --keep-bases every base is proposed\n";
+                << " values for " << member.robot->name() << ", or its base alone: [x, y, yaw]); without --keep-bases every "
+                << "base not given is proposed\n";
       return 1;
     }
     std::printf("# %s: no start of %d values in the file; solved from its grasp\n", member.name.c_str(), member.robot->dof());
@@ -176,7 +186,7 @@ int solveStart(const std::string& path, bool keepBases) {
     const double muMax = redundancy::estimateMaxManipulability(robot, 5000);
     kinematics::KinematicsWorkspace ws(robot);
     std::vector<JointVector> seeds{robot.neutralConfiguration()};
-    for (int k = 0; k < (keepBases ? 32 : 4); ++k) {
+    for (int k = 0; k < (keepBases || baseGiven(i) ? 32 : 4); ++k) {
       JointVector q = robot.neutralConfiguration();
       robot.randomizeArm(q, rng);
       seeds.push_back(q);
@@ -230,7 +240,8 @@ int solveStart(const std::string& path, bool keepBases) {
         if (r.status == kinematics::IkStatus::Solved) consider(r.q, clearance, 1.0);
       }
     };
-    if (keepBases) {
+    const bool keepBase = keepBases || baseGiven(i);
+    if (keepBase) {
       // The file's own arm stays unless another scores over 5 % more: a start with room keeps
       // the posture its author chose.
       const JointVector& own = problem.startConfigurations[static_cast<std::size_t>(i)];
@@ -252,7 +263,7 @@ int solveStart(const std::string& path, bool keepBases) {
     if (bestScore < 0) {
       const std::string& name = team.members[static_cast<std::size_t>(i)].name;
       std::cerr << "robot '" << name << "': ";
-      if (keepBases && basesTooClose > 0) {
+      if (keepBase && basesTooClose > 0) {
         const JointVector& own = problem.startConfigurations[static_cast<std::size_t>(i)];
         std::cerr << "its start base is " << checker->baseClearance(i, own[0], own[1], own[2])
                   << " m from the nearest obstacle or the workspace edge (at least " << minClearance << " m needed)\n";
@@ -260,10 +271,10 @@ int solveStart(const std::string& path, bool keepBases) {
         std::cerr << "no base place around its grasp keeps " << minClearance << " m from the obstacles (" << basesTried
                   << " tried)\n";
       } else if (solutions == 0) {
-        std::cerr << "the grasp is out of the arm's reach " << (keepBases ? "from its start base" : "from every base place tried")
+        std::cerr << "the grasp is out of the arm's reach " << (keepBase ? "from its start base" : "from every base place tried")
                   << " (no IK solution from " << (basesTried - basesTooClose) * static_cast<int>(seeds.size()) << " seeds)\n";
       } else {
-        std::cerr << "no collision-free IK solution " << (keepBases ? "from its start base" : "around its grasp") << ": of "
+        std::cerr << "no collision-free IK solution " << (keepBase ? "from its start base" : "around its grasp") << ": of "
                   << solutions << " solutions, " << inCollision << " in collision with the environment, itself or the object, "
                   << onAnotherRobot << " with a robot placed before it\n";
       }

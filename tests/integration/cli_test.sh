@@ -122,6 +122,13 @@ bounds: {x: [0.5, 13.5], y: [0.5, 7.5], z: [0.5, 1.3], roll: [-0.25, 0.25], pitc
 EOF
 expect 0 "solve-start: grasps from above" "$cli" solve-start "$scratch/from-above.yaml"
 grep -q "# valid start" "$scratch/out.txt" || { echo "FAIL: solve-start places the bases apart"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# Robots given only where their bases are parked, [x, y, yaw]: the bases stay, the arms are solved.
+sed "/name: left/ s|grasp: {|start: [1.71, 3.6, 0.385], grasp: {|; /name: right/ s|grasp: {|start: [3.017, 5.068, -2.356], grasp: {|" \
+  "$scratch/from-above.yaml" > "$scratch/parked.yaml"
+expect 0 "solve-start: bases given alone" "$cli" solve-start "$scratch/parked.yaml"
+grep -q "# left: only its base in the file (1.710, 3.600, 0.385); its arm solved there" "$scratch/out.txt" &&
+  grep -qF "start: [1.710000, 3.600000, 0.385000, " "$scratch/out.txt" && grep -q "# valid start" "$scratch/out.txt" ||
+  { echo "FAIL: solve-start keeps bases given alone"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
 # A base kept where the grasp is out of its arm's reach: solve-start says so.
 sed "/name: right/ s|grasp: {|start: [5.5, 4.0, 0, 0, 0, 0, 0, 0, 0, 0], grasp: {|; /name: left/ s|grasp: {|start: [1.9, 3.4, 0.785398, 0, 0, 0, 0, 0, 0], grasp: {|" \
   "$scratch/from-above.yaml" > "$scratch/out-of-reach.yaml"

@@ -192,6 +192,11 @@ Problem parseProblem(const std::string& yamlText, const std::string& sourceName,
       if (options.startsOptional && (!start || !start.IsSequence() || start.size() != dof)) {
         p.unsetStarts.push_back(static_cast<int>(i));
         p.startConfigurations.push_back(m.robot->neutralConfiguration());
+        if (start && start.IsSequence() && start.size() == 3) {
+          const auto base = r.numbers(start, where + ".start", 3);
+          p.startConfigurations.back().head<3>() = Eigen::Vector3d(base[0], base[1], base[2]);
+          p.givenBases.push_back(static_cast<int>(i));
+        }
       } else {
         if (!start) r.fail("missing required key '" + where + ".start' (`m3plan solve-start` proposes start configurations)");
         if (start.IsSequence() && start.size() != dof) {

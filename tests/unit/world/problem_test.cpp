@@ -132,6 +132,14 @@ TEST(ProblemText, ADraftMayLeaveOutOrMissizeTheRobotsStarts) {
   EXPECT_TRUE(given.unsetStarts.empty());
   EXPECT_EQ(given.startConfigurations[1][0], 1.0);
   EXPECT_THROW(parseProblem(text, "strict", refs), WorldError);  // r2's start is required otherwise
+  // Three values are where the base is parked: kept in the start configuration, the arm neutral.
+  const Problem parked = parseProblem(replaced(text, "  - name: r2\n", "  - name: r2\n    start: [1.5, -2, 0.5]\n"), "draft", refs,
+                                      {.startsOptional = true});
+  EXPECT_EQ(parked.unsetStarts, (std::vector<int>{1}));
+  EXPECT_EQ(parked.givenBases, (std::vector<int>{1}));
+  EXPECT_EQ(parked.startConfigurations[1].head<3>(), Eigen::Vector3d(1.5, -2.0, 0.5));
+  EXPECT_EQ(parked.startConfigurations[1].tail(model->armDof()), model->neutralArmConfiguration());
+  EXPECT_TRUE(draft.givenBases.empty());  // two values are no base
 }
 
 TEST(ProblemFile, StartOutsideBounds) {

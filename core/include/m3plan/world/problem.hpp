@@ -43,6 +43,9 @@ struct Problem {
   /// ProblemParseOptions::startsOptional (their startConfigurations are the robot's neutral
   /// configuration at the origin); empty otherwise.
   std::vector<int> unsetStarts;
+  /// \brief Those of unsetStarts whose `start` gives only the base, [x, y, yaw] (where a robot
+  /// is parked): their startConfigurations have it, the arm neutral.
+  std::vector<int> givenBases;
 };
 
 /// \brief How strictly a problem is read.
