@@ -281,7 +281,7 @@ int solveStart(const std::string& path, bool keepBases) {
       return 1;
     }
     // F is 1 at the start (the start is the formation): f_RC there is μ · B.
-    const double startMetric = bestMu * bestB, defaultThreshold = 0.4;
+    const double startMetric = bestMu * bestB, defaultThreshold = planning::AsrParams{}.threshold;
     char note[160] = "";
     if (!(startMetric > defaultThreshold)) {
       std::snprintf(note, sizeof note, " (f_RC at the start %.2f, not above the default threshold %.1f: --strict-threshold refuses it)",
