@@ -23,6 +23,7 @@
 #include "m3plan/plugin_host/planning_setup.hpp"
 #include "m3plan/render/top_view.hpp"
 #include "m3plan/world/problem.hpp"
+#include "m3plan/world/world_error.hpp"
 #include "message_conversion.hpp"
 #include "plan_report.hpp"
 
@@ -66,7 +67,14 @@ int checkScene(const std::string& path, const std::vector<std::string>& pluginDi
   auto problem = std::make_shared<const world::Problem>(world::loadProblem(path));
   const auto registry = plugin_host::loadPlugins({pluginDirectories.begin(), pluginDirectories.end()}, std::cerr);
   const auto scene = plugin_host::createPlanningScene(registry, problem);
-  collision::validateProblem(*problem, *scene.checker);
+  try {
+    collision::validateProblem(*problem, *scene.checker);
+  } catch (const world::WorldError& e) {
+    // A start or goal in collision: the file is read, the problem cannot be planned — what a
+    // plan returns as INVALID_START / INVALID_GOAL (exit 3), not an error in the file.
+    std::cout << e.what() << '\n';
+    return 3;
+  }
   std::cout << problem->name << ": " << problem->team->size() << " robots, " << problem->environment->occupiedLeafCount()
             << " occupied voxels at " << problem->environment->resolution() << " m; start and goal valid\n";
   // Alg. 2 at the goal with SCHF's fCC, and the best f_RC the centralized fCC finds.

@@ -71,6 +71,12 @@ grep -q "the goal is unreachable: robot 'r1': its base cannot get from its start
 expect 3 "plan: a goal behind a wall" "$cli" plan --local --scene "$scratch/walled.yaml" --time 30
 grep -q "INVALID_GOAL: goal unreachable: robot 'r1'" "$scratch/out.txt" ||
   { echo "FAIL: plan says the goal is cut off"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+# The goal inside that wall: check and plan both say it is an invalid goal (exit 3).
+sed "s|^goal: {xyz: \[[0-9.]*, |goal: {xyz: [4.5, |" "$scratch/walled.yaml" > "$scratch/goal-in-wall.yaml"
+expect 3 "check: a goal inside a wall" "$cli" check "$scratch/goal-in-wall.yaml"
+grep -q "invalid goal: the object collides with the environment" "$scratch/out.txt" ||
+  { echo "FAIL: check names the invalid goal"; cat "$scratch/out.txt"; failures=$((failures + 1)); }
+expect 3 "plan: a goal inside a wall" "$cli" plan --local --scene "$scratch/goal-in-wall.yaml" --time 5
 # Plan quality options: the strict threshold, the base clearance, 100 Hz resampling.
 expect 0 "plan --strict-threshold --control-period 0.01" "$cli" plan --local --scene "$src/configs/scenes/a.yaml" --time 30 \
   --strict-threshold --control-period 0.01 --min-base-clearance 0.05
